@@ -1,0 +1,149 @@
+# ade-sil: ADE firmware, locomotion control, ODE plant and SIL harness.
+#
+#   make run     install what is missing, build, run the IVBB validation suite
+#   make test    every check: unit tests (plain and sanitized), plant and SIL
+#                tests, lint, candb-check, cross
+#
+# Build products go to $(B) (default build/). Sub-builds (sanitized, coverage)
+# re-enter this Makefile with another B and EXTRA_CFLAGS.
+
+SHELL := /bin/bash
+.DEFAULT_GOAL := all
+
+B           ?= build
+VENV        := .venv
+PY          := $(VENV)/bin/python
+CANTOOLS    := $(VENV)/bin/cantools
+CC          ?= gcc
+AR          ?= ar
+EXTRA_CFLAGS  ?=
+EXTRA_LDFLAGS ?=
+OPT         ?= -O2 -g
+# Every test stage appends "suite name passed failed" here; test-summary adds up.
+RESULTS     ?= $(CURDIR)/build/test-results.tsv
+export RESULTS
+
+# Firmware rules (DESIGN.md §2): these flags are the contract, -Werror included.
+WARN_FW := -Wall -Wextra -Werror -pedantic -Wconversion -Wsign-conversion \
+           -Wdouble-promotion -Wswitch-enum -Wfloat-equal -Wshadow -Wundef
+# Host code (plant, harness, tests): strict, but double arithmetic is normal there.
+WARN_HOST := -Wall -Wextra -Werror -Wshadow -Wundef
+
+FW_INC  := -Ifirmware/include -Ifirmware/core -Ifirmware/locomotion -Ican_db/generated
+FW_CFLAGS   := -std=c11 $(OPT) $(WARN_FW) $(FW_INC) $(EXTRA_CFLAGS)
+# cantools output: same standard, its own code is not ours to rewrite (DEVIATIONS.md D-GEN).
+GEN_CFLAGS  := -std=c11 $(OPT) -Wall -Wextra -Werror -Ican_db/generated $(EXTRA_CFLAGS)
+HOST_CFLAGS := -std=gnu11 $(OPT) $(WARN_HOST) $(FW_INC) -Iplant_ode/include -Isil/src \
+               $(EXTRA_CFLAGS)
+TEST_CFLAGS := $(HOST_CFLAGS) -Itests/unit -Wno-unused-parameter
+LDFLAGS     := $(EXTRA_LDFLAGS)
+
+FW_CORE_SRC := $(sort $(wildcard firmware/core/*.c))
+FW_LOCO_SRC := $(sort $(wildcard firmware/locomotion/*.c))
+CANDB_SRC   := can_db/generated/flight.c can_db/generated/sil_io.c
+
+LIB_CORE := $(B)/lib/libade_core.a
+LIB_LOCO := $(B)/lib/liblocomotion.a
+LIB_CANDB := $(B)/lib/libcandb.a
+
+obj = $(patsubst %.c,$(B)/obj/%.o,$(1))
+
+# Per-tree compile flags.
+$(B)/obj/firmware/%.o: CFLAGS_X = $(FW_CFLAGS)
+$(B)/obj/can_db/%.o:   CFLAGS_X = $(GEN_CFLAGS)
+$(B)/obj/tests/%.o:    CFLAGS_X = $(TEST_CFLAGS)
+$(B)/obj/plant_ode/%.o: CFLAGS_X = $(HOST_CFLAGS)
+$(B)/obj/sil/%.o:      CFLAGS_X = $(HOST_CFLAGS)
+
+$(B)/obj/%.o: %.c
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS_X) -MMD -MP -c $< -o $@
+
+$(LIB_CORE): $(call obj,$(FW_CORE_SRC))
+$(LIB_LOCO): $(call obj,$(FW_LOCO_SRC))
+$(LIB_CANDB): $(call obj,$(CANDB_SRC))
+$(B)/lib/%.a:
+	@mkdir -p $(@D)
+	@rm -f $@
+	$(AR) rcs $@ $^
+
+FW_LIBS := $(LIB_CORE) $(LIB_LOCO) $(LIB_CANDB)
+
+# ---------------------------------------------------------------- unit tests
+# One CMocka file per firmware module: tests/unit/test_<module>.c. Each links
+# against the firmware libraries; tests/unit/*_model.c are test-side helpers
+# (e.g. the DC-motor model) linked into every unit test.
+UNIT_SRC     := $(sort $(wildcard tests/unit/test_*.c))
+UNIT_HELPERS := $(filter-out $(UNIT_SRC),$(sort $(wildcard tests/unit/*.c)))
+UNIT_BINS    := $(patsubst tests/unit/%.c,$(B)/tests/unit/%,$(UNIT_SRC))
+
+$(B)/tests/unit/%: $(B)/obj/tests/unit/%.o $(call obj,$(UNIT_HELPERS)) $(FW_LIBS)
+	@mkdir -p $(@D)
+	$(CC) $(EXTRA_CFLAGS) -o $@ $< $(call obj,$(UNIT_HELPERS)) $(FW_LIBS) $(LDFLAGS) -lcmocka -lm
+
+.PHONY: all deps run test unit unit-build unit-san lint cross coverage candb candb-check \
+        test-summary test-reset busload clean help
+
+all: $(FW_LIBS) unit-build
+
+help:
+	@sed -n '1,12p' Makefile
+
+deps:
+	@scripts/deps.sh
+
+unit-build: $(UNIT_BINS)
+
+unit: unit-build
+	@scripts/run_tests.sh "unit$(if $(SUITE_TAG),-$(SUITE_TAG))" $(UNIT_BINS)
+
+unit-san:
+	@$(MAKE) --no-print-directory B=build/san OPT="-O1 -g" \
+	  EXTRA_CFLAGS="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer" \
+	  EXTRA_LDFLAGS="-fsanitize=address,undefined" SUITE_TAG=san unit
+
+coverage:
+	@rm -rf build/cov
+	@$(MAKE) --no-print-directory B=build/cov OPT="-O0 -g" EXTRA_CFLAGS="--coverage" \
+	  EXTRA_LDFLAGS="--coverage" SUITE_TAG=cov unit
+	@scripts/coverage.sh build/cov
+
+# ---------------------------------------------------------------- CAN databases
+candb: deps
+	@scripts/candb_regen.sh can_db/generated
+
+candb-check: deps
+	@scripts/run_check.sh candb-check scripts/candb_check.sh
+
+busload: deps
+	@$(PY) scripts/busload.py can_db/flight.dbc
+
+# ---------------------------------------------------------------- static checks
+lint:
+	@scripts/run_check.sh lint scripts/lint.sh $(B)
+
+cross:
+	@scripts/run_check.sh cross scripts/cross.sh $(B)
+
+# ---------------------------------------------------------------- fragments
+# Each part of the project adds its own targets and appends its checks to
+# TEST_TARGETS in mk/<part>.mk.
+TEST_TARGETS :=
+-include $(sort $(wildcard mk/*.mk))
+
+# ---------------------------------------------------------------- test
+# `make test` is the README's test command and what CI runs.
+test: deps
+	@mkdir -p build; rm -f $(RESULTS)
+	@$(MAKE) --no-print-directory all
+	@$(MAKE) --no-print-directory -k test-stages; rc=$$?; \
+	  scripts/test_summary.sh $(RESULTS); s=$$?; \
+	  [ $$rc -eq 0 ] && [ $$s -eq 0 ]
+
+.PHONY: test-stages
+test-stages: unit unit-san candb-check lint cross $(TEST_TARGETS)
+
+clean:
+	rm -rf build out
+
+-include $(shell find $(B)/obj -name '*.d' 2>/dev/null)

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs what ade-sil needs on a Debian/Ubuntu machine: Debian packages that
+# are missing, then the pinned Python tools in .venv. Idempotent: a second run
+# installs nothing and takes about a second.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+DEB_PACKAGES=(
+  build-essential pkg-config make
+  libode-dev libcmocka-dev libyaml-dev
+  clang clang-tidy llvm libclang-rt-14-dev cppcheck
+  gcc-arm-none-eabi libnewlib-arm-none-eabi
+  gcovr valgrind can-utils
+  python3 python3-venv
+)
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+
+missing=()
+for p in "${DEB_PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if [ "${#missing[@]}" -gt 0 ]; then
+  echo "deps: installing Debian packages: ${missing[*]}"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# Python virtual environment with pinned versions; rebuilt when requirements.txt changes.
+stamp=.venv/.requirements.stamp
+if [ ! -x .venv/bin/python ] || ! cmp -s requirements.txt "$stamp"; then
+  echo "deps: creating .venv from requirements.txt"
+  python3 -m venv .venv
+  .venv/bin/pip install -q --disable-pip-version-check -r requirements.txt
+  cp requirements.txt "$stamp"
+fi
