@@ -146,4 +146,6 @@ test-stages: unit unit-san candb-check lint cross $(TEST_TARGETS)
 clean:
 	rm -rf build out
 
+.SECONDARY:
+
 -include $(shell find $(B)/obj -name '*.d' 2>/dev/null)

@@ -13,8 +13,8 @@ for bin in "$@"; do
   log=$logdir/$name.log
   "$bin" >"$log" 2>&1
   brc=$?
-  passed=$(grep -Eo '^\[  PASSED  \] [0-9]+' "$log" | awk '{s+=$NF} END {print s+0}')
-  failed=$(grep -Eo '^\[  FAILED  \] [0-9]+ test' "$log" | awk '{s+=$3} END {print s+0}')
+  passed=$(grep -Eo '\[  PASSED  \] [0-9]+' "$log" | awk '{s+=$NF} END {print s+0}')
+  failed=$(grep -Eo '\[  FAILED  \] [0-9]+ test' "$log" | awk '{s+=$3} END {print s+0}')
   if [ "$brc" -ne 0 ] && [ "$failed" -eq 0 ]; then failed=1; fi   # crash or sanitizer abort
   printf '%s\t%s\t%s\t%s\n' "$suite" "$name" "$passed" "$failed" >>"$results"
   if [ "$brc" -eq 0 ]; then

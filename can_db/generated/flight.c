@@ -2897,6 +2897,7 @@ int flight_tm_drv_fl_pack(
     dst_p[5] |= pack_right_shift_u16(current, 8u, 0xffu);
     dst_p[6] |= pack_left_shift_u8(src_p->state, 0u, 0x0fu);
     dst_p[6] |= pack_left_shift_u8(src_p->reset_kind, 4u, 0x30u);
+    dst_p[6] |= pack_left_shift_u8(src_p->timeout_stop, 6u, 0x40u);
     dst_p[7] |= pack_left_shift_u8(src_p->faults, 0u, 0xffu);
 
     return (8);
@@ -2926,6 +2927,7 @@ int flight_tm_drv_fl_unpack(
     dst_p->current = (int16_t)current;
     dst_p->state = unpack_right_shift_u8(src_p[6], 0u, 0x0fu);
     dst_p->reset_kind = unpack_right_shift_u8(src_p[6], 4u, 0x30u);
+    dst_p->timeout_stop = unpack_right_shift_u8(src_p[6], 6u, 0x40u);
     dst_p->faults = unpack_right_shift_u8(src_p[7], 0u, 0xffu);
 
     return (0);
@@ -3040,6 +3042,26 @@ bool flight_tm_drv_fl_reset_kind_is_in_phys_range(float value)
     return ((value >= 0.0f) && (value <= 2.0f));
 }
 
+uint8_t flight_tm_drv_fl_timeout_stop_encode(float value)
+{
+    return (uint8_t)(cantools_unsigned_from_double(value));
+}
+
+float flight_tm_drv_fl_timeout_stop_decode(uint8_t value)
+{
+    return ((float)value);
+}
+
+bool flight_tm_drv_fl_timeout_stop_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+bool flight_tm_drv_fl_timeout_stop_is_in_phys_range(float value)
+{
+    return ((value >= 0.0f) && (value <= 1.0f));
+}
+
 uint8_t flight_tm_drv_fl_faults_encode(float value)
 {
     return (uint8_t)(cantools_unsigned_from_double(value));
@@ -3088,6 +3110,7 @@ int flight_tm_str_fl_pack(
     dst_p[5] |= pack_right_shift_u16(current, 8u, 0xffu);
     dst_p[6] |= pack_left_shift_u8(src_p->state, 0u, 0x0fu);
     dst_p[6] |= pack_left_shift_u8(src_p->reset_kind, 4u, 0x30u);
+    dst_p[6] |= pack_left_shift_u8(src_p->timeout_stop, 6u, 0x40u);
     dst_p[7] |= pack_left_shift_u8(src_p->faults, 0u, 0xffu);
 
     return (8);
@@ -3117,6 +3140,7 @@ int flight_tm_str_fl_unpack(
     dst_p->current = (int16_t)current;
     dst_p->state = unpack_right_shift_u8(src_p[6], 0u, 0x0fu);
     dst_p->reset_kind = unpack_right_shift_u8(src_p[6], 4u, 0x30u);
+    dst_p->timeout_stop = unpack_right_shift_u8(src_p[6], 6u, 0x40u);
     dst_p->faults = unpack_right_shift_u8(src_p[7], 0u, 0xffu);
 
     return (0);
@@ -3231,6 +3255,26 @@ bool flight_tm_str_fl_reset_kind_is_in_phys_range(float value)
     return ((value >= 0.0f) && (value <= 2.0f));
 }
 
+uint8_t flight_tm_str_fl_timeout_stop_encode(float value)
+{
+    return (uint8_t)(cantools_unsigned_from_double(value));
+}
+
+float flight_tm_str_fl_timeout_stop_decode(uint8_t value)
+{
+    return ((float)value);
+}
+
+bool flight_tm_str_fl_timeout_stop_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+bool flight_tm_str_fl_timeout_stop_is_in_phys_range(float value)
+{
+    return ((value >= 0.0f) && (value <= 1.0f));
+}
+
 uint8_t flight_tm_str_fl_faults_encode(float value)
 {
     return (uint8_t)(cantools_unsigned_from_double(value));
@@ -3279,6 +3323,7 @@ int flight_tm_drv_ml_pack(
     dst_p[5] |= pack_right_shift_u16(current, 8u, 0xffu);
     dst_p[6] |= pack_left_shift_u8(src_p->state, 0u, 0x0fu);
     dst_p[6] |= pack_left_shift_u8(src_p->reset_kind, 4u, 0x30u);
+    dst_p[6] |= pack_left_shift_u8(src_p->timeout_stop, 6u, 0x40u);
     dst_p[7] |= pack_left_shift_u8(src_p->faults, 0u, 0xffu);
 
     return (8);
@@ -3308,6 +3353,7 @@ int flight_tm_drv_ml_unpack(
     dst_p->current = (int16_t)current;
     dst_p->state = unpack_right_shift_u8(src_p[6], 0u, 0x0fu);
     dst_p->reset_kind = unpack_right_shift_u8(src_p[6], 4u, 0x30u);
+    dst_p->timeout_stop = unpack_right_shift_u8(src_p[6], 6u, 0x40u);
     dst_p->faults = unpack_right_shift_u8(src_p[7], 0u, 0xffu);
 
     return (0);
@@ -3422,6 +3468,26 @@ bool flight_tm_drv_ml_reset_kind_is_in_phys_range(float value)
     return ((value >= 0.0f) && (value <= 2.0f));
 }
 
+uint8_t flight_tm_drv_ml_timeout_stop_encode(float value)
+{
+    return (uint8_t)(cantools_unsigned_from_double(value));
+}
+
+float flight_tm_drv_ml_timeout_stop_decode(uint8_t value)
+{
+    return ((float)value);
+}
+
+bool flight_tm_drv_ml_timeout_stop_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+bool flight_tm_drv_ml_timeout_stop_is_in_phys_range(float value)
+{
+    return ((value >= 0.0f) && (value <= 1.0f));
+}
+
 uint8_t flight_tm_drv_ml_faults_encode(float value)
 {
     return (uint8_t)(cantools_unsigned_from_double(value));
@@ -3470,6 +3536,7 @@ int flight_tm_str_ml_pack(
     dst_p[5] |= pack_right_shift_u16(current, 8u, 0xffu);
     dst_p[6] |= pack_left_shift_u8(src_p->state, 0u, 0x0fu);
     dst_p[6] |= pack_left_shift_u8(src_p->reset_kind, 4u, 0x30u);
+    dst_p[6] |= pack_left_shift_u8(src_p->timeout_stop, 6u, 0x40u);
     dst_p[7] |= pack_left_shift_u8(src_p->faults, 0u, 0xffu);
 
     return (8);
@@ -3499,6 +3566,7 @@ int flight_tm_str_ml_unpack(
     dst_p->current = (int16_t)current;
     dst_p->state = unpack_right_shift_u8(src_p[6], 0u, 0x0fu);
     dst_p->reset_kind = unpack_right_shift_u8(src_p[6], 4u, 0x30u);
+    dst_p->timeout_stop = unpack_right_shift_u8(src_p[6], 6u, 0x40u);
     dst_p->faults = unpack_right_shift_u8(src_p[7], 0u, 0xffu);
 
     return (0);
@@ -3613,6 +3681,26 @@ bool flight_tm_str_ml_reset_kind_is_in_phys_range(float value)
     return ((value >= 0.0f) && (value <= 2.0f));
 }
 
+uint8_t flight_tm_str_ml_timeout_stop_encode(float value)
+{
+    return (uint8_t)(cantools_unsigned_from_double(value));
+}
+
+float flight_tm_str_ml_timeout_stop_decode(uint8_t value)
+{
+    return ((float)value);
+}
+
+bool flight_tm_str_ml_timeout_stop_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+bool flight_tm_str_ml_timeout_stop_is_in_phys_range(float value)
+{
+    return ((value >= 0.0f) && (value <= 1.0f));
+}
+
 uint8_t flight_tm_str_ml_faults_encode(float value)
 {
     return (uint8_t)(cantools_unsigned_from_double(value));
@@ -3661,6 +3749,7 @@ int flight_tm_drv_rl_pack(
     dst_p[5] |= pack_right_shift_u16(current, 8u, 0xffu);
     dst_p[6] |= pack_left_shift_u8(src_p->state, 0u, 0x0fu);
     dst_p[6] |= pack_left_shift_u8(src_p->reset_kind, 4u, 0x30u);
+    dst_p[6] |= pack_left_shift_u8(src_p->timeout_stop, 6u, 0x40u);
     dst_p[7] |= pack_left_shift_u8(src_p->faults, 0u, 0xffu);
 
     return (8);
@@ -3690,6 +3779,7 @@ int flight_tm_drv_rl_unpack(
     dst_p->current = (int16_t)current;
     dst_p->state = unpack_right_shift_u8(src_p[6], 0u, 0x0fu);
     dst_p->reset_kind = unpack_right_shift_u8(src_p[6], 4u, 0x30u);
+    dst_p->timeout_stop = unpack_right_shift_u8(src_p[6], 6u, 0x40u);
     dst_p->faults = unpack_right_shift_u8(src_p[7], 0u, 0xffu);
 
     return (0);
@@ -3804,6 +3894,26 @@ bool flight_tm_drv_rl_reset_kind_is_in_phys_range(float value)
     return ((value >= 0.0f) && (value <= 2.0f));
 }
 
+uint8_t flight_tm_drv_rl_timeout_stop_encode(float value)
+{
+    return (uint8_t)(cantools_unsigned_from_double(value));
+}
+
+float flight_tm_drv_rl_timeout_stop_decode(uint8_t value)
+{
+    return ((float)value);
+}
+
+bool flight_tm_drv_rl_timeout_stop_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+bool flight_tm_drv_rl_timeout_stop_is_in_phys_range(float value)
+{
+    return ((value >= 0.0f) && (value <= 1.0f));
+}
+
 uint8_t flight_tm_drv_rl_faults_encode(float value)
 {
     return (uint8_t)(cantools_unsigned_from_double(value));
@@ -3852,6 +3962,7 @@ int flight_tm_str_rl_pack(
     dst_p[5] |= pack_right_shift_u16(current, 8u, 0xffu);
     dst_p[6] |= pack_left_shift_u8(src_p->state, 0u, 0x0fu);
     dst_p[6] |= pack_left_shift_u8(src_p->reset_kind, 4u, 0x30u);
+    dst_p[6] |= pack_left_shift_u8(src_p->timeout_stop, 6u, 0x40u);
     dst_p[7] |= pack_left_shift_u8(src_p->faults, 0u, 0xffu);
 
     return (8);
@@ -3881,6 +3992,7 @@ int flight_tm_str_rl_unpack(
     dst_p->current = (int16_t)current;
     dst_p->state = unpack_right_shift_u8(src_p[6], 0u, 0x0fu);
     dst_p->reset_kind = unpack_right_shift_u8(src_p[6], 4u, 0x30u);
+    dst_p->timeout_stop = unpack_right_shift_u8(src_p[6], 6u, 0x40u);
     dst_p->faults = unpack_right_shift_u8(src_p[7], 0u, 0xffu);
 
     return (0);
@@ -3993,6 +4105,26 @@ bool flight_tm_str_rl_reset_kind_is_in_range(uint8_t value)
 bool flight_tm_str_rl_reset_kind_is_in_phys_range(float value)
 {
     return ((value >= 0.0f) && (value <= 2.0f));
+}
+
+uint8_t flight_tm_str_rl_timeout_stop_encode(float value)
+{
+    return (uint8_t)(cantools_unsigned_from_double(value));
+}
+
+float flight_tm_str_rl_timeout_stop_decode(uint8_t value)
+{
+    return ((float)value);
+}
+
+bool flight_tm_str_rl_timeout_stop_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+bool flight_tm_str_rl_timeout_stop_is_in_phys_range(float value)
+{
+    return ((value >= 0.0f) && (value <= 1.0f));
 }
 
 uint8_t flight_tm_str_rl_faults_encode(float value)
@@ -4610,6 +4742,7 @@ int flight_tm_drv_fr_pack(
     dst_p[5] |= pack_right_shift_u16(current, 8u, 0xffu);
     dst_p[6] |= pack_left_shift_u8(src_p->state, 0u, 0x0fu);
     dst_p[6] |= pack_left_shift_u8(src_p->reset_kind, 4u, 0x30u);
+    dst_p[6] |= pack_left_shift_u8(src_p->timeout_stop, 6u, 0x40u);
     dst_p[7] |= pack_left_shift_u8(src_p->faults, 0u, 0xffu);
 
     return (8);
@@ -4639,6 +4772,7 @@ int flight_tm_drv_fr_unpack(
     dst_p->current = (int16_t)current;
     dst_p->state = unpack_right_shift_u8(src_p[6], 0u, 0x0fu);
     dst_p->reset_kind = unpack_right_shift_u8(src_p[6], 4u, 0x30u);
+    dst_p->timeout_stop = unpack_right_shift_u8(src_p[6], 6u, 0x40u);
     dst_p->faults = unpack_right_shift_u8(src_p[7], 0u, 0xffu);
 
     return (0);
@@ -4753,6 +4887,26 @@ bool flight_tm_drv_fr_reset_kind_is_in_phys_range(float value)
     return ((value >= 0.0f) && (value <= 2.0f));
 }
 
+uint8_t flight_tm_drv_fr_timeout_stop_encode(float value)
+{
+    return (uint8_t)(cantools_unsigned_from_double(value));
+}
+
+float flight_tm_drv_fr_timeout_stop_decode(uint8_t value)
+{
+    return ((float)value);
+}
+
+bool flight_tm_drv_fr_timeout_stop_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+bool flight_tm_drv_fr_timeout_stop_is_in_phys_range(float value)
+{
+    return ((value >= 0.0f) && (value <= 1.0f));
+}
+
 uint8_t flight_tm_drv_fr_faults_encode(float value)
 {
     return (uint8_t)(cantools_unsigned_from_double(value));
@@ -4801,6 +4955,7 @@ int flight_tm_str_fr_pack(
     dst_p[5] |= pack_right_shift_u16(current, 8u, 0xffu);
     dst_p[6] |= pack_left_shift_u8(src_p->state, 0u, 0x0fu);
     dst_p[6] |= pack_left_shift_u8(src_p->reset_kind, 4u, 0x30u);
+    dst_p[6] |= pack_left_shift_u8(src_p->timeout_stop, 6u, 0x40u);
     dst_p[7] |= pack_left_shift_u8(src_p->faults, 0u, 0xffu);
 
     return (8);
@@ -4830,6 +4985,7 @@ int flight_tm_str_fr_unpack(
     dst_p->current = (int16_t)current;
     dst_p->state = unpack_right_shift_u8(src_p[6], 0u, 0x0fu);
     dst_p->reset_kind = unpack_right_shift_u8(src_p[6], 4u, 0x30u);
+    dst_p->timeout_stop = unpack_right_shift_u8(src_p[6], 6u, 0x40u);
     dst_p->faults = unpack_right_shift_u8(src_p[7], 0u, 0xffu);
 
     return (0);
@@ -4944,6 +5100,26 @@ bool flight_tm_str_fr_reset_kind_is_in_phys_range(float value)
     return ((value >= 0.0f) && (value <= 2.0f));
 }
 
+uint8_t flight_tm_str_fr_timeout_stop_encode(float value)
+{
+    return (uint8_t)(cantools_unsigned_from_double(value));
+}
+
+float flight_tm_str_fr_timeout_stop_decode(uint8_t value)
+{
+    return ((float)value);
+}
+
+bool flight_tm_str_fr_timeout_stop_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+bool flight_tm_str_fr_timeout_stop_is_in_phys_range(float value)
+{
+    return ((value >= 0.0f) && (value <= 1.0f));
+}
+
 uint8_t flight_tm_str_fr_faults_encode(float value)
 {
     return (uint8_t)(cantools_unsigned_from_double(value));
@@ -4992,6 +5168,7 @@ int flight_tm_drv_mr_pack(
     dst_p[5] |= pack_right_shift_u16(current, 8u, 0xffu);
     dst_p[6] |= pack_left_shift_u8(src_p->state, 0u, 0x0fu);
     dst_p[6] |= pack_left_shift_u8(src_p->reset_kind, 4u, 0x30u);
+    dst_p[6] |= pack_left_shift_u8(src_p->timeout_stop, 6u, 0x40u);
     dst_p[7] |= pack_left_shift_u8(src_p->faults, 0u, 0xffu);
 
     return (8);
@@ -5021,6 +5198,7 @@ int flight_tm_drv_mr_unpack(
     dst_p->current = (int16_t)current;
     dst_p->state = unpack_right_shift_u8(src_p[6], 0u, 0x0fu);
     dst_p->reset_kind = unpack_right_shift_u8(src_p[6], 4u, 0x30u);
+    dst_p->timeout_stop = unpack_right_shift_u8(src_p[6], 6u, 0x40u);
     dst_p->faults = unpack_right_shift_u8(src_p[7], 0u, 0xffu);
 
     return (0);
@@ -5135,6 +5313,26 @@ bool flight_tm_drv_mr_reset_kind_is_in_phys_range(float value)
     return ((value >= 0.0f) && (value <= 2.0f));
 }
 
+uint8_t flight_tm_drv_mr_timeout_stop_encode(float value)
+{
+    return (uint8_t)(cantools_unsigned_from_double(value));
+}
+
+float flight_tm_drv_mr_timeout_stop_decode(uint8_t value)
+{
+    return ((float)value);
+}
+
+bool flight_tm_drv_mr_timeout_stop_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+bool flight_tm_drv_mr_timeout_stop_is_in_phys_range(float value)
+{
+    return ((value >= 0.0f) && (value <= 1.0f));
+}
+
 uint8_t flight_tm_drv_mr_faults_encode(float value)
 {
     return (uint8_t)(cantools_unsigned_from_double(value));
@@ -5183,6 +5381,7 @@ int flight_tm_str_mr_pack(
     dst_p[5] |= pack_right_shift_u16(current, 8u, 0xffu);
     dst_p[6] |= pack_left_shift_u8(src_p->state, 0u, 0x0fu);
     dst_p[6] |= pack_left_shift_u8(src_p->reset_kind, 4u, 0x30u);
+    dst_p[6] |= pack_left_shift_u8(src_p->timeout_stop, 6u, 0x40u);
     dst_p[7] |= pack_left_shift_u8(src_p->faults, 0u, 0xffu);
 
     return (8);
@@ -5212,6 +5411,7 @@ int flight_tm_str_mr_unpack(
     dst_p->current = (int16_t)current;
     dst_p->state = unpack_right_shift_u8(src_p[6], 0u, 0x0fu);
     dst_p->reset_kind = unpack_right_shift_u8(src_p[6], 4u, 0x30u);
+    dst_p->timeout_stop = unpack_right_shift_u8(src_p[6], 6u, 0x40u);
     dst_p->faults = unpack_right_shift_u8(src_p[7], 0u, 0xffu);
 
     return (0);
@@ -5326,6 +5526,26 @@ bool flight_tm_str_mr_reset_kind_is_in_phys_range(float value)
     return ((value >= 0.0f) && (value <= 2.0f));
 }
 
+uint8_t flight_tm_str_mr_timeout_stop_encode(float value)
+{
+    return (uint8_t)(cantools_unsigned_from_double(value));
+}
+
+float flight_tm_str_mr_timeout_stop_decode(uint8_t value)
+{
+    return ((float)value);
+}
+
+bool flight_tm_str_mr_timeout_stop_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+bool flight_tm_str_mr_timeout_stop_is_in_phys_range(float value)
+{
+    return ((value >= 0.0f) && (value <= 1.0f));
+}
+
 uint8_t flight_tm_str_mr_faults_encode(float value)
 {
     return (uint8_t)(cantools_unsigned_from_double(value));
@@ -5374,6 +5594,7 @@ int flight_tm_drv_rr_pack(
     dst_p[5] |= pack_right_shift_u16(current, 8u, 0xffu);
     dst_p[6] |= pack_left_shift_u8(src_p->state, 0u, 0x0fu);
     dst_p[6] |= pack_left_shift_u8(src_p->reset_kind, 4u, 0x30u);
+    dst_p[6] |= pack_left_shift_u8(src_p->timeout_stop, 6u, 0x40u);
     dst_p[7] |= pack_left_shift_u8(src_p->faults, 0u, 0xffu);
 
     return (8);
@@ -5403,6 +5624,7 @@ int flight_tm_drv_rr_unpack(
     dst_p->current = (int16_t)current;
     dst_p->state = unpack_right_shift_u8(src_p[6], 0u, 0x0fu);
     dst_p->reset_kind = unpack_right_shift_u8(src_p[6], 4u, 0x30u);
+    dst_p->timeout_stop = unpack_right_shift_u8(src_p[6], 6u, 0x40u);
     dst_p->faults = unpack_right_shift_u8(src_p[7], 0u, 0xffu);
 
     return (0);
@@ -5517,6 +5739,26 @@ bool flight_tm_drv_rr_reset_kind_is_in_phys_range(float value)
     return ((value >= 0.0f) && (value <= 2.0f));
 }
 
+uint8_t flight_tm_drv_rr_timeout_stop_encode(float value)
+{
+    return (uint8_t)(cantools_unsigned_from_double(value));
+}
+
+float flight_tm_drv_rr_timeout_stop_decode(uint8_t value)
+{
+    return ((float)value);
+}
+
+bool flight_tm_drv_rr_timeout_stop_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+bool flight_tm_drv_rr_timeout_stop_is_in_phys_range(float value)
+{
+    return ((value >= 0.0f) && (value <= 1.0f));
+}
+
 uint8_t flight_tm_drv_rr_faults_encode(float value)
 {
     return (uint8_t)(cantools_unsigned_from_double(value));
@@ -5565,6 +5807,7 @@ int flight_tm_str_rr_pack(
     dst_p[5] |= pack_right_shift_u16(current, 8u, 0xffu);
     dst_p[6] |= pack_left_shift_u8(src_p->state, 0u, 0x0fu);
     dst_p[6] |= pack_left_shift_u8(src_p->reset_kind, 4u, 0x30u);
+    dst_p[6] |= pack_left_shift_u8(src_p->timeout_stop, 6u, 0x40u);
     dst_p[7] |= pack_left_shift_u8(src_p->faults, 0u, 0xffu);
 
     return (8);
@@ -5594,6 +5837,7 @@ int flight_tm_str_rr_unpack(
     dst_p->current = (int16_t)current;
     dst_p->state = unpack_right_shift_u8(src_p[6], 0u, 0x0fu);
     dst_p->reset_kind = unpack_right_shift_u8(src_p[6], 4u, 0x30u);
+    dst_p->timeout_stop = unpack_right_shift_u8(src_p[6], 6u, 0x40u);
     dst_p->faults = unpack_right_shift_u8(src_p[7], 0u, 0xffu);
 
     return (0);
@@ -5706,6 +5950,26 @@ bool flight_tm_str_rr_reset_kind_is_in_range(uint8_t value)
 bool flight_tm_str_rr_reset_kind_is_in_phys_range(float value)
 {
     return ((value >= 0.0f) && (value <= 2.0f));
+}
+
+uint8_t flight_tm_str_rr_timeout_stop_encode(float value)
+{
+    return (uint8_t)(cantools_unsigned_from_double(value));
+}
+
+float flight_tm_str_rr_timeout_stop_decode(uint8_t value)
+{
+    return ((float)value);
+}
+
+bool flight_tm_str_rr_timeout_stop_is_in_range(uint8_t value)
+{
+    return (value <= 1u);
+}
+
+bool flight_tm_str_rr_timeout_stop_is_in_phys_range(float value)
+{
+    return ((value >= 0.0f) && (value <= 1.0f));
 }
 
 uint8_t flight_tm_str_rr_faults_encode(float value)

@@ -522,36 +522,42 @@ extern "C" {
 #define FLIGHT_TM_DRV_FL_CURRENT_NAME "Current"
 #define FLIGHT_TM_DRV_FL_STATE_NAME "State"
 #define FLIGHT_TM_DRV_FL_RESET_KIND_NAME "ResetKind"
+#define FLIGHT_TM_DRV_FL_TIMEOUT_STOP_NAME "TimeoutStop"
 #define FLIGHT_TM_DRV_FL_FAULTS_NAME "Faults"
 #define FLIGHT_TM_STR_FL_POSITION_NAME "Position"
 #define FLIGHT_TM_STR_FL_RATE_NAME "Rate"
 #define FLIGHT_TM_STR_FL_CURRENT_NAME "Current"
 #define FLIGHT_TM_STR_FL_STATE_NAME "State"
 #define FLIGHT_TM_STR_FL_RESET_KIND_NAME "ResetKind"
+#define FLIGHT_TM_STR_FL_TIMEOUT_STOP_NAME "TimeoutStop"
 #define FLIGHT_TM_STR_FL_FAULTS_NAME "Faults"
 #define FLIGHT_TM_DRV_ML_POSITION_NAME "Position"
 #define FLIGHT_TM_DRV_ML_RATE_NAME "Rate"
 #define FLIGHT_TM_DRV_ML_CURRENT_NAME "Current"
 #define FLIGHT_TM_DRV_ML_STATE_NAME "State"
 #define FLIGHT_TM_DRV_ML_RESET_KIND_NAME "ResetKind"
+#define FLIGHT_TM_DRV_ML_TIMEOUT_STOP_NAME "TimeoutStop"
 #define FLIGHT_TM_DRV_ML_FAULTS_NAME "Faults"
 #define FLIGHT_TM_STR_ML_POSITION_NAME "Position"
 #define FLIGHT_TM_STR_ML_RATE_NAME "Rate"
 #define FLIGHT_TM_STR_ML_CURRENT_NAME "Current"
 #define FLIGHT_TM_STR_ML_STATE_NAME "State"
 #define FLIGHT_TM_STR_ML_RESET_KIND_NAME "ResetKind"
+#define FLIGHT_TM_STR_ML_TIMEOUT_STOP_NAME "TimeoutStop"
 #define FLIGHT_TM_STR_ML_FAULTS_NAME "Faults"
 #define FLIGHT_TM_DRV_RL_POSITION_NAME "Position"
 #define FLIGHT_TM_DRV_RL_RATE_NAME "Rate"
 #define FLIGHT_TM_DRV_RL_CURRENT_NAME "Current"
 #define FLIGHT_TM_DRV_RL_STATE_NAME "State"
 #define FLIGHT_TM_DRV_RL_RESET_KIND_NAME "ResetKind"
+#define FLIGHT_TM_DRV_RL_TIMEOUT_STOP_NAME "TimeoutStop"
 #define FLIGHT_TM_DRV_RL_FAULTS_NAME "Faults"
 #define FLIGHT_TM_STR_RL_POSITION_NAME "Position"
 #define FLIGHT_TM_STR_RL_RATE_NAME "Rate"
 #define FLIGHT_TM_STR_RL_CURRENT_NAME "Current"
 #define FLIGHT_TM_STR_RL_STATE_NAME "State"
 #define FLIGHT_TM_STR_RL_RESET_KIND_NAME "ResetKind"
+#define FLIGHT_TM_STR_RL_TIMEOUT_STOP_NAME "TimeoutStop"
 #define FLIGHT_TM_STR_RL_FAULTS_NAME "Faults"
 #define FLIGHT_ADE_STATUS_L_NODE_STATE_NAME "NodeState"
 #define FLIGHT_ADE_STATUS_L_HEARTBEAT_OK_NAME "HeartbeatOk"
@@ -577,36 +583,42 @@ extern "C" {
 #define FLIGHT_TM_DRV_FR_CURRENT_NAME "Current"
 #define FLIGHT_TM_DRV_FR_STATE_NAME "State"
 #define FLIGHT_TM_DRV_FR_RESET_KIND_NAME "ResetKind"
+#define FLIGHT_TM_DRV_FR_TIMEOUT_STOP_NAME "TimeoutStop"
 #define FLIGHT_TM_DRV_FR_FAULTS_NAME "Faults"
 #define FLIGHT_TM_STR_FR_POSITION_NAME "Position"
 #define FLIGHT_TM_STR_FR_RATE_NAME "Rate"
 #define FLIGHT_TM_STR_FR_CURRENT_NAME "Current"
 #define FLIGHT_TM_STR_FR_STATE_NAME "State"
 #define FLIGHT_TM_STR_FR_RESET_KIND_NAME "ResetKind"
+#define FLIGHT_TM_STR_FR_TIMEOUT_STOP_NAME "TimeoutStop"
 #define FLIGHT_TM_STR_FR_FAULTS_NAME "Faults"
 #define FLIGHT_TM_DRV_MR_POSITION_NAME "Position"
 #define FLIGHT_TM_DRV_MR_RATE_NAME "Rate"
 #define FLIGHT_TM_DRV_MR_CURRENT_NAME "Current"
 #define FLIGHT_TM_DRV_MR_STATE_NAME "State"
 #define FLIGHT_TM_DRV_MR_RESET_KIND_NAME "ResetKind"
+#define FLIGHT_TM_DRV_MR_TIMEOUT_STOP_NAME "TimeoutStop"
 #define FLIGHT_TM_DRV_MR_FAULTS_NAME "Faults"
 #define FLIGHT_TM_STR_MR_POSITION_NAME "Position"
 #define FLIGHT_TM_STR_MR_RATE_NAME "Rate"
 #define FLIGHT_TM_STR_MR_CURRENT_NAME "Current"
 #define FLIGHT_TM_STR_MR_STATE_NAME "State"
 #define FLIGHT_TM_STR_MR_RESET_KIND_NAME "ResetKind"
+#define FLIGHT_TM_STR_MR_TIMEOUT_STOP_NAME "TimeoutStop"
 #define FLIGHT_TM_STR_MR_FAULTS_NAME "Faults"
 #define FLIGHT_TM_DRV_RR_POSITION_NAME "Position"
 #define FLIGHT_TM_DRV_RR_RATE_NAME "Rate"
 #define FLIGHT_TM_DRV_RR_CURRENT_NAME "Current"
 #define FLIGHT_TM_DRV_RR_STATE_NAME "State"
 #define FLIGHT_TM_DRV_RR_RESET_KIND_NAME "ResetKind"
+#define FLIGHT_TM_DRV_RR_TIMEOUT_STOP_NAME "TimeoutStop"
 #define FLIGHT_TM_DRV_RR_FAULTS_NAME "Faults"
 #define FLIGHT_TM_STR_RR_POSITION_NAME "Position"
 #define FLIGHT_TM_STR_RR_RATE_NAME "Rate"
 #define FLIGHT_TM_STR_RR_CURRENT_NAME "Current"
 #define FLIGHT_TM_STR_RR_STATE_NAME "State"
 #define FLIGHT_TM_STR_RR_RESET_KIND_NAME "ResetKind"
+#define FLIGHT_TM_STR_RR_TIMEOUT_STOP_NAME "TimeoutStop"
 #define FLIGHT_TM_STR_RR_FAULTS_NAME "Faults"
 #define FLIGHT_ADE_STATUS_R_NODE_STATE_NAME "NodeState"
 #define FLIGHT_ADE_STATUS_R_HEARTBEAT_OK_NAME "HeartbeatOk"
@@ -1609,7 +1621,16 @@ struct flight_tm_drv_fl_t {
     uint8_t reset_kind;
 
     /**
-     * Latched fault bits: 0 following error, 1 stall, 2 over-current, 3 sensor range, 4 command timeout, 5 heartbeat timeout.
+     * 1 after a command or heartbeat timeout stopped the axis; cleared by a fresh valid command or a fault reset.
+     *
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t timeout_stop;
+
+    /**
+     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal. Only a FAULT_RESET clears them.
      *
      * Range: 0..255 (0..255 -)
      * Scale: 1
@@ -1672,7 +1693,16 @@ struct flight_tm_str_fl_t {
     uint8_t reset_kind;
 
     /**
-     * Latched fault bits: 0 following error, 1 stall, 2 over-current, 3 sensor range, 4 command timeout, 5 heartbeat timeout.
+     * 1 after a command or heartbeat timeout stopped the axis; cleared by a fresh valid command or a fault reset.
+     *
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t timeout_stop;
+
+    /**
+     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal. Only a FAULT_RESET clears them.
      *
      * Range: 0..255 (0..255 -)
      * Scale: 1
@@ -1735,7 +1765,16 @@ struct flight_tm_drv_ml_t {
     uint8_t reset_kind;
 
     /**
-     * Latched fault bits: 0 following error, 1 stall, 2 over-current, 3 sensor range, 4 command timeout, 5 heartbeat timeout.
+     * 1 after a command or heartbeat timeout stopped the axis; cleared by a fresh valid command or a fault reset.
+     *
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t timeout_stop;
+
+    /**
+     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal. Only a FAULT_RESET clears them.
      *
      * Range: 0..255 (0..255 -)
      * Scale: 1
@@ -1798,7 +1837,16 @@ struct flight_tm_str_ml_t {
     uint8_t reset_kind;
 
     /**
-     * Latched fault bits: 0 following error, 1 stall, 2 over-current, 3 sensor range, 4 command timeout, 5 heartbeat timeout.
+     * 1 after a command or heartbeat timeout stopped the axis; cleared by a fresh valid command or a fault reset.
+     *
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t timeout_stop;
+
+    /**
+     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal. Only a FAULT_RESET clears them.
      *
      * Range: 0..255 (0..255 -)
      * Scale: 1
@@ -1861,7 +1909,16 @@ struct flight_tm_drv_rl_t {
     uint8_t reset_kind;
 
     /**
-     * Latched fault bits: 0 following error, 1 stall, 2 over-current, 3 sensor range, 4 command timeout, 5 heartbeat timeout.
+     * 1 after a command or heartbeat timeout stopped the axis; cleared by a fresh valid command or a fault reset.
+     *
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t timeout_stop;
+
+    /**
+     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal. Only a FAULT_RESET clears them.
      *
      * Range: 0..255 (0..255 -)
      * Scale: 1
@@ -1924,7 +1981,16 @@ struct flight_tm_str_rl_t {
     uint8_t reset_kind;
 
     /**
-     * Latched fault bits: 0 following error, 1 stall, 2 over-current, 3 sensor range, 4 command timeout, 5 heartbeat timeout.
+     * 1 after a command or heartbeat timeout stopped the axis; cleared by a fresh valid command or a fault reset.
+     *
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t timeout_stop;
+
+    /**
+     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal. Only a FAULT_RESET clears them.
      *
      * Range: 0..255 (0..255 -)
      * Scale: 1
@@ -2032,7 +2098,7 @@ struct flight_ade_errors_l_t {
     uint8_t counter_repeats;
 
     /**
-     * Alive counter jumps (frames lost); the frame is accepted, the loss counted.
+     * Alive counter jumps (frames lost): a jump up to the configured maximum delta is accepted and counted, a larger one is rejected and the receiver re-synchronises on it.
      *
      * Range: 0..255 (0..255 -)
      * Scale: 1
@@ -2185,7 +2251,16 @@ struct flight_tm_drv_fr_t {
     uint8_t reset_kind;
 
     /**
-     * Latched fault bits: 0 following error, 1 stall, 2 over-current, 3 sensor range, 4 command timeout, 5 heartbeat timeout.
+     * 1 after a command or heartbeat timeout stopped the axis; cleared by a fresh valid command or a fault reset.
+     *
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t timeout_stop;
+
+    /**
+     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal. Only a FAULT_RESET clears them.
      *
      * Range: 0..255 (0..255 -)
      * Scale: 1
@@ -2248,7 +2323,16 @@ struct flight_tm_str_fr_t {
     uint8_t reset_kind;
 
     /**
-     * Latched fault bits: 0 following error, 1 stall, 2 over-current, 3 sensor range, 4 command timeout, 5 heartbeat timeout.
+     * 1 after a command or heartbeat timeout stopped the axis; cleared by a fresh valid command or a fault reset.
+     *
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t timeout_stop;
+
+    /**
+     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal. Only a FAULT_RESET clears them.
      *
      * Range: 0..255 (0..255 -)
      * Scale: 1
@@ -2311,7 +2395,16 @@ struct flight_tm_drv_mr_t {
     uint8_t reset_kind;
 
     /**
-     * Latched fault bits: 0 following error, 1 stall, 2 over-current, 3 sensor range, 4 command timeout, 5 heartbeat timeout.
+     * 1 after a command or heartbeat timeout stopped the axis; cleared by a fresh valid command or a fault reset.
+     *
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t timeout_stop;
+
+    /**
+     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal. Only a FAULT_RESET clears them.
      *
      * Range: 0..255 (0..255 -)
      * Scale: 1
@@ -2374,7 +2467,16 @@ struct flight_tm_str_mr_t {
     uint8_t reset_kind;
 
     /**
-     * Latched fault bits: 0 following error, 1 stall, 2 over-current, 3 sensor range, 4 command timeout, 5 heartbeat timeout.
+     * 1 after a command or heartbeat timeout stopped the axis; cleared by a fresh valid command or a fault reset.
+     *
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t timeout_stop;
+
+    /**
+     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal. Only a FAULT_RESET clears them.
      *
      * Range: 0..255 (0..255 -)
      * Scale: 1
@@ -2437,7 +2539,16 @@ struct flight_tm_drv_rr_t {
     uint8_t reset_kind;
 
     /**
-     * Latched fault bits: 0 following error, 1 stall, 2 over-current, 3 sensor range, 4 command timeout, 5 heartbeat timeout.
+     * 1 after a command or heartbeat timeout stopped the axis; cleared by a fresh valid command or a fault reset.
+     *
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t timeout_stop;
+
+    /**
+     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal. Only a FAULT_RESET clears them.
      *
      * Range: 0..255 (0..255 -)
      * Scale: 1
@@ -2500,7 +2611,16 @@ struct flight_tm_str_rr_t {
     uint8_t reset_kind;
 
     /**
-     * Latched fault bits: 0 following error, 1 stall, 2 over-current, 3 sensor range, 4 command timeout, 5 heartbeat timeout.
+     * 1 after a command or heartbeat timeout stopped the axis; cleared by a fresh valid command or a fault reset.
+     *
+     * Range: 0..1 (0..1 -)
+     * Scale: 1
+     * Offset: 0
+     */
+    uint8_t timeout_stop;
+
+    /**
+     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal. Only a FAULT_RESET clears them.
      *
      * Range: 0..255 (0..255 -)
      * Scale: 1
@@ -2608,7 +2728,7 @@ struct flight_ade_errors_r_t {
     uint8_t counter_repeats;
 
     /**
-     * Alive counter jumps (frames lost); the frame is accepted, the loss counted.
+     * Alive counter jumps (frames lost): a jump up to the configured maximum delta is accepted and counted, a larger one is rejected and the receiver re-synchronises on it.
      *
      * Range: 0..255 (0..255 -)
      * Scale: 1
@@ -7026,6 +7146,46 @@ bool flight_tm_drv_fl_reset_kind_is_in_phys_range(float value);
  *
  * @return Encoded signal.
  */
+uint8_t flight_tm_drv_fl_timeout_stop_encode(float value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+float flight_tm_drv_fl_timeout_stop_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool flight_tm_drv_fl_timeout_stop_is_in_range(uint8_t value);
+
+/**
+ * Check that given physical value is in allowed range before encoding.
+ *
+ * Use this BEFORE calling _encode() to avoid silent integer overflow:
+ *   encode(-1.0) on a [0,100] signal wraps to 255 and passes is_in_range().
+ *   is_in_phys_range(-1.0) correctly returns false.
+ *
+ * @param[in] value Physical signal value to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool flight_tm_drv_fl_timeout_stop_is_in_phys_range(float value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
 uint8_t flight_tm_drv_fl_faults_encode(float value);
 
 /**
@@ -7295,6 +7455,46 @@ bool flight_tm_str_fl_reset_kind_is_in_range(uint8_t value);
  * @return true if in range, false otherwise.
  */
 bool flight_tm_str_fl_reset_kind_is_in_phys_range(float value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t flight_tm_str_fl_timeout_stop_encode(float value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+float flight_tm_str_fl_timeout_stop_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool flight_tm_str_fl_timeout_stop_is_in_range(uint8_t value);
+
+/**
+ * Check that given physical value is in allowed range before encoding.
+ *
+ * Use this BEFORE calling _encode() to avoid silent integer overflow:
+ *   encode(-1.0) on a [0,100] signal wraps to 255 and passes is_in_range().
+ *   is_in_phys_range(-1.0) correctly returns false.
+ *
+ * @param[in] value Physical signal value to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool flight_tm_str_fl_timeout_stop_is_in_phys_range(float value);
 
 /**
  * Encode given signal by applying scaling and offset.
@@ -7580,6 +7780,46 @@ bool flight_tm_drv_ml_reset_kind_is_in_phys_range(float value);
  *
  * @return Encoded signal.
  */
+uint8_t flight_tm_drv_ml_timeout_stop_encode(float value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+float flight_tm_drv_ml_timeout_stop_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool flight_tm_drv_ml_timeout_stop_is_in_range(uint8_t value);
+
+/**
+ * Check that given physical value is in allowed range before encoding.
+ *
+ * Use this BEFORE calling _encode() to avoid silent integer overflow:
+ *   encode(-1.0) on a [0,100] signal wraps to 255 and passes is_in_range().
+ *   is_in_phys_range(-1.0) correctly returns false.
+ *
+ * @param[in] value Physical signal value to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool flight_tm_drv_ml_timeout_stop_is_in_phys_range(float value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
 uint8_t flight_tm_drv_ml_faults_encode(float value);
 
 /**
@@ -7849,6 +8089,46 @@ bool flight_tm_str_ml_reset_kind_is_in_range(uint8_t value);
  * @return true if in range, false otherwise.
  */
 bool flight_tm_str_ml_reset_kind_is_in_phys_range(float value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t flight_tm_str_ml_timeout_stop_encode(float value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+float flight_tm_str_ml_timeout_stop_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool flight_tm_str_ml_timeout_stop_is_in_range(uint8_t value);
+
+/**
+ * Check that given physical value is in allowed range before encoding.
+ *
+ * Use this BEFORE calling _encode() to avoid silent integer overflow:
+ *   encode(-1.0) on a [0,100] signal wraps to 255 and passes is_in_range().
+ *   is_in_phys_range(-1.0) correctly returns false.
+ *
+ * @param[in] value Physical signal value to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool flight_tm_str_ml_timeout_stop_is_in_phys_range(float value);
 
 /**
  * Encode given signal by applying scaling and offset.
@@ -8134,6 +8414,46 @@ bool flight_tm_drv_rl_reset_kind_is_in_phys_range(float value);
  *
  * @return Encoded signal.
  */
+uint8_t flight_tm_drv_rl_timeout_stop_encode(float value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+float flight_tm_drv_rl_timeout_stop_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool flight_tm_drv_rl_timeout_stop_is_in_range(uint8_t value);
+
+/**
+ * Check that given physical value is in allowed range before encoding.
+ *
+ * Use this BEFORE calling _encode() to avoid silent integer overflow:
+ *   encode(-1.0) on a [0,100] signal wraps to 255 and passes is_in_range().
+ *   is_in_phys_range(-1.0) correctly returns false.
+ *
+ * @param[in] value Physical signal value to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool flight_tm_drv_rl_timeout_stop_is_in_phys_range(float value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
 uint8_t flight_tm_drv_rl_faults_encode(float value);
 
 /**
@@ -8403,6 +8723,46 @@ bool flight_tm_str_rl_reset_kind_is_in_range(uint8_t value);
  * @return true if in range, false otherwise.
  */
 bool flight_tm_str_rl_reset_kind_is_in_phys_range(float value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t flight_tm_str_rl_timeout_stop_encode(float value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+float flight_tm_str_rl_timeout_stop_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool flight_tm_str_rl_timeout_stop_is_in_range(uint8_t value);
+
+/**
+ * Check that given physical value is in allowed range before encoding.
+ *
+ * Use this BEFORE calling _encode() to avoid silent integer overflow:
+ *   encode(-1.0) on a [0,100] signal wraps to 255 and passes is_in_range().
+ *   is_in_phys_range(-1.0) correctly returns false.
+ *
+ * @param[in] value Physical signal value to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool flight_tm_str_rl_timeout_stop_is_in_phys_range(float value);
 
 /**
  * Encode given signal by applying scaling and offset.
@@ -9559,6 +9919,46 @@ bool flight_tm_drv_fr_reset_kind_is_in_phys_range(float value);
  *
  * @return Encoded signal.
  */
+uint8_t flight_tm_drv_fr_timeout_stop_encode(float value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+float flight_tm_drv_fr_timeout_stop_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool flight_tm_drv_fr_timeout_stop_is_in_range(uint8_t value);
+
+/**
+ * Check that given physical value is in allowed range before encoding.
+ *
+ * Use this BEFORE calling _encode() to avoid silent integer overflow:
+ *   encode(-1.0) on a [0,100] signal wraps to 255 and passes is_in_range().
+ *   is_in_phys_range(-1.0) correctly returns false.
+ *
+ * @param[in] value Physical signal value to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool flight_tm_drv_fr_timeout_stop_is_in_phys_range(float value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
 uint8_t flight_tm_drv_fr_faults_encode(float value);
 
 /**
@@ -9828,6 +10228,46 @@ bool flight_tm_str_fr_reset_kind_is_in_range(uint8_t value);
  * @return true if in range, false otherwise.
  */
 bool flight_tm_str_fr_reset_kind_is_in_phys_range(float value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t flight_tm_str_fr_timeout_stop_encode(float value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+float flight_tm_str_fr_timeout_stop_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool flight_tm_str_fr_timeout_stop_is_in_range(uint8_t value);
+
+/**
+ * Check that given physical value is in allowed range before encoding.
+ *
+ * Use this BEFORE calling _encode() to avoid silent integer overflow:
+ *   encode(-1.0) on a [0,100] signal wraps to 255 and passes is_in_range().
+ *   is_in_phys_range(-1.0) correctly returns false.
+ *
+ * @param[in] value Physical signal value to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool flight_tm_str_fr_timeout_stop_is_in_phys_range(float value);
 
 /**
  * Encode given signal by applying scaling and offset.
@@ -10113,6 +10553,46 @@ bool flight_tm_drv_mr_reset_kind_is_in_phys_range(float value);
  *
  * @return Encoded signal.
  */
+uint8_t flight_tm_drv_mr_timeout_stop_encode(float value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+float flight_tm_drv_mr_timeout_stop_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool flight_tm_drv_mr_timeout_stop_is_in_range(uint8_t value);
+
+/**
+ * Check that given physical value is in allowed range before encoding.
+ *
+ * Use this BEFORE calling _encode() to avoid silent integer overflow:
+ *   encode(-1.0) on a [0,100] signal wraps to 255 and passes is_in_range().
+ *   is_in_phys_range(-1.0) correctly returns false.
+ *
+ * @param[in] value Physical signal value to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool flight_tm_drv_mr_timeout_stop_is_in_phys_range(float value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
 uint8_t flight_tm_drv_mr_faults_encode(float value);
 
 /**
@@ -10382,6 +10862,46 @@ bool flight_tm_str_mr_reset_kind_is_in_range(uint8_t value);
  * @return true if in range, false otherwise.
  */
 bool flight_tm_str_mr_reset_kind_is_in_phys_range(float value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t flight_tm_str_mr_timeout_stop_encode(float value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+float flight_tm_str_mr_timeout_stop_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool flight_tm_str_mr_timeout_stop_is_in_range(uint8_t value);
+
+/**
+ * Check that given physical value is in allowed range before encoding.
+ *
+ * Use this BEFORE calling _encode() to avoid silent integer overflow:
+ *   encode(-1.0) on a [0,100] signal wraps to 255 and passes is_in_range().
+ *   is_in_phys_range(-1.0) correctly returns false.
+ *
+ * @param[in] value Physical signal value to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool flight_tm_str_mr_timeout_stop_is_in_phys_range(float value);
 
 /**
  * Encode given signal by applying scaling and offset.
@@ -10667,6 +11187,46 @@ bool flight_tm_drv_rr_reset_kind_is_in_phys_range(float value);
  *
  * @return Encoded signal.
  */
+uint8_t flight_tm_drv_rr_timeout_stop_encode(float value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+float flight_tm_drv_rr_timeout_stop_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool flight_tm_drv_rr_timeout_stop_is_in_range(uint8_t value);
+
+/**
+ * Check that given physical value is in allowed range before encoding.
+ *
+ * Use this BEFORE calling _encode() to avoid silent integer overflow:
+ *   encode(-1.0) on a [0,100] signal wraps to 255 and passes is_in_range().
+ *   is_in_phys_range(-1.0) correctly returns false.
+ *
+ * @param[in] value Physical signal value to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool flight_tm_drv_rr_timeout_stop_is_in_phys_range(float value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
 uint8_t flight_tm_drv_rr_faults_encode(float value);
 
 /**
@@ -10936,6 +11496,46 @@ bool flight_tm_str_rr_reset_kind_is_in_range(uint8_t value);
  * @return true if in range, false otherwise.
  */
 bool flight_tm_str_rr_reset_kind_is_in_phys_range(float value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+uint8_t flight_tm_str_rr_timeout_stop_encode(float value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+float flight_tm_str_rr_timeout_stop_decode(uint8_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool flight_tm_str_rr_timeout_stop_is_in_range(uint8_t value);
+
+/**
+ * Check that given physical value is in allowed range before encoding.
+ *
+ * Use this BEFORE calling _encode() to avoid silent integer overflow:
+ *   encode(-1.0) on a [0,100] signal wraps to 255 and passes is_in_range().
+ *   is_in_phys_range(-1.0) correctly returns false.
+ *
+ * @param[in] value Physical signal value to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool flight_tm_str_rr_timeout_stop_is_in_phys_range(float value);
 
 /**
  * Encode given signal by applying scaling and offset.
