@@ -1,0 +1,294 @@
+/* bus_sim.c — see bus_sim.h for the semantics. */
+#include "bus_sim.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "can_timing.h"
+
+typedef struct {
+    sil_frame_t frame;
+    uint64_t t_ns;          /* enqueue time (tx) or delivery time (rx) */
+} slot_t;
+
+typedef struct {
+    slot_t *buf;
+    size_t cap, head, count;
+} ring_t;
+
+typedef struct {
+    char name[32];
+    sil_filter_t filters[SIL_BUS_MAX_FILTERS];
+    size_t nfilters;
+    ring_t tx, rx;
+} node_t;
+
+struct sil_bus {
+    char name[32];
+    uint32_t nominal_bps, data_bps;
+    node_t nodes[SIL_BUS_MAX_NODES];
+    int nnodes;
+    uint64_t idle_at_ns;    /* the bus is free from this time on */
+    sil_bus_hook_fn hook;
+    void *hook_ctx;
+    sil_bus_observer_fn observer;
+    void *observer_ctx;
+    sil_bus_stats_t stats;
+    sil_bus_id_stats_t *by_id; /* 2048 entries */
+};
+
+static int ring_init(ring_t *r, size_t cap)
+{
+    r->buf = calloc(cap, sizeof(slot_t));
+    r->cap = cap;
+    r->head = r->count = 0;
+    return r->buf ? 0 : -1;
+}
+
+static int ring_push(ring_t *r, const sil_frame_t *f, uint64_t t)
+{
+    if (r->count == r->cap) {
+        return -1;
+    }
+    slot_t *s = &r->buf[(r->head + r->count) % r->cap];
+    s->frame = *f;
+    s->t_ns = t;
+    r->count++;
+    return 0;
+}
+
+static const slot_t *ring_peek(const ring_t *r)
+{
+    return r->count ? &r->buf[r->head] : NULL;
+}
+
+static void ring_pop(ring_t *r)
+{
+    r->head = (r->head + 1) % r->cap;
+    r->count--;
+}
+
+sil_bus_t *sil_bus_create(const sil_bus_config_t *cfg)
+{
+    if (!cfg || cfg->nominal_bps == 0) {
+        return NULL;
+    }
+    sil_bus_t *b = calloc(1, sizeof(*b));
+    if (!b) {
+        return NULL;
+    }
+    strncpy(b->name, cfg->name ? cfg->name : "can", sizeof(b->name) - 1);
+    b->nominal_bps = cfg->nominal_bps;
+    b->data_bps = cfg->data_bps ? cfg->data_bps : cfg->nominal_bps;
+    b->by_id = calloc(2048, sizeof(*b->by_id));
+    if (!b->by_id) {
+        free(b);
+        return NULL;
+    }
+    return b;
+}
+
+void sil_bus_destroy(sil_bus_t *bus)
+{
+    if (!bus) {
+        return;
+    }
+    for (int i = 0; i < bus->nnodes; i++) {
+        free(bus->nodes[i].tx.buf);
+        free(bus->nodes[i].rx.buf);
+    }
+    free(bus->by_id);
+    free(bus);
+}
+
+const char *sil_bus_name(const sil_bus_t *bus)
+{
+    return bus->name;
+}
+
+int sil_bus_attach(sil_bus_t *bus, const char *node_name)
+{
+    if (bus->nnodes >= SIL_BUS_MAX_NODES) {
+        return -1;
+    }
+    node_t *n = &bus->nodes[bus->nnodes];
+    memset(n, 0, sizeof(*n));
+    strncpy(n->name, node_name ? node_name : "node", sizeof(n->name) - 1);
+    if (ring_init(&n->tx, SIL_BUS_TXQ) != 0 || ring_init(&n->rx, SIL_BUS_RXQ) != 0) {
+        free(n->tx.buf);
+        free(n->rx.buf);
+        return -1;
+    }
+    return bus->nnodes++;
+}
+
+const char *sil_bus_node_name(const sil_bus_t *bus, int node)
+{
+    return (node >= 0 && node < bus->nnodes) ? bus->nodes[node].name : "?";
+}
+
+int sil_bus_set_filters(sil_bus_t *bus, int node, const sil_filter_t *filters, size_t n)
+{
+    if (node < 0 || node >= bus->nnodes || n > SIL_BUS_MAX_FILTERS || (n && !filters)) {
+        return -1;
+    }
+    memcpy(bus->nodes[node].filters, filters, n * sizeof(*filters));
+    bus->nodes[node].nfilters = n;
+    return 0;
+}
+
+void sil_bus_set_hook(sil_bus_t *bus, sil_bus_hook_fn fn, void *ctx)
+{
+    bus->hook = fn;
+    bus->hook_ctx = ctx;
+}
+
+void sil_bus_set_observer(sil_bus_t *bus, sil_bus_observer_fn fn, void *ctx)
+{
+    bus->observer = fn;
+    bus->observer_ctx = ctx;
+}
+
+int sil_bus_send(sil_bus_t *bus, int node, const sil_frame_t *frame, uint64_t t_ns)
+{
+    if (node < 0 || node >= bus->nnodes || !sil_frame_len_valid(frame)) {
+        return -1;
+    }
+    if (ring_push(&bus->nodes[node].tx, frame, t_ns) != 0) {
+        bus->stats.tx_dropped++;
+        return -1;
+    }
+    return 0;
+}
+
+static int accepts(const node_t *n, uint32_t id)
+{
+    if (n->nfilters == 0) {
+        return 1;
+    }
+    for (size_t i = 0; i < n->nfilters; i++) {
+        if ((id & n->filters[i].mask) == (n->filters[i].id & n->filters[i].mask)) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
+/* The node whose head frame goes next, or -1; *start gets its start time. */
+static int arbitrate(const sil_bus_t *bus, uint64_t *start)
+{
+    uint64_t earliest = UINT64_MAX;
+    for (int i = 0; i < bus->nnodes; i++) {
+        const slot_t *s = ring_peek(&bus->nodes[i].tx);
+        if (s && s->t_ns < earliest) {
+            earliest = s->t_ns;
+        }
+    }
+    if (earliest == UINT64_MAX) {
+        return -1;
+    }
+    const uint64_t t0 = earliest > bus->idle_at_ns ? earliest : bus->idle_at_ns;
+    int winner = -1;
+    uint32_t best = UINT32_MAX;
+    for (int i = 0; i < bus->nnodes; i++) {
+        const slot_t *s = ring_peek(&bus->nodes[i].tx);
+        if (s && s->t_ns <= t0 && s->frame.id < best) {
+            best = s->frame.id;
+            winner = i;
+        }
+    }
+    *start = t0;
+    return winner;
+}
+
+void sil_bus_run_until(sil_bus_t *bus, uint64_t t_ns)
+{
+    for (;;) {
+        uint64_t t0 = 0;
+        const int src = arbitrate(bus, &t0);
+        if (src < 0 || t0 >= t_ns) {
+            return;
+        }
+        const slot_t *s = ring_peek(&bus->nodes[src].tx);
+        sil_frame_t f = s->frame;
+        const uint64_t queued_at = s->t_ns;
+        ring_pop(&bus->nodes[src].tx);
+        if (bus->hook && bus->hook(bus->hook_ctx, src, &f, t0) == SIL_HOOK_DROP) {
+            bus->stats.hook_dropped++;
+            continue;
+        }
+        const uint64_t dur = can_frame_ns(&f, bus->nominal_bps, bus->data_bps);
+        const uint64_t t_end = t0 + dur;
+        bus->idle_at_ns = t_end;
+        bus->stats.frames++;
+        bus->stats.busy_ns += dur;
+        const uint64_t lat = t_end - queued_at;
+        bus->stats.latency_sum_ns += lat;
+        if (lat > bus->stats.latency_max_ns) {
+            bus->stats.latency_max_ns = lat;
+        }
+        if (f.id < 2048u && (f.flags & SIL_FRAME_EFF) == 0u) {
+            sil_bus_id_stats_t *is = &bus->by_id[f.id];
+            is->frames++;
+            is->latency_sum_ns += lat;
+            if (lat > is->latency_max_ns) {
+                is->latency_max_ns = lat;
+            }
+        }
+        if (bus->observer) {
+            bus->observer(bus->observer_ctx, src, &f, t_end);
+        }
+        for (int i = 0; i < bus->nnodes; i++) {
+            if (i != src && accepts(&bus->nodes[i], f.id)) {
+                if (ring_push(&bus->nodes[i].rx, &f, t_end) != 0) {
+                    bus->stats.rx_dropped++;
+                }
+            }
+        }
+    }
+}
+
+int sil_bus_recv(sil_bus_t *bus, int node, uint64_t t_ns, sil_frame_t *out, uint64_t *t_end_ns)
+{
+    if (node < 0 || node >= bus->nnodes) {
+        return 0;
+    }
+    const slot_t *s = ring_peek(&bus->nodes[node].rx);
+    if (!s || s->t_ns > t_ns) {
+        return 0;
+    }
+    *out = s->frame;
+    if (t_end_ns) {
+        *t_end_ns = s->t_ns;
+    }
+    ring_pop(&bus->nodes[node].rx);
+    return 1;
+}
+
+size_t sil_bus_pending(const sil_bus_t *bus)
+{
+    size_t n = 0;
+    for (int i = 0; i < bus->nnodes; i++) {
+        n += bus->nodes[i].tx.count;
+    }
+    return n;
+}
+
+void sil_bus_stats(const sil_bus_t *bus, sil_bus_stats_t *out)
+{
+    *out = bus->stats;
+}
+
+void sil_bus_id_stats(const sil_bus_t *bus, uint32_t id, sil_bus_id_stats_t *out)
+{
+    if (id < 2048u) {
+        *out = bus->by_id[id];
+    } else {
+        memset(out, 0, sizeof(*out));
+    }
+}
+
+double sil_bus_load_percent(const sil_bus_t *bus, uint64_t t_ns)
+{
+    return t_ns ? 100.0 * (double)bus->stats.busy_ns / (double)t_ns : 0.0;
+}

@@ -1,0 +1,95 @@
+/* canlog.c — candump -l writer; see canlog.h. */
+#include "canlog.h"
+
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define CANLOG_BUFSZ (1u << 20)
+
+static const char HEX[] = "0123456789ABCDEF";
+
+int canlog_open(canlog_t *log, const char *path)
+{
+    memset(log, 0, sizeof(*log));
+    log->fp = fopen(path, "w");
+    if (!log->fp) {
+        return -1;
+    }
+    log->buf = malloc(CANLOG_BUFSZ);
+    if (log->buf) {
+        setvbuf(log->fp, log->buf, _IOFBF, CANLOG_BUFSZ);
+    }
+    return 0;
+}
+
+size_t canlog_format(char *out, uint64_t t_ns, const char *ifname, const sil_frame_t *f)
+{
+    const unsigned long long sec = (unsigned long long)(t_ns / 1000000000ull);
+    const unsigned long long usec = (unsigned long long)((t_ns / 1000ull) % 1000000ull);
+    int n = snprintf(out, CANLOG_LINE_MAX, "(%010llu.%06llu) %.16s ", sec, usec, ifname);
+    size_t k = (n > 0) ? (size_t)n : 0u;
+    if ((f->flags & SIL_FRAME_EFF) != 0u) {
+        for (int s = 28; s >= 0; s -= 4) {
+            out[k++] = HEX[(f->id >> s) & 0xFu];
+        }
+    } else {
+        for (int s = 8; s >= 0; s -= 4) {
+            out[k++] = HEX[(f->id >> s) & 0xFu];
+        }
+    }
+    out[k++] = '#';
+    if ((f->flags & SIL_FRAME_FD) != 0u) {
+        out[k++] = '#';
+        out[k++] = HEX[((f->flags & SIL_FRAME_BRS) != 0u) ? 1u : 0u];
+    }
+    const uint8_t len = f->len > SIL_FRAME_MAX_DATA ? SIL_FRAME_MAX_DATA : f->len;
+    for (uint8_t i = 0; i < len; i++) {
+        out[k++] = HEX[f->data[i] >> 4];
+        out[k++] = HEX[f->data[i] & 0xFu];
+    }
+    out[k++] = '\n';
+    out[k] = '\0';
+    return k;
+}
+
+int canlog_write(canlog_t *log, uint64_t t_ns, const char *ifname, const sil_frame_t *f)
+{
+    if (!log->fp || log->error) {
+        return -1;
+    }
+    char line[CANLOG_LINE_MAX];
+    const size_t n = canlog_format(line, t_ns, ifname, f);
+    if (fwrite(line, 1, n, log->fp) != n) {
+        log->error = errno ? errno : EIO;
+        return -1;
+    }
+    log->lines++;
+    return 0;
+}
+
+int canlog_flush(canlog_t *log)
+{
+    if (!log->fp) {
+        return 0;
+    }
+    if (fflush(log->fp) != 0 && !log->error) {
+        log->error = errno ? errno : EIO;
+    }
+    return log->error ? -1 : 0;
+}
+
+int canlog_close(canlog_t *log)
+{
+    if (!log->fp) {
+        return log->error ? -1 : 0;
+    }
+    int rc = canlog_flush(log);
+    if (fclose(log->fp) != 0) {
+        rc = -1;
+    }
+    log->fp = NULL;
+    free(log->buf);
+    log->buf = NULL;
+    return rc;
+}
