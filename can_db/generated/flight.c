@@ -254,7 +254,7 @@ bool flight_obc_heartbeat_uptime_ms_is_in_range(uint32_t value)
 
 bool flight_obc_heartbeat_uptime_ms_is_in_phys_range(float value)
 {
-    return ((value >= 0.0f) && (value <= 4294970000.0f));
+    return ((value >= 0.0f) && (value <= 4294967295.0f));
 }
 
 int flight_node_cmd_l_pack(

@@ -678,7 +678,7 @@ struct flight_obc_heartbeat_t {
     /**
      * OBC time since start.
      *
-     * Range: 0..4294970000 (0..4294970000.0 ms)
+     * Range: 0..4294967295 (0..4294967295 ms)
      * Scale: 1
      * Offset: 0
      */

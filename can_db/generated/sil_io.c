@@ -190,7 +190,7 @@ bool sil_io_sil_tick_tick_is_in_range(uint32_t value)
 
 bool sil_io_sil_tick_tick_is_in_phys_range(float value)
 {
-    return ((value >= 0.0f) && (value <= 4294970000.0f));
+    return ((value >= 0.0f) && (value <= 4294967295.0f));
 }
 
 uint16_t sil_io_sil_tick_step_us_encode(float value)
@@ -401,7 +401,7 @@ bool sil_io_sensors_l_tick_is_in_range(uint32_t value)
 
 bool sil_io_sensors_l_tick_is_in_phys_range(float value)
 {
-    return ((value >= 0.0f) && (value <= 4294970000.0f));
+    return ((value >= 0.0f) && (value <= 4294967295.0f));
 }
 
 uint16_t sil_io_sensors_l_drv_encoder_fl_encode(float value)
@@ -980,7 +980,7 @@ bool sil_io_sensors_r_tick_is_in_range(uint32_t value)
 
 bool sil_io_sensors_r_tick_is_in_phys_range(float value)
 {
-    return ((value >= 0.0f) && (value <= 4294970000.0f));
+    return ((value >= 0.0f) && (value <= 4294967295.0f));
 }
 
 uint16_t sil_io_sensors_r_drv_encoder_fr_encode(float value)
@@ -1485,7 +1485,7 @@ bool sil_io_motor_l_tick_is_in_range(uint32_t value)
 
 bool sil_io_motor_l_tick_is_in_phys_range(float value)
 {
-    return ((value >= 0.0f) && (value <= 4294970000.0f));
+    return ((value >= 0.0f) && (value <= 4294967295.0f));
 }
 
 uint16_t sil_io_motor_l_current_drv_fl_encode(float value)
@@ -1972,7 +1972,7 @@ bool sil_io_motor_r_tick_is_in_range(uint32_t value)
 
 bool sil_io_motor_r_tick_is_in_phys_range(float value)
 {
-    return ((value >= 0.0f) && (value <= 4294970000.0f));
+    return ((value >= 0.0f) && (value <= 4294967295.0f));
 }
 
 uint16_t sil_io_motor_r_current_drv_fr_encode(float value)

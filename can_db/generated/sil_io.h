@@ -173,7 +173,7 @@ struct sil_io_sil_tick_t {
     /**
      * Index of the firmware step to run now.
      *
-     * Range: 0..4294970000 (0..4294970000.0 -)
+     * Range: 0..4294967295 (0..4294967295 -)
      * Scale: 1
      * Offset: 0
      */
@@ -200,7 +200,7 @@ struct sil_io_sensors_l_t {
     /**
      * Tick these readings belong to.
      *
-     * Range: 0..4294970000 (0..4294970000.0 -)
+     * Range: 0..4294967295 (0..4294967295 -)
      * Scale: 1
      * Offset: 0
      */
@@ -380,7 +380,7 @@ struct sil_io_sensors_r_t {
     /**
      * Tick these readings belong to.
      *
-     * Range: 0..4294970000 (0..4294970000.0 -)
+     * Range: 0..4294967295 (0..4294967295 -)
      * Scale: 1
      * Offset: 0
      */
@@ -560,7 +560,7 @@ struct sil_io_motor_l_t {
     /**
      * Tick of the step that produced these commands (the lockstep 'done').
      *
-     * Range: 0..4294970000 (0..4294970000.0 -)
+     * Range: 0..4294967295 (0..4294967295 -)
      * Scale: 1
      * Offset: 0
      */
@@ -740,7 +740,7 @@ struct sil_io_motor_r_t {
     /**
      * Tick of the step that produced these commands (the lockstep 'done').
      *
-     * Range: 0..4294970000 (0..4294970000.0 -)
+     * Range: 0..4294967295 (0..4294967295 -)
      * Scale: 1
      * Offset: 0
      */
