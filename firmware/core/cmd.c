@@ -31,6 +31,16 @@ void cmd_init(cmd_rx_t *rx, ade_side_t side, uint8_t max_delta)
     rx->count = (cmd_counters_t){ 0U, 0U, 0U, 0U, 0U, 0U, 0U, 0U, 0U };
 }
 
+void cmd_init_max_delta(cmd_rx_t *rx, uint8_t max_delta)
+{
+    const uint8_t d = (max_delta == 0U) ? 1U : max_delta;
+    rx->rx_heartbeat.max_delta = d;
+    rx->rx_node.max_delta = d;
+    for (uint32_t i = 0U; i < ADE_AXES; i++) {
+        rx->rx_axis[i].max_delta = d;
+    }
+}
+
 void cmd_resync(cmd_rx_t *rx)
 {
     rx->rx_heartbeat.synced = false;

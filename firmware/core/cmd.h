@@ -130,6 +130,9 @@ typedef struct {
 /** Initialises the receive path; max_delta is the largest accepted counter jump. */
 void cmd_init(cmd_rx_t *rx, ade_side_t side, uint8_t max_delta);
 
+/** Changes the largest accepted counter jump of every receiver (counters and sync kept). */
+void cmd_init_max_delta(cmd_rx_t *rx, uint8_t max_delta);
+
 /** The acceptance filter the port programs into its CAN controller (or socket). */
 void cmd_filter(ade_side_t side, cmd_filter_t *filter);
 

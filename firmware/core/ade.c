@@ -1,0 +1,411 @@
+/**
+ * @file ade.c
+ * @brief The ADE node: receive-path dispatch, timeouts, six axes, telemetry
+ *        schedule. See ade.h for the behaviour on the bus.
+ */
+#include "ade.h"
+
+#include <stddef.h>
+
+#include "sensors.h"
+
+/* Telemetry schedule, in steps: TM every 20 ms, status and errors every 100 ms. */
+#define TM_PERIOD_STEPS      ((uint32_t)ADE_STEP_HZ / 50U)
+#define STATUS_PERIOD_STEPS  ((uint32_t)ADE_STEP_HZ / 10U)
+/* ADE-R's slots are offset by half a cycle so the two ADEs never send together. */
+#define SIDE_SLOT_OFFSET(side, period) (((side) == ADE_SIDE_R) ? ((period) / 2U) : 0U)
+#define STATUS_SLOT  7U
+#define ERRORS_SLOT  8U
+
+_Static_assert((ADE_STEP_HZ % 50) == 0, "the telemetry schedule needs a step rate that is a multiple of 50 Hz");
+_Static_assert(((uint32_t)ADE_STEP_HZ / 50U) >= (2U * ADE_AXES), "one telemetry slot per axis and side");
+
+static uint32_t seconds_to_steps(float s)
+{
+    const float steps = s * (float)ADE_STEP_HZ;
+    return (steps < 1.0f) ? 1U : (uint32_t)steps;
+}
+
+static axis_kind_t kind_of(uint32_t axis)
+{
+    return (axis < (uint32_t)ADE_DRV_AXES) ? AXIS_KIND_DRV : AXIS_KIND_STR;
+}
+
+void ade_init(ade_t *self, ade_side_t side)
+{
+    self->side = side;
+    self->tick = 0U;
+    self->started = false;
+    for (uint32_t i = 0U; i < ADE_AXES; i++) {
+        axis_init(&self->axis[i], kind_of(i), NULL);
+        self->has_cmd[i] = false;
+        self->last_cmd[i] = (cmd_axis_t){ 0U, CMD_MODE_STOP, 0.0f, 0.0f, 0.0f };
+        self->last_cmd_tick[i] = 0U;
+        self->timeout_stop[i] = false;
+    }
+    node_params_default(&self->node);
+    cmd_init(&self->rx, side, self->node.e2e_max_delta);
+    self->hb_seen = false;
+    self->hb_ok = false;
+    self->last_hb_tick = 0U;
+    self->rx_overflow = 0U;
+    self->status_alive = 0U;
+    self->rsp_count = 0U;
+}
+
+static bool same_command(const cmd_axis_t *a, const cmd_axis_t *b)
+{
+    /* Bit-exact comparison of decoded fixed-point values: a repeat of the same frame content. */
+    const bool same_target = !((a->target < b->target) || (a->target > b->target));
+    const bool same_rate = !((a->rate_limit_radps < b->rate_limit_radps) || (a->rate_limit_radps > b->rate_limit_radps));
+    const bool same_accel = !((a->accel_limit_radps2 < b->accel_limit_radps2) || (a->accel_limit_radps2 > b->accel_limit_radps2));
+    return (a->mode == b->mode) && same_target && same_rate && same_accel;
+}
+
+static axis_mode_t axis_mode_of(cmd_mode_t m)
+{
+    axis_mode_t mode;
+    switch (m) {
+    case CMD_MODE_POSITION:
+        mode = AXIS_MODE_POSITION;
+        break;
+    case CMD_MODE_RATE:
+        mode = AXIS_MODE_RATE;
+        break;
+    case CMD_MODE_STOP:
+    default:
+        /* cmd.c delivers only the three defined modes; anything else stops. */
+        mode = AXIS_MODE_STOP;
+        break;
+    }
+    return mode;
+}
+
+static void handle_axis_command(ade_t *self, const cmd_axis_t *c)
+{
+    const uint32_t i = c->axis;
+    self->last_cmd_tick[i] = self->tick;
+    if (!self->hb_ok) {
+        /* Without a live, ACTIVE OBC nothing may start moving; the command is
+         * taken again (as new) once heartbeats are back. */
+        self->has_cmd[i] = false;
+    } else if (self->has_cmd[i] && same_command(&self->last_cmd[i], c)) {
+        /* A cyclic repeat: it only refreshes the timeout. */
+    } else {
+        const axis_cmd_t ac = { axis_mode_of(c->mode), c->target, c->rate_limit_radps, c->accel_limit_radps2 };
+        const axis_result_t r = axis_command(&self->axis[i], &ac);
+        switch (r) {
+        case AXIS_CMD_ACCEPTED:
+            self->last_cmd[i] = *c;
+            self->has_cmd[i] = true;
+            self->timeout_stop[i] = false;
+            break;
+        case AXIS_CMD_REJECTED_RANGE:
+            cmd_count_range(&self->rx);
+            break;
+        case AXIS_CMD_REJECTED_MODE:
+            self->rx.count.mode = (self->rx.count.mode < UINT32_MAX) ? (self->rx.count.mode + 1U) : UINT32_MAX;
+            break;
+        case AXIS_CMD_REJECTED_FAULT:
+        case AXIS_CMD_REJECTED_DISABLED:
+        case AXIS_CMD_REJECTED_BUSY:
+        default:
+            /* Counted by the axis (tm.cmd_rejected); the axis state tells the OBC why. */
+            break;
+        }
+    }
+}
+
+static void queue_rsp(ade_t *self, uint8_t pid, tm_param_status_t st, uint8_t axis, float value)
+{
+    if (self->rsp_count < ADE_PARAM_RSP_QUEUE) {
+        tm_pack_param_rsp(self->side, pid, st, axis, value, &self->rsp[self->rsp_count]);
+        self->rsp_count++;
+    }
+}
+
+static void param_request(ade_t *self, const cmd_node_t *n)
+{
+    float value = n->value;
+    tm_param_status_t st;
+    if (params_is_node(n->param_id)) {
+        if (n->command == CMD_NODE_PARAM_WRITE) {
+            st = params_write_node(&self->node, n->param_id, n->value);
+            if ((st == TM_PARAM_OK) && (n->param_id == PARAM_ID_E2E_MAX_DELTA)) {
+                cmd_init_max_delta(&self->rx, self->node.e2e_max_delta);
+            }
+        } else {
+            st = TM_PARAM_OK;
+        }
+        if (st == TM_PARAM_OK) {
+            st = params_read_node(&self->node, n->param_id, &value);
+        }
+    } else if (n->axis >= ADE_AXES) {
+        st = TM_PARAM_BAD_AXIS;
+    } else {
+        axis_t *ax = &self->axis[n->axis];
+        if (n->command == CMD_NODE_PARAM_WRITE) {
+            axis_params_t p = ax->p;
+            st = params_write_axis(ax->kind, &p, n->param_id, n->value);
+            if ((st == TM_PARAM_OK) && (axis_set_params(ax, &p, NULL) != AXIS_CMD_ACCEPTED)) {
+                st = TM_PARAM_NOT_ALLOWED;
+            }
+        } else {
+            st = TM_PARAM_OK;
+        }
+        if (st == TM_PARAM_OK) {
+            st = params_read_axis(&ax->p, n->param_id, &value);
+        }
+    }
+    if ((st == TM_PARAM_OUT_OF_RANGE) || (st == TM_PARAM_UNKNOWN_ID)) {
+        cmd_count_range(&self->rx);
+    }
+    queue_rsp(self, n->param_id, st, n->axis, value);
+}
+
+static void for_axes(ade_t *self, uint8_t axis, cmd_node_command_t what)
+{
+    for (uint32_t i = 0U; i < ADE_AXES; i++) {
+        if ((axis == ADE_AXIS_ALL) || (axis == i)) {
+            switch (what) {
+            case CMD_NODE_ENABLE:
+                axis_enable(&self->axis[i], true);
+                break;
+            case CMD_NODE_DISABLE:
+                axis_enable(&self->axis[i], false);
+                self->has_cmd[i] = false;
+                break;
+            case CMD_NODE_FAULT_RESET:
+                axis_fault_reset(&self->axis[i]);
+                self->has_cmd[i] = false;
+                self->timeout_stop[i] = false;
+                break;
+            case CMD_NODE_NOP:
+            case CMD_NODE_PARAM_WRITE:
+            case CMD_NODE_PARAM_READ:
+            default:
+                /* not a per-axis action */
+                break;
+            }
+        }
+    }
+}
+
+static void handle_node_command(ade_t *self, const cmd_node_t *n)
+{
+    switch (n->command) {
+    case CMD_NODE_ENABLE:
+    case CMD_NODE_DISABLE:
+    case CMD_NODE_FAULT_RESET:
+        for_axes(self, n->axis, n->command);
+        break;
+    case CMD_NODE_PARAM_WRITE:
+    case CMD_NODE_PARAM_READ:
+        param_request(self, n);
+        break;
+    case CMD_NODE_NOP:
+    default:
+        break;
+    }
+}
+
+/* Controlled stop of one axis after a timeout; the stale command is forgotten. */
+static void timeout_stop(ade_t *self, uint32_t i)
+{
+    axis_request_stop(&self->axis[i]);
+    self->has_cmd[i] = false;
+    self->timeout_stop[i] = true;
+}
+
+static bool axis_moving(const ade_t *self, uint32_t i)
+{
+    return self->axis[i].state == AXIS_STATE_MOVING;
+}
+
+static void supervise_timeouts(ade_t *self)
+{
+    const uint32_t cmd_to = seconds_to_steps(self->node.cmd_timeout_s);
+    const uint32_t hb_to = seconds_to_steps(self->node.hb_timeout_s);
+    const bool hb_fresh = self->hb_seen && ((self->tick - self->last_hb_tick) <= hb_to);
+    bool counted = false;
+    if (self->hb_ok && !hb_fresh) {
+        self->hb_ok = false;
+    }
+    for (uint32_t i = 0U; i < ADE_AXES; i++) {
+        if (axis_moving(self, i)) {
+            const bool cmd_stale = (self->tick - self->last_cmd_tick[i]) > cmd_to;
+            if (!self->hb_ok || cmd_stale) {
+                timeout_stop(self, i);
+                if (!counted) {
+                    cmd_count_timeout(&self->rx);
+                    counted = true;
+                }
+            }
+        }
+    }
+}
+
+static void receive(ade_t *self, const ade_inputs_t *in)
+{
+    const uint32_t n = (in->rx_count > ADE_RX_MAX) ? ADE_RX_MAX : in->rx_count;
+    if (in->rx_count > ADE_RX_MAX) {
+        self->rx_overflow += in->rx_count - ADE_RX_MAX;
+    }
+    for (uint32_t k = 0U; k < n; k++) {
+        cmd_msg_t msg;
+        switch (cmd_receive(&self->rx, &in->rx[k], &msg)) {
+        case CMD_KIND_AXIS:
+            handle_axis_command(self, &msg.axis);
+            break;
+        case CMD_KIND_NODE:
+            handle_node_command(self, &msg.node);
+            break;
+        case CMD_KIND_HEARTBEAT:
+            self->hb_seen = true;
+            self->last_hb_tick = self->tick;
+            self->hb_ok = (msg.heartbeat.obc_mode == CMD_OBC_ACTIVE);
+            break;
+        case CMD_KIND_NONE:
+        default:
+            /* rejected and counted by cmd_receive */
+            break;
+        }
+    }
+}
+
+static void step_axes(ade_t *self, const ade_sensors_t *s, ade_outputs_t *out)
+{
+    for (uint32_t i = 0U; i < ADE_AXES; i++) {
+        const uint32_t wheel = i % 3U;
+        axis_raw_t raw = { 0U, 0U, 0, 0 };
+        raw.current_ma = s->current_ma[i];
+        if (i < (uint32_t)ADE_DRV_AXES) {
+            raw.enc_counts = s->drv_encoder_counts[wheel];
+        } else {
+            raw.pot_counts = s->str_pot_counts[wheel];
+            raw.rate_counts = s->str_motor_rate_counts[wheel];
+        }
+        axis_out_t ao;
+        axis_step(&self->axis[i], &raw, sensors_temp_c(s->temp_0p1c[wheel]), &ao);
+        out->motor[i].current_ma = ao.current_ma;
+        out->motor[i].dir_positive = ao.dir_positive;
+        out->motor[i].enable = ao.enable;
+    }
+}
+
+static uint8_t reset_kind_code(axis_reset_t r)
+{
+    uint8_t code;
+    switch (r) {
+    case AXIS_RESET_HARD:
+        code = 2U;
+        break;
+    case AXIS_RESET_SOFT:
+        code = 1U;
+        break;
+    case AXIS_RESET_NONE:
+    default:
+        code = 0U;
+        break;
+    }
+    return code;
+}
+
+static void push(ade_outputs_t *out, const ade_can_frame_t *f)
+{
+    if ((out->tx_count < ADE_TX_MAX) && (f->len > 0U)) {
+        out->tx[out->tx_count] = *f;
+        out->tx_count++;
+    }
+}
+
+static uint8_t axis_bits(const ade_t *self, bool faults)
+{
+    uint8_t bits = 0U;
+    for (uint32_t i = 0U; i < ADE_AXES; i++) {
+        const bool set = faults ? (self->axis[i].faults != AXIS_FAULT_NONE) : self->axis[i].enabled;
+        if (set) {
+            bits |= (uint8_t)(1U << i);
+        }
+    }
+    return bits;
+}
+
+tm_node_state_t ade_node_state(const ade_t *self)
+{
+    tm_node_state_t st = TM_NODE_STANDBY;
+    bool any_timeout = false;
+    for (uint32_t i = 0U; i < ADE_AXES; i++) {
+        any_timeout = any_timeout || self->timeout_stop[i];
+    }
+    if (!self->started) {
+        st = TM_NODE_BOOT;
+    } else if (axis_bits(self, true) != 0U) {
+        st = TM_NODE_FAULT;
+    } else if (any_timeout) {
+        st = TM_NODE_SAFE_STOP;
+    } else if (axis_bits(self, false) != 0U) {
+        st = TM_NODE_OPERATIONAL;
+    } else {
+        /* nothing enabled */
+    }
+    return st;
+}
+
+static void send_telemetry(ade_t *self, const ade_inputs_t *in, ade_outputs_t *out)
+{
+    const uint32_t tm_slot = (self->tick + TM_PERIOD_STEPS - SIDE_SLOT_OFFSET(self->side, TM_PERIOD_STEPS)) % TM_PERIOD_STEPS;
+    const uint32_t st_slot = (self->tick + STATUS_PERIOD_STEPS - SIDE_SLOT_OFFSET(self->side, STATUS_PERIOD_STEPS)) % STATUS_PERIOD_STEPS;
+    ade_can_frame_t f;
+    if (tm_slot < ADE_AXES) {
+        axis_tm_t a;
+        axis_get_tm(&self->axis[tm_slot], &a);
+        const tm_axis_t t = { a.pos_rad, a.rate_radps, a.current_a, (uint8_t)a.state,
+                              reset_kind_code(a.last_reset), (uint8_t)(a.faults & 0xFFU),
+                              self->timeout_stop[tm_slot] };
+        tm_pack_axis(self->side, (uint8_t)tm_slot, &t, &f);
+        push(out, &f);
+    }
+    if (st_slot == STATUS_SLOT) {
+        const tm_status_t st = { ade_node_state(self), self->hb_ok, axis_bits(self, false),
+                                 axis_bits(self, true), in->port_overruns, in->port_worst_step_us,
+                                 self->status_alive };
+        self->status_alive = (uint8_t)((self->status_alive + 1U) & 0x0FU);
+        tm_pack_status(self->side, &st, &f);
+        push(out, &f);
+    }
+    if (st_slot == ERRORS_SLOT) {
+        tm_pack_errors(self->side, &self->rx.count, &f);
+        push(out, &f);
+    }
+    for (uint32_t k = 0U; k < self->rsp_count; k++) {
+        push(out, &self->rsp[k]);
+    }
+    self->rsp_count = 0U;
+}
+
+void ade_step(ade_t *self, uint32_t tick, const ade_inputs_t *in, ade_outputs_t *out)
+{
+    self->tick = tick;
+    self->started = true;
+    out->tx_count = 0U;
+    receive(self, in);
+    supervise_timeouts(self);
+    step_axes(self, &in->sensors, out);
+    send_telemetry(self, in, out);
+}
+
+bool ade_axis_tm(const ade_t *self, uint32_t axis, axis_tm_t *tm)
+{
+    bool ok = false;
+    if (axis < ADE_AXES) {
+        axis_get_tm(&self->axis[axis], tm);
+        ok = true;
+    }
+    return ok;
+}
+
+const cmd_counters_t *ade_counters(const ade_t *self)
+{
+    return &self->rx.count;
+}
