@@ -5,6 +5,8 @@
 #   1. self-test   every gate must report the findings tests/lint/bad.expect
 #                  lists on tests/lint/bad.c, and nothing on tests/lint/good.c,
 #                  so a tool that is missing or silently finds nothing fails;
+#                  the deviation-tag check must catch every broken tag in
+#                  tests/lint/tags/bad_tags.c and accept good_tags.c;
 #   2. deviations  every inline suppression and every project-wide suppression
 #                  names a D-id that firmware/DEVIATIONS.md defines, for the
 #                  same rule;
@@ -27,7 +29,10 @@ mkdir -p "$OUT"
 FW_INC=(-Ifirmware/include -Ifirmware/core -Ifirmware/locomotion -Ican_db/generated)
 WARN_FW=(-Wall -Wextra -pedantic -Wconversion -Wsign-conversion -Wdouble-promotion
          -Wswitch-enum -Wfloat-equal -Wshadow -Wundef)
-MISRA_JSON=firmware/misra/misra.json
+# The LINT_* overrides exist to prove the self-test: point one at a broken
+# configuration and the gate must fail.
+MISRA_JSON=${LINT_MISRA_JSON:-firmware/misra/misra.json}
+CLANG_TIDY_CONFIG=${LINT_CLANG_TIDY_CONFIG:-.clang-tidy}
 RULE_TEXTS=firmware/misra/rule-texts.txt
 SUPPRESS=firmware/misra/suppressions.txt
 DEVIATIONS=firmware/DEVIATIONS.md
@@ -71,7 +76,13 @@ run_cppcheck() {
   supp=$(make_suppressions)
   # arm32 platform: the essential-type rules must see the Cortex-M4 sizes
   # (32-bit long and size_t), not the host's.
-  cppcheck --quiet --std=c11 --language=c --platform=arm32-wchar_t4 \
+  # A private, fresh build dir: the addon's .dump/.ctu-info files go there
+  # instead of next to the sources (which other people are editing), and no
+  # stale cache can hide a finding.
+  local cbd=$log.cppcheck-build
+  rm -rf "$cbd"
+  mkdir -p "$cbd"
+  cppcheck --quiet --std=c11 --language=c --platform=arm32-wchar_t4 --cppcheck-build-dir="$cbd" \
     --enable=warning,style,performance,portability,information \
     --addon="$MISRA_JSON" --inline-suppr --suppressions-list="$supp" \
     --error-exitcode=1 --max-configs=1 \
@@ -88,6 +99,10 @@ run_cppcheck() {
     | grep -vE '^can_db/generated/\*:-?[0-9]+:[0-9]+: information: .*\[unmatchedSuppression\]$' \
     | { if [ "${SELFTEST:-0}" = 1 ]; then grep -v '\[unmatchedSuppression\]$'; else cat; fi; } \
     | sort -u >"$log"
+  # An addon that crashes makes cppcheck skip the file with exit status 0 and
+  # no finding in the template: turn that into a finding of its own.
+  grep -vE "$FINDING_RE" "$log.raw" | grep -E 'Bailing out|internal error|Failed to execute|Traceback' \
+    | head -5 | cut -c1-300 | sed 's/^/cppcheck:0:0: error: /; s/$/ [lintToolError]/' >>"$log"
   local n
   n=$(grep -c . "$log")
   # cppcheck exits 1 for the filtered lines too: only our count decides.
@@ -98,7 +113,7 @@ run_cppcheck() {
 # ---------------------------------------------------------------- clang-tidy
 run_clang_tidy() {
   local log=$1; shift
-  clang-tidy --quiet "$@" -- -std=c11 "${WARN_FW[@]}" "${FW_INC[@]}" >"$log.raw" 2>&1
+  clang-tidy --quiet --config-file="$CLANG_TIDY_CONFIG" "$@" -- -std=c11 "${WARN_FW[@]}" "${FW_INC[@]}" >"$log.raw" 2>&1
   local rc=$?
   sed -e "s|^$PWD/||" "$log.raw" | grep -E "$FINDING_RE" \
     | sed -e 's/,-warnings-as-errors\]$/]/' | sort -u >"$log"
@@ -168,64 +183,95 @@ self_test() {
 }
 
 # ---------------------------------------------------------------- deviations
-# D-ids and their rules from the table in DEVIATIONS.md:
+# D-ids and their tool ids from the table in a DEVIATIONS.md:
 #   | D-003 | misra-c2012-15.5 | project | reason |
 deviation_table() {
-  grep -E '^\| *D-[A-Z0-9]+ *\|' "$DEVIATIONS" \
-    | awk -F'|' '{gsub(/ /, "", $2); gsub(/ /, "", $3); gsub(/ /, "", $4); print $2, $3, $4}'
+  grep -E '^\| *D-[A-Z0-9]+ *\|' "$1" \
+    | awk -F'|' '{gsub(/ /, "", $2); gsub(/ /, "", $3); print $2, $3}'
 }
 
+# covers TABLE D-ID TOOL-ID -> true when the row of D-ID names TOOL-ID
+covers() {
+  awk -v d="$2" -v r="$3" '$1 == d && index("," $2 ",", "," r ",") {f = 1} END {exit !f}' "$1"
+}
+
+# check_deviations DEVIATIONS.md SUPPRESSIONS LABEL DIR... -> problems on
+# stdout, summary line, false if any problem.
 check_deviations() {
-  local bad=0 ntag=0 line file did rule scope rules
-  local table=$OUT/deviations.table
-  deviation_table >"$table"
-  # Project-wide suppressions: every id line carries "# D-xxx" or "// D-xxx".
+  local devs=$1 supp=$2 label=$3; shift 3
+  local bad=0 ntag=0 line file did rule rules
+  local table
+  table=$OUT/deviations-$label.table
+  deviation_table "$devs" >"$table"
+  # Project-wide suppressions: every id line names its D-id in a comment.
   while IFS= read -r line; do
     case $line in ''|'#'*|'//'*) continue ;; esac
     rule=${line%%[ :]*}
     did=$(grep -oE 'D-[A-Z0-9]+' <<<"$line" | head -1)
     if [ -z "$did" ]; then
-      echo "lint: $SUPPRESS: '$rule' has no D-id" ; bad=$((bad + 1)); continue
+      echo "lint: $supp: '$rule' has no D-id"; bad=$((bad + 1)); continue
     fi
-    if ! awk -v d="$did" -v r="$rule" '$1 == d && index("," $2 ",", "," r ",") {f = 1} END {exit !f}' "$table"; then
-      echo "lint: $SUPPRESS: $did does not deviate '$rule' in $DEVIATIONS"; bad=$((bad + 1))
+    if ! covers "$table" "$did" "$rule"; then
+      echo "lint: $supp: $did does not deviate '$rule' in $devs"; bad=$((bad + 1))
     fi
-  done <"$SUPPRESS"
-  # Inline tags in the firmware: cppcheck-suppress and NOLINT with a D-id
-  # of the same rule on the same line.
+  done <"$supp"
+  # Inline tags: cppcheck-suppress and NOLINT/NOLINTNEXTLINE, each with a
+  # D-id whose row covers every id the tag names.
   while IFS= read -r line; do
     file=${line%%:*}
+    line=${line#*:}
+    file=$file:${line%%:*}
+    line=${line#*:}
     ntag=$((ntag + 1))
     did=$(grep -oE 'D-[A-Z0-9]+' <<<"$line" | head -1)
-    rules=$(grep -oE 'cppcheck-suppress(-[a-z]+)? +[A-Za-z0-9_.-]+|NOLINT(NEXTLINE)?\([^)]*\)' <<<"$line" \
-      | sed -E 's/cppcheck-suppress(-[a-z]+)? +//; s/NOLINT(NEXTLINE)?\(//; s/\)$//' | tr ',' ' ')
+    rules=$(grep -oE 'cppcheck-suppress(-[a-z]+)? +[A-Za-z0-9_.-]+|NOLINT(NEXTLINE|BEGIN)?(\([^)]*\))?' <<<"$line" \
+      | sed -E 's/cppcheck-suppress(-[a-z]+)? +//; s/^NOLINT(NEXTLINE|BEGIN)?\(?//; s/\)$//' | tr ',' ' ')
     if [ -z "$did" ]; then
-      echo "lint: $file: suppression without a D-id: ${line#*:}"; bad=$((bad + 1)); continue
+      echo "lint: $file: suppression without a D-id: $line"; bad=$((bad + 1)); continue
     fi
-    if [ -z "$rules" ]; then
-      echo "lint: $file: a bare NOLINT suppresses every check; name the check: ${line#*:}"; bad=$((bad + 1)); continue
+    if [ -z "${rules// /}" ]; then
+      echo "lint: $file: a NOLINT without a check name suppresses everything: $line"; bad=$((bad + 1)); continue
     fi
     for rule in $rules; do
-      if ! awk -v d="$did" -v r="$rule" '$1 == d && index("," $2 ",", "," r ",") {f = 1} END {exit !f}' "$table"; then
-        echo "lint: $file: $did does not deviate '$rule' in $DEVIATIONS"; bad=$((bad + 1))
+      if ! covers "$table" "$did" "$rule"; then
+        echo "lint: $file: $did does not deviate '$rule' in $devs"; bad=$((bad + 1))
       fi
     done
-  done < <(grep -rnE 'cppcheck-suppress|NOLINT' firmware/core firmware/locomotion firmware/include 2>/dev/null \
-             | sed -E 's/^([^:]+):([0-9]+):/\1:\2:/')
+  done < <(grep -rnHE 'cppcheck-suppress|NOLINT' "$@" 2>/dev/null)
   local ndev
   ndev=$(grep -c . "$table" || true)
   printf 'lint deviations:  %d deviations in %s, %d inline tags, %d problems\n' \
-    "$ndev" "$DEVIATIONS" "$ntag" "$bad"
+    "$ndev" "$devs" "$ntag" "$bad"
   [ "$bad" -eq 0 ]
+}
+
+# The tag checker on its fixtures: tests/lint/tags/bad_tags.c holds one
+# broken tag per line marked "EXPECT-PROBLEM", good_tags.c only valid ones.
+tags_self_test() {
+  local st=$OUT/selftest fx=tests/lint/tags
+  local want got
+  want=$(grep -c 'EXPECT-PROBLEM' "$fx/bad_tags.c")
+  check_deviations "$fx/DEVIATIONS.md" "$fx/suppressions.txt" fixture-bad "$fx/bad_tags.c" >"$st/tags-bad.txt"
+  got=$(grep -c '^lint: ' "$st/tags-bad.txt" || true)
+  check_deviations "$fx/DEVIATIONS.md" "$fx/suppressions.txt" fixture-good "$fx/good_tags.c" >"$st/tags-good.txt"
+  local good_rc=$?
+  if [ "$got" -ne "$want" ] || [ "$good_rc" -ne 0 ]; then
+    echo "lint: self-test: deviation-tag check found $got of $want broken tags in $fx/bad_tags.c" \
+         "and $([ "$good_rc" -eq 0 ] && echo accepted || echo rejected) $fx/good_tags.c:" >&2
+    cat "$st/tags-bad.txt" "$st/tags-good.txt" >&2
+    return 1
+  fi
+  printf 'lint self-test:   %d/%d broken deviation tags caught, valid tags accepted -> ok\n' "$got" "$want"
 }
 
 # -------------------------------------------------------------------- main
 self_test || fail
+tags_self_test || fail
 if [ "$SELF_ONLY" -eq 1 ]; then
   exit $status
 fi
 
-check_deviations || fail
+check_deviations "$DEVIATIONS" "$SUPPRESS" firmware firmware/core firmware/locomotion firmware/include || fail
 
 mapfile -t SRCS < <(ls firmware/core/*.c firmware/locomotion/*.c 2>/dev/null)
 if [ "${#SRCS[@]}" -eq 0 ]; then

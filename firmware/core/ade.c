@@ -247,9 +247,10 @@ static void supervise_timeouts(ade_t *self)
 
 static void receive(ade_t *self, const ade_inputs_t *in)
 {
-    const uint32_t n = (in->rx_count > ADE_RX_MAX) ? ADE_RX_MAX : in->rx_count;
-    if (in->rx_count > ADE_RX_MAX) {
-        self->rx_overflow += in->rx_count - ADE_RX_MAX;
+    uint32_t n = in->rx_count;
+    if (n > ADE_RX_MAX) {
+        self->rx_overflow += n - ADE_RX_MAX;
+        n = ADE_RX_MAX;
     }
     for (uint32_t k = 0U; k < n; k++) {
         cmd_msg_t msg;
@@ -323,7 +324,12 @@ static uint8_t axis_bits(const ade_t *self, bool faults)
 {
     uint8_t bits = 0U;
     for (uint32_t i = 0U; i < ADE_AXES; i++) {
-        const bool set = faults ? (self->axis[i].faults != AXIS_FAULT_NONE) : self->axis[i].enabled;
+        bool set;
+        if (faults) {
+            set = self->axis[i].faults != AXIS_FAULT_NONE;
+        } else {
+            set = self->axis[i].enabled;
+        }
         if (set) {
             bits |= (uint8_t)(1U << i);
         }

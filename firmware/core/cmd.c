@@ -187,6 +187,7 @@ typedef struct {
     uint16_t accel_limit;
 } axis_raw_cmd_t;
 
+/* cppcheck-suppress misra-c2012-20.10 ; D-004 */
 #define AXIS_UNPACK(msgname, dst, frame) \
     do { \
         struct flight_##msgname##_t m_; \

@@ -10,59 +10,6 @@
 #include "fw_config.h"
 
 
-/* Names of the scalar axis fields, index = identifier - 1. */
-static const char *const AXIS_NAMES[PARAM_ID_AXIS_SCALAR_LAST] = {
-    "rate_default_radps",
-    "rate_max_radps",
-    "accel_default_radps2",
-    "accel_max_radps2",
-    "stop_decel_radps2",
-    "pos_min_rad",
-    "pos_max_rad",
-    "kp_a_per_radps",
-    "ki_a_per_rad",
-    "kd_a_per_radps2",
-    "w_rate",
-    "w_pos_per_s",
-    "rate_lpf_hz",
-    "pos_lpf_hz",
-    "integ_limit_a",
-    "out_limit_a",
-    "fb_w_rate",
-    "fb_w_pos_per_s",
-    "fb_deadband_radps",
-    "kick_max_s",
-    "kick_end_radps",
-    "invert_output",
-    "idle_bridge_off",
-    "in_pos_window_rad",
-    "rest_rate_radps",
-    "settle_s",
-    "fe_limit_rad",
-    "fe_time_s",
-    "stall_current_a",
-    "stall_rate_radps",
-    "stall_time_s",
-    "oc_limit_a",
-    "oc_time_s",
-    "sensor_time_s",
-    "overspeed_radps",
-    "enc_jump_radps",
-    "enc_counts_per_rev",
-    "gear_ratio",
-    "pot_zero_counts",
-    "pot_rad_per_count",
-    "pot_min_counts",
-    "pot_max_counts",
-    "rate_sensor_radps_per_count",
-};
-
-static const char *const TABLE_NAMES[9] = {
-    "temp_c_0", "temp_c_1", "temp_c_2",
-    "keepgoing_a_0", "keepgoing_a_1", "keepgoing_a_2",
-    "kick_a_0", "kick_a_1", "kick_a_2",
-};
-
 /* The identifier map of params.h is the declaration order of axis_param_id_t. */
 _Static_assert((uint32_t)AXIS_PARAM_RATE_SENSOR_SCALE == PARAM_ID_AXIS_SCALAR_LAST,
                "scalar axis parameters are identifiers 1..43");
@@ -394,11 +341,63 @@ tm_param_status_t params_write_node(node_params_t *p, uint8_t pid, float value)
 
 const char *params_name(uint8_t pid)
 {
+    /* Names of the scalar axis fields, index = identifier - 1. */
+    static const char *const axis_names[PARAM_ID_AXIS_SCALAR_LAST] = {
+        "rate_default_radps",
+        "rate_max_radps",
+        "accel_default_radps2",
+        "accel_max_radps2",
+        "stop_decel_radps2",
+        "pos_min_rad",
+        "pos_max_rad",
+        "kp_a_per_radps",
+        "ki_a_per_rad",
+        "kd_a_per_radps2",
+        "w_rate",
+        "w_pos_per_s",
+        "rate_lpf_hz",
+        "pos_lpf_hz",
+        "integ_limit_a",
+        "out_limit_a",
+        "fb_w_rate",
+        "fb_w_pos_per_s",
+        "fb_deadband_radps",
+        "kick_max_s",
+        "kick_end_radps",
+        "invert_output",
+        "idle_bridge_off",
+        "in_pos_window_rad",
+        "rest_rate_radps",
+        "settle_s",
+        "fe_limit_rad",
+        "fe_time_s",
+        "stall_current_a",
+        "stall_rate_radps",
+        "stall_time_s",
+        "oc_limit_a",
+        "oc_time_s",
+        "sensor_time_s",
+        "overspeed_radps",
+        "enc_jump_radps",
+        "enc_counts_per_rev",
+        "gear_ratio",
+        "pot_zero_counts",
+        "pot_rad_per_count",
+        "pot_min_counts",
+        "pot_max_counts",
+        "rate_sensor_radps_per_count",
+    };
+
+    static const char *const table_names[9] = {
+        "temp_c_0", "temp_c_1", "temp_c_2",
+        "keepgoing_a_0", "keepgoing_a_1", "keepgoing_a_2",
+        "kick_a_0", "kick_a_1", "kick_a_2",
+    };
     const char *name = NULL;
     if ((pid >= PARAM_ID_AXIS_FIRST) && (pid <= PARAM_ID_AXIS_SCALAR_LAST)) {
-        name = AXIS_NAMES[pid - PARAM_ID_AXIS_FIRST];
+        name = axis_names[pid - PARAM_ID_AXIS_FIRST];
     } else if ((pid >= PARAM_ID_TEMP_C) && (pid <= PARAM_ID_AXIS_LAST)) {
-        name = TABLE_NAMES[pid - PARAM_ID_TEMP_C];
+        name = table_names[pid - PARAM_ID_TEMP_C];
     } else {
         switch (pid) {
         case PARAM_ID_CMD_TIMEOUT:

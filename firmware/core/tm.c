@@ -56,6 +56,7 @@ static uint16_t sat16(uint32_t v)
 }
 
 /* Every TM_* message has one layout; each is packed with its own generated code. */
+/* cppcheck-suppress misra-c2012-20.10 ; D-004 */
 #define TM_PACK(msgname, frame_id, tmv, frm) \
     do { \
         struct flight_##msgname##_t m_; \
