@@ -29,7 +29,7 @@ WARN_FW := -Wall -Wextra -Werror -pedantic -Wconversion -Wsign-conversion \
 # Host code (plant, harness, tests): strict, but double arithmetic is normal there.
 WARN_HOST := -Wall -Wextra -Werror -Wshadow -Wundef
 
-FW_INC  := -Ifirmware/include -Ifirmware/core -Ifirmware/locomotion -Ican_db/generated
+FW_INC  := -Ifirmware/include -Ifirmware/core -Ifirmware/locomotion -Ifirmware/port/sil -Ican_db/generated
 FW_CFLAGS   := -std=c11 $(OPT) $(WARN_FW) $(FW_INC) $(EXTRA_CFLAGS)
 # cantools output: same standard, its own code is not ours to rewrite (DEVIATIONS.md D-GEN).
 GEN_CFLAGS  := -std=c11 $(OPT) -Wall -Wextra -Werror -Ican_db/generated $(EXTRA_CFLAGS)

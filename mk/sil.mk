@@ -9,7 +9,7 @@ SIL_LIB_SRC := sil/src/sil_frame.c sil/src/can_timing.c sil/src/bus_sim.c sil/sr
 LIB_SIL := $(B)/lib/libsil.a
 $(LIB_SIL): $(call obj,$(SIL_LIB_SRC))
 
-SIL_TEST_SRC  := $(sort $(wildcard tests/sil/test_*.c))
+SIL_TEST_SRC  := $(filter-out tests/sil/test_obc_%.c tests/sil/test_harness%.c,$(sort $(wildcard tests/sil/test_*.c)))
 SIL_TEST_BINS := $(patsubst tests/sil/%.c,$(B)/tests/sil/%,$(SIL_TEST_SRC))
 
 $(B)/tests/sil/%: $(B)/obj/tests/sil/%.o $(LIB_SIL) $(FW_LIBS)
@@ -24,3 +24,26 @@ test-sil: sil-build
 	@scripts/run_tests.sh sil $(SIL_TEST_BINS)
 
 TEST_TARGETS += test-sil
+
+# ---------------------------------------------------------------- harness
+HARNESS_SRC := sil/src/harness.c sil/src/scenario.c sil/src/expect.c sil/src/signals.c \
+               sil/src/json_out.c firmware/port/sil/ade_port_sil.c
+LIB_HARNESS := $(B)/lib/libharness.a
+$(LIB_HARNESS): $(call obj,$(HARNESS_SRC))
+
+HARNESS_LINK_LIBS = $(LIB_HARNESS) $(LIB_OBC) $(LIB_SIL) $(LIB_PLANT) $(LIB_ROVERCFG) $(FW_LIBS)
+ADE_SIL_BIN := $(B)/bin/ade-sil
+
+$(ADE_SIL_BIN): $(B)/obj/sil/src/ade_sil_main.o $(HARNESS_LINK_LIBS)
+	@mkdir -p $(@D)
+	$(CC) $(EXTRA_CFLAGS) -o $@ $< $(HARNESS_LINK_LIBS) $(LDFLAGS) $(PLANT_LDLIBS)
+
+HARNESS_TEST_SRC  := $(sort $(wildcard tests/sil/test_harness*.c))
+HARNESS_TEST_BINS := $(patsubst tests/sil/%.c,$(B)/tests/sil/%,$(HARNESS_TEST_SRC))
+$(HARNESS_TEST_BINS): $(B)/tests/sil/%: $(B)/obj/tests/sil/%.o $(HARNESS_LINK_LIBS)
+	@mkdir -p $(@D)
+	$(CC) $(EXTRA_CFLAGS) -o $@ $< $(HARNESS_LINK_LIBS) $(LDFLAGS) -lcmocka $(PLANT_LDLIBS)
+
+.PHONY: harness
+harness: $(ADE_SIL_BIN)
+all: harness

@@ -1,0 +1,259 @@
+/* ade_sil_main.c — the `ade-sil` command: run one scenario or a suite. */
+#include <dirent.h>
+#include <errno.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "harness.h"
+
+static volatile sig_atomic_t g_stop;
+
+static void on_signal(int sig)
+{
+    (void)sig;
+    g_stop = 1;
+}
+
+static void usage(FILE *fp)
+{
+    fputs("usage: ade-sil run <scenario.yaml> [--out DIR] [--seed N] [--no-report] [--quiet]\n"
+          "                   [--slow-us N]\n"
+          "       ade-sil suite <dir | scenario.yaml ...> [--out DIR] [--no-report]\n"
+          "       ade-sil --help | --version\n"
+          "\n"
+          "Runs the ADE firmware (two instances), the OBC emulator and the ODE rover plant\n"
+          "in deterministic lockstep over two simulated CAN buses, and checks the\n"
+          "scenario's expectations.\n"
+          "\n"
+          "run      one scenario. Outputs go to DIR (default out/<scenario name>):\n"
+          "         flight.log, io.log (candump -l), signals.csv, obc_events.csv,\n"
+          "         summary.json, PNG plots and report.html.\n"
+          "           --out DIR     output folder (created if missing)\n"
+          "           --seed N      sensor-noise seed (overrides the scenario's)\n"
+          "           --no-report   skip the plots and report.html (Python tools)\n"
+          "           --quiet       no expectation table on stdout\n"
+          "           --slow-us N   sleep N microseconds per 1 ms tick (results must not change)\n"
+          "suite    every *.yaml of a folder, or the files given; one folder per run under\n"
+          "         DIR (default out/suite), then a table of all runs.\n"
+          "\n"
+          "A progress line (simulated time, real-time factor) is shown on a terminal.\n"
+          "Exit status: 0 every expectation held; 1 an expectation failed; 2 bad usage,\n"
+          "bad scenario or a run that could not complete; 130 interrupted (outputs are\n"
+          "complete up to that point). Scenario errors name file:line:column.\n"
+          "Set ADE_SIL_ROOT to the project folder when running from elsewhere.\n",
+          fp);
+}
+
+static const char *stem_of(const char *path, char *buf, size_t len)
+{
+    const char *base = strrchr(path, '/');
+    base = base ? base + 1 : path;
+    snprintf(buf, len, "%s", base);
+    char *dot = strrchr(buf, '.');
+    if (dot) {
+        *dot = '\0';
+    }
+    return buf;
+}
+
+static int exit_code(harness_status_t st)
+{
+    switch (st) {
+    case HARNESS_PASS: return 0;
+    case HARNESS_FAIL: return 1;
+    case HARNESS_INTERRUPTED: return 130;
+    case HARNESS_ERROR:
+    default: return 2;
+    }
+}
+
+static harness_status_t run_one(const char *path, const harness_options_t *opt, harness_result_t *res)
+{
+    scenario_t *sc = calloc(1, sizeof(*sc));
+    char err[1024];
+    if (!sc) {
+        fprintf(stderr, "ade-sil: out of memory\n");
+        return HARNESS_ERROR;
+    }
+    if (scenario_load(path, sc, err, sizeof err) != 0) {
+        fprintf(stderr, "%s\n", err);
+        free(sc);
+        memset(res, 0, sizeof(*res));
+        return res->status = HARNESS_ERROR;
+    }
+    const harness_status_t st = harness_run(sc, opt, res, err, sizeof err);
+    if (st == HARNESS_ERROR) {
+        fprintf(stderr, "ade-sil: %s\n", err);
+    }
+    scenario_free(sc);
+    free(sc);
+    return st;
+}
+
+static int parse_u64(const char *s, unsigned long long *out)
+{
+    char *end;
+    errno = 0;
+    const unsigned long long v = strtoull(s, &end, 10);
+    if (errno || end == s || *end || s[0] == '-') {
+        return -1;
+    }
+    *out = v;
+    return 0;
+}
+
+static int cmp_str(const void *a, const void *b)
+{
+    return strcmp(*(const char *const *)a, *(const char *const *)b);
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2 || !strcmp(argv[1], "--help") || !strcmp(argv[1], "-h")) {
+        usage(argc < 2 ? stderr : stdout);
+        return argc < 2 ? 2 : 0;
+    }
+    if (!strcmp(argv[1], "--version")) {
+        printf("ade-sil %s\n", ADE_SIL_VERSION);
+        return 0;
+    }
+    const char *cmd = argv[1];
+    if (strcmp(cmd, "run") != 0 && strcmp(cmd, "suite") != 0) {
+        fprintf(stderr, "ade-sil: unknown command '%s' (try --help)\n", cmd);
+        return 2;
+    }
+    harness_options_t opt;
+    harness_options_default(&opt);
+    opt.stop = &g_stop;
+    opt.progress = isatty(STDERR_FILENO);
+    const char *out = NULL;
+    const char **inputs = calloc((size_t)argc, sizeof(char *));
+    int n_in = 0;
+    for (int i = 2; i < argc; i++) {
+        const char *a = argv[i];
+        unsigned long long v;
+        if (!strcmp(a, "--out") && i + 1 < argc) {
+            out = argv[++i];
+        } else if (!strcmp(a, "--seed") && i + 1 < argc) {
+            if (parse_u64(argv[++i], &v) != 0) {
+                fprintf(stderr, "ade-sil: --seed needs a non-negative integer, got '%s'\n", argv[i]);
+                return 2;
+            }
+            opt.seed_given = true;
+            opt.seed = v;
+        } else if (!strcmp(a, "--slow-us") && i + 1 < argc) {
+            if (parse_u64(argv[++i], &v) != 0 || v > 1000000) {
+                fprintf(stderr, "ade-sil: --slow-us needs 0..1000000, got '%s'\n", argv[i]);
+                return 2;
+            }
+            opt.slow_us_per_tick = (uint32_t)v;
+        } else if (!strcmp(a, "--no-report")) {
+            opt.report = false;
+        } else if (!strcmp(a, "--quiet")) {
+            opt.quiet = true;
+        } else if (!strcmp(a, "--help")) {
+            usage(stdout);
+            return 0;
+        } else if (a[0] == '-') {
+            fprintf(stderr, "ade-sil: unknown or incomplete option '%s' (try --help)\n", a);
+            return 2;
+        } else {
+            inputs[n_in++] = a;
+        }
+    }
+    signal(SIGINT, on_signal);
+    signal(SIGTERM, on_signal);
+    if (!strcmp(cmd, "run")) {
+        if (n_in != 1) {
+            fprintf(stderr, "ade-sil: run takes exactly one scenario file (try --help)\n");
+            return 2;
+        }
+        char stem[256], dir[1024];
+        if (!out) {
+            snprintf(dir, sizeof dir, "out/%s", stem_of(inputs[0], stem, sizeof stem));
+            out = dir;
+        }
+        opt.out_dir = out;
+        harness_result_t res;
+        const harness_status_t st = run_one(inputs[0], &opt, &res);
+        if (st != HARNESS_ERROR) {
+            printf("%s: %s, %zu/%zu expectations held, %.1f s simulated in %.2f s (%.0fx real time), "
+                   "flight bus %.1f %%, outputs in %s\n",
+                   inputs[0], st == HARNESS_PASS ? "PASS" : st == HARNESS_FAIL ? "FAIL" : "INTERRUPTED",
+                   res.expectations - res.failed, res.expectations, res.sim_s, res.wall_s, res.rtf,
+                   res.flight_load_percent, out);
+        }
+        free(inputs);
+        return exit_code(st);
+    }
+    /* suite: expand folders into their *.yaml files, sorted */
+    char **files = NULL;
+    size_t n_files = 0;
+    for (int i = 0; i < n_in; i++) {
+        struct stat st;
+        if (stat(inputs[i], &st) != 0) {
+            fprintf(stderr, "ade-sil: %s: %s\n", inputs[i], strerror(errno));
+            return 2;
+        }
+        if (S_ISDIR(st.st_mode)) {
+            DIR *d = opendir(inputs[i]);
+            struct dirent *e;
+            while (d && (e = readdir(d)) != NULL) {
+                const size_t l = strlen(e->d_name);
+                if (l > 5 && !strcmp(e->d_name + l - 5, ".yaml")) {
+                    files = realloc(files, (n_files + 1) * sizeof(*files));
+                    files[n_files] = malloc(strlen(inputs[i]) + l + 2);
+                    sprintf(files[n_files], "%s/%s", inputs[i], e->d_name);
+                    n_files++;
+                }
+            }
+            if (d) {
+                closedir(d);
+            }
+        } else {
+            files = realloc(files, (n_files + 1) * sizeof(*files));
+            files[n_files++] = strdup(inputs[i]);
+        }
+    }
+    if (n_files == 0) {
+        fprintf(stderr, "ade-sil: suite: no scenario files given or found\n");
+        return 2;
+    }
+    qsort(files, n_files, sizeof(*files), cmp_str);
+    const char *base = out ? out : "out/suite";
+    int worst = 0;
+    harness_result_t *results = calloc(n_files, sizeof(*results));
+    harness_status_t *status = calloc(n_files, sizeof(*status));
+    opt.quiet = true;
+    for (size_t i = 0; i < n_files && !g_stop; i++) {
+        char stem[256], dir[1024];
+        snprintf(dir, sizeof dir, "%s/%s", base, stem_of(files[i], stem, sizeof stem));
+        opt.out_dir = dir;
+        fprintf(stderr, "ade-sil: [%zu/%zu] %s\n", i + 1, n_files, files[i]);
+        status[i] = run_one(files[i], &opt, &results[i]);
+        const int code = exit_code(status[i]);
+        worst = code > worst ? code : worst;
+    }
+    printf("\n%-44s %-11s %-9s %9s %9s %8s\n", "scenario", "result", "expect", "sim_s", "wall_s", "rtf");
+    for (size_t i = 0; i < n_files; i++) {
+        const harness_result_t *r = &results[i];
+        const char *s = status[i] == HARNESS_PASS ? "PASS" : status[i] == HARNESS_FAIL ? "FAIL"
+                      : status[i] == HARNESS_INTERRUPTED ? "INTERRUPTED" : "ERROR";
+        char ex[32];
+        snprintf(ex, sizeof ex, "%zu/%zu", r->expectations - r->failed, r->expectations);
+        printf("%-44s %-11s %-9s %9.1f %9.2f %8.0f\n", files[i], s, ex, r->sim_s, r->wall_s, r->rtf);
+    }
+    printf("\nreports: %s/<scenario>/report.html\n", base);
+    for (size_t i = 0; i < n_files; i++) {
+        free(files[i]);
+    }
+    free(files);
+    free(results);
+    free(status);
+    free(inputs);
+    return g_stop ? 130 : worst;
+}

@@ -1,0 +1,115 @@
+/*
+ * expect.h — expectations of a SIL scenario, and their evaluation on the
+ * recorded signals (signals.h). Each entry of a scenario's `expect:` list:
+ *
+ *   - kind: <kind>          required, one of the kinds below
+ *     name: "..."           optional (default: the kind, plus the wheel)
+ *     window_s: [t0, t1]    optional (default the whole run); t1 may be "end"
+ *     expected: <number>    the value the kind is compared with
+ *     tolerance: <number>   absolute, in the kind's unit ...
+ *     tolerance_percent: p  ... and/or relative to |expected|; the larger applies
+ *     max: <number>         kinds that are an upper bound (drift, bus load,
+ *                           no_drive_before_steer) use max instead of expected
+ *     reference: {seed_rover: ..., seed_simulation: ..., truth: ...}   optional,
+ *                           reported only (the validation table of `make run`)
+ *
+ * Kinds (unit):
+ *   x, y, heading           pose at the end of the window (m, m, deg)
+ *   distance                path length of the rover origin over the window (m)
+ *   lateral_drift           largest distance of the origin from the straight line
+ *                           through its start along its start heading (m; max)
+ *   heading_change          unwrapped heading change over the window (deg)
+ *   radius                  radius of the circle fitted to the origin's path (m)
+ *   direction               direction of travel over the window, from the
+ *                           displacement, in the rover frame at the window start (deg)
+ *   steer                   mean steering angle over the window of each wheel
+ *                           (deg); `values: [6 numbers]` (FL FR ML MR RL RR) or
+ *                           `against: ik` (the OBC's commanded targets)
+ *   rate                    mean wheel rate, same (rad/s)
+ *   no_drive_before_steer   at each instant a wheel starts to drive (|rate| above
+ *                           `rate_threshold_radps`, default 0.01), the largest
+ *                           |steering angle - target| of the six wheels (deg; max)
+ *   flight_bus_load         measured flight-bus load over the run (%; max)
+ * steer and rate expand into one expectation per wheel.
+ */
+#ifndef EXPECT_H
+#define EXPECT_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "signals.h"
+#include "yaml_doc.h"
+
+typedef enum {
+    EXP_X = 0,
+    EXP_Y,
+    EXP_HEADING,
+    EXP_DISTANCE,
+    EXP_LATERAL_DRIFT,
+    EXP_HEADING_CHANGE,
+    EXP_RADIUS,
+    EXP_DIRECTION,
+    EXP_STEER,
+    EXP_RATE,
+    EXP_NO_DRIVE_BEFORE_STEER,
+    EXP_FLIGHT_BUS_LOAD,
+    EXP_KIND_COUNT
+} exp_kind_t;
+
+#define EXP_REF_MAX 64
+
+typedef struct {
+    char name[96];
+    exp_kind_t kind;
+    unsigned line, column;
+    double t0_s, t1_s;         /* t1 < 0: end of run */
+    bool upper_bound;          /* value <= max */
+    double expected;           /* or the max */
+    double tolerance;          /* absolute */
+    double tolerance_percent;
+    bool against_ik;
+    int wheel;                 /* steer / rate: 0..5 */
+    double rate_threshold_radps;
+    char ref_seed_rover[EXP_REF_MAX];
+    char ref_seed_simulation[EXP_REF_MAX];
+    char ref_truth[EXP_REF_MAX];
+} expect_t;
+
+typedef struct {
+    expect_t *items;
+    size_t count;
+} expect_list_t;
+
+/* Extra numbers a run provides that are not in the signals. */
+typedef struct {
+    double flight_bus_load_percent;
+} expect_context_t;
+
+typedef struct {
+    double value;
+    double expected;
+    double tolerance;          /* effective absolute tolerance (0 for bounds) */
+    bool pass;
+    double t0_s, t1_s;         /* effective window */
+    double fit_center_x_m, fit_center_y_m; /* radius kind only */
+} expect_result_t;
+
+const char *expect_kind_name(exp_kind_t k);
+const char *expect_unit(exp_kind_t k);
+
+/* Parses an `expect:` sequence (duration_s bounds the windows). */
+int expect_parse(const ydoc_t *doc, const ydoc_node_t *seq, double duration_s,
+                 expect_list_t *out, char *err, size_t errlen);
+
+void expect_list_free(expect_list_t *l);
+
+/* Evaluates one expectation on the recorded table. */
+void expect_eval(const expect_t *e, const sig_table_t *t, const expect_context_t *ctx,
+                 expect_result_t *r);
+
+/* Circle fitted to n points by least squares (Kasa); false if degenerate. */
+bool expect_fit_circle(const double *x, const double *y, size_t n, double *cx, double *cy,
+                       double *radius);
+
+#endif /* EXPECT_H */

@@ -1,0 +1,73 @@
+/*
+ * harness.h — one SIL run: the ODE plant, two ADE firmware instances and the
+ * OBC emulator, coupled over two simulated CAN buses in deterministic lockstep
+ * (DESIGN.md §4), with logs, signals, expectations and a summary.
+ *
+ * Each 1 ms tick k (t = k ms), in this order:
+ *   1. the plant node sends SENSORS_L, SENSORS_R (the readings at t), then
+ *      SIL_TICK(k) on the I/O bus;
+ *   2. each ADE takes the flight-bus frames that reached it and, on SIL_TICK,
+ *      runs exactly one ade_step (ade_port_sil.h), sends its flight frames and
+ *      then its MOTOR frame, the "done" of the tick;
+ *   3. the plant node collects both MOTOR frames of tick k (a missing one is a
+ *      deadline miss: the bridges of that ADE are switched off for the tick);
+ *   4. the OBC emulator steps (it does work only when its periods are due);
+ *   5. the plant advances 1 ms (in ODE sub-steps of rates.plant_step_ms) with
+ *      the motor commands of tick k;
+ *   6. every record period a row of signals is recorded.
+ * Both buses use the bit-timing model of bus_sim.h (flight: classic CAN
+ * 1 Mbit/s; I/O: CAN FD 1 Mbit/s arbitration, 5 Mbit/s data), so frame times
+ * in the logs, bus load and latencies are those of real buses. A run is a pure
+ * function of the scenario and the seed.
+ *
+ * Outputs in out_dir (created if missing): flight.log, io.log (candump -l),
+ * signals.csv, obc_events.csv, summary.json; the plots and report.html are
+ * made by sil/tools/report.py when the Python tools are installed. Every file
+ * is flushed and closed however the run ends (expectation failed, plant
+ * unstable, interrupted).
+ */
+#ifndef HARNESS_H
+#define HARNESS_H
+
+#include <signal.h>
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "scenario.h"
+
+typedef struct {
+    const char *out_dir;                 /* NULL: nothing written */
+    bool seed_given;
+    uint64_t seed;                       /* overrides the scenario's when seed_given */
+    bool progress;                       /* progress line on stderr */
+    bool report;                         /* run sil/tools/report.py at the end */
+    bool quiet;                          /* no expectation table on stdout */
+    uint32_t slow_us_per_tick;           /* sleep this long each tick (determinism checks) */
+    volatile sig_atomic_t *stop;         /* set asynchronously to end the run early */
+} harness_options_t;
+
+typedef enum {
+    HARNESS_PASS = 0,        /* every expectation held */
+    HARNESS_FAIL = 1,        /* the run completed, an expectation failed */
+    HARNESS_ERROR = 2,       /* the run could not be set up or completed */
+    HARNESS_INTERRUPTED = 3
+} harness_status_t;
+
+typedef struct {
+    harness_status_t status;
+    size_t expectations, failed;
+    double sim_s, wall_s, rtf;
+    double flight_load_percent, io_load_percent;
+    uint64_t deadline_misses;
+} harness_result_t;
+
+void harness_options_default(harness_options_t *o);
+
+/* Runs sc. Returns the status (also in res); on HARNESS_ERROR err has one line. */
+harness_status_t harness_run(const scenario_t *sc, const harness_options_t *opt, harness_result_t *res,
+                             char *err, size_t errlen);
+
+#define ADE_SIL_VERSION "0.1.0"
+
+#endif /* HARNESS_H */

@@ -1,0 +1,61 @@
+/*
+ * signals.h — the signals a SIL run records (one row per record period), kept
+ * in memory for the expectations and written to signals.csv as they come, so
+ * the file is complete up to the last recorded sample whatever stops the run.
+ *
+ * CSV columns (header row first; select by name, more may be added at the end):
+ *   t_s, x_m, y_m, z_m, heading_rad, roll_rad, pitch_rad, cm_x_m, cm_y_m,
+ *   bogie_l_rad, bogie_r_rad, bogie_rear_rad,
+ *   then per wheel W in FL FR ML MR RL RR:
+ *   steer_W_rad, steer_ref_W_rad, rate_W_radps, rate_ref_W_radps,
+ *   drv_current_W_a, str_current_W_a,
+ *   then seq_state (0 INIT 1 STOP 2 STEER 3 MOVE 4 BRAKE 5 REALIGN).
+ * x..pitch are plant truth of the rover-frame origin (centre of the middle
+ * axle); heading_rad is unwrapped (continuous through ±pi); *_ref are the
+ * targets the OBC commanded. No wall-clock column: the file is a pure
+ * function of the scenario and the seed.
+ */
+#ifndef SIGNALS_H
+#define SIGNALS_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#define SIG_WHEELS 6
+
+typedef struct {
+    double t_s;
+    double x_m, y_m, z_m;
+    double heading_rad, roll_rad, pitch_rad;
+    double cm_x_m, cm_y_m;
+    double bogie_rad[3];
+    double steer_rad[SIG_WHEELS], steer_ref_rad[SIG_WHEELS];
+    double rate_radps[SIG_WHEELS], rate_ref_radps[SIG_WHEELS];
+    double drv_current_a[SIG_WHEELS], str_current_a[SIG_WHEELS];
+    int seq_state;
+} sig_row_t;
+
+typedef struct {
+    sig_row_t *rows;
+    size_t n, cap;
+    FILE *csv;
+    int error;
+} sig_table_t;
+
+extern const char *const SIG_WHEEL_NAMES[SIG_WHEELS];
+
+/* Opens csv_path (NULL: memory only) and writes the header. 0 or -1 (errno). */
+int sig_open(sig_table_t *t, const char *csv_path);
+
+/* Appends a row (heading must already be unwrapped by the caller). 0 or -1. */
+int sig_append(sig_table_t *t, const sig_row_t *row);
+
+int sig_flush(sig_table_t *t);
+
+/* Flushes and closes the CSV and frees the rows. */
+int sig_close(sig_table_t *t);
+
+/* Index of the first row with t_s >= t (n if none). */
+size_t sig_index_at(const sig_table_t *t, double t_s);
+
+#endif /* SIGNALS_H */
