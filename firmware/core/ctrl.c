@@ -1,0 +1,201 @@
+/* ctrl.c - per-axis current controller (see ctrl.h). */
+#include "ctrl.h"
+
+#include <float.h>
+#include <math.h>
+
+#define CTRL_TWO_PI 6.28318530717958647692f
+
+static bool ctl_is_finite(float x)
+{
+    return (x >= -FLT_MAX) && (x <= FLT_MAX);
+}
+
+static bool non_negative(float x)
+{
+    return ctl_is_finite(x) && (x >= 0.0f);
+}
+
+static int8_t ctl_sign(float x)
+{
+    int8_t s = 0;
+    if (x > 0.0f) {
+        s = 1;
+    } else if (x < 0.0f) {
+        s = -1;
+    } else {
+        /* zero has no direction */
+    }
+    return s;
+}
+
+static float ctl_clamp_abs(float x, float limit)
+{
+    if (x > limit) {
+        return limit;
+    }
+    if (x < -limit) {
+        return -limit;
+    }
+    return x;
+}
+
+float ctrl_lpf_alpha(float f_hz, float dt_s)
+{
+    if (!(f_hz > 0.0f) || !(dt_s > 0.0f)) {
+        return 1.0f;
+    }
+    return 1.0f - expf(-CTRL_TWO_PI * f_hz * dt_s);
+}
+
+static bool config_ok(const ctrl_config_t *cfg, float dt_s)
+{
+    float nyquist_hz = 0.5f / dt_s;
+    return non_negative(cfg->kp_a_per_radps) && non_negative(cfg->ki_a_per_rad) &&
+           non_negative(cfg->kd_a_per_radps2) && non_negative(cfg->w_rate) &&
+           non_negative(cfg->w_pos_per_s) && non_negative(cfg->rate_lpf_hz) &&
+           (cfg->rate_lpf_hz < nyquist_hz) && non_negative(cfg->pos_lpf_hz) &&
+           (cfg->pos_lpf_hz < nyquist_hz) && non_negative(cfg->integ_limit_a) &&
+           ctl_is_finite(cfg->out_limit_a) && (cfg->out_limit_a > 0.0f) &&
+           ctl_is_finite(cfg->fb_w_rate) && ctl_is_finite(cfg->fb_w_pos_per_s) &&
+           non_negative(cfg->fb_deadband_radps) && non_negative(cfg->kick_max_s) &&
+           ctl_is_finite(cfg->kick_end_radps) && (cfg->kick_end_radps > 0.0f);
+}
+
+bool ctrl_init(ctrl_t *c, const ctrl_config_t *cfg, float dt_s)
+{
+    bool ok = ctl_is_finite(dt_s) && (dt_s > 0.0f) && config_ok(cfg, dt_s);
+    c->dt_s = (ctl_is_finite(dt_s) && (dt_s > 0.0f)) ? dt_s : 1.0e-3f;
+    if (ok) {
+        c->cfg = *cfg;
+    } else {
+        /* Safe fallback: every gain and current 0, so the output stays 0. */
+        c->cfg = (ctrl_config_t){ 0 };
+        c->cfg.out_limit_a = 1.0e-3f;
+        c->cfg.kick_end_radps = 1.0f;
+    }
+    c->alpha_rate = ctrl_lpf_alpha(c->cfg.rate_lpf_hz, c->dt_s);
+    c->alpha_pos = ctrl_lpf_alpha(c->cfg.pos_lpf_hz, c->dt_s);
+    float steps = ceilf(c->cfg.kick_max_s / c->dt_s);
+    c->kick_max_steps = (steps < 1.0e9f) ? (uint32_t)steps : 1000000000u;
+    ctrl_reset(c);
+    return ok;
+}
+
+void ctrl_reset(ctrl_t *c)
+{
+    c->rate_err_f = 0.0f;
+    c->pos_err_f = 0.0f;
+    c->prev_err = 0.0f;
+    c->integ_a = 0.0f;
+    c->primed = false;
+    c->boost_sign = 0;
+    c->kick_dir = 0;
+    c->kick_armed = false;
+    c->kick_active = false;
+    c->kick_steps = 0u;
+}
+
+void ctrl_arm_kick(ctrl_t *c, int8_t dir)
+{
+    c->kick_dir = ctl_sign((float)dir);
+    c->kick_armed = (c->kick_dir != 0) && (c->kick_max_steps > 0u);
+    c->kick_active = false;
+    c->kick_steps = 0u;
+}
+
+/* Dead band with hysteresis (ctrl.h step 4). */
+static float friction_boost(ctrl_t *c, float arg_radps, float keepgoing_a)
+{
+    float db = c->cfg.fb_deadband_radps;
+    int8_t s = ctl_sign(arg_radps);
+    float mag = fabsf(arg_radps);
+    if ((mag >= db) && (s != 0)) {
+        c->boost_sign = s;
+    } else if ((mag < (0.5f * db)) || (s != c->boost_sign)) {
+        c->boost_sign = 0;
+    } else {
+        /* Between db/2 and db on the same side: keep the boost as it was. */
+    }
+    return (float)c->boost_sign * keepgoing_a;
+}
+
+/* Kick-start state machine (ctrl.h step 6); true while it overrides. */
+static bool kick_update(ctrl_t *c, float rate_ref_radps, float rate_meas_radps)
+{
+    float dir = (float)c->kick_dir;
+    if (c->kick_armed && !c->kick_active && ((rate_ref_radps * dir) > 0.0f)) {
+        if ((rate_meas_radps * dir) < c->cfg.kick_end_radps) {
+            c->kick_active = true;
+            c->kick_steps = 0u;
+        } else {
+            c->kick_armed = false;
+        }
+    }
+    if (c->kick_active) {
+        if (((rate_meas_radps * dir) >= c->cfg.kick_end_radps) ||
+            (c->kick_steps >= c->kick_max_steps)) {
+            c->kick_active = false;
+            c->kick_armed = false;
+        } else {
+            c->kick_steps++;
+        }
+    }
+    return c->kick_active;
+}
+
+void ctrl_step(ctrl_t *c, const ctrl_in_t *in, ctrl_out_t *out)
+{
+    const ctrl_config_t *k = &c->cfg;
+    float rate_err = in->rate_ref_radps - in->rate_meas_radps;
+    if (!c->primed) {
+        c->rate_err_f = rate_err;
+        c->pos_err_f = in->pos_err_rad;
+    } else {
+        c->rate_err_f += c->alpha_rate * (rate_err - c->rate_err_f);
+        c->pos_err_f += c->alpha_pos * (in->pos_err_rad - c->pos_err_f);
+    }
+    float e = (k->w_rate * c->rate_err_f) + (k->w_pos_per_s * c->pos_err_f);
+    float de = c->primed ? ((e - c->prev_err) / c->dt_s) : 0.0f;
+    c->prev_err = e;
+    c->primed = true;
+
+    float boost = friction_boost(c, (k->fb_w_rate * in->rate_ref_radps) +
+                                        (k->fb_w_pos_per_s * c->pos_err_f),
+                                 in->keepgoing_a);
+    float u = (k->kp_a_per_radps * e) + c->integ_a + (k->kd_a_per_radps2 * de) + boost;
+    float limited = ctl_clamp_abs(u, k->out_limit_a);
+    bool saturated = (u > k->out_limit_a) || (u < -k->out_limit_a);
+    bool kick = kick_update(c, in->rate_ref_radps, in->rate_meas_radps);
+
+    /* Conditional integration: stop integrating while the output is clipped
+     * and the error pushes the same way; the kick freezes it too. */
+    bool winding = saturated && ((u * e) > 0.0f);
+    if (!kick && !winding) {
+        c->integ_a = ctl_clamp_abs(c->integ_a + (k->ki_a_per_rad * e * c->dt_s), k->integ_limit_a);
+    }
+
+    float cmd = limited;
+    if (kick) {
+        float kick_a = (in->kick_a < k->out_limit_a) ? in->kick_a : k->out_limit_a;
+        cmd = (float)c->kick_dir * ((kick_a > 0.0f) ? kick_a : 0.0f);
+    }
+    out->current_a = cmd;
+    ctrl_hbridge(cmd, k->invert_output, &out->magnitude_a, &out->dir_positive);
+    out->saturated = saturated;
+    out->kick_active = kick;
+    out->boost_a = boost;
+    out->error_radps = e;
+}
+
+void ctrl_hbridge(float current_a, bool invert, float *magnitude_a, bool *dir_positive)
+{
+    float i = invert ? -current_a : current_a;
+    *magnitude_a = fabsf(i);
+    *dir_positive = !(i < 0.0f);
+}
+
+float ctrl_integrator_a(const ctrl_t *c)
+{
+    return c->integ_a;
+}

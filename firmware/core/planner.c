@@ -1,0 +1,333 @@
+/* planner.c - online trapezoidal path planner (see planner.h). */
+#include "planner.h"
+
+#include <float.h>
+#include <math.h>
+
+/* Above this many braking steps the integer-exact inverse of D(v) is no longer
+ * representable in float; the continuous formula is then exact enough, since
+ * the braking decision only becomes critical in the last few steps. */
+#define PLANNER_EXACT_STEPS_MAX 1.0e6f
+
+/* Rounding allowance of the landing test, as a fraction of one acceleration
+ * step (see step_position). */
+#define PLANNER_LANDING_SLACK 0.25f
+
+static bool pl_is_finite(float x)
+{
+    return (x >= -FLT_MAX) && (x <= FLT_MAX);
+}
+
+static bool pl_limits_ok(float rate_max_radps, float accel_max_radps2)
+{
+    return pl_is_finite(rate_max_radps) && pl_is_finite(accel_max_radps2) &&
+           (rate_max_radps > 0.0f) && (accel_max_radps2 > 0.0f);
+}
+
+static float pl_sign_of(float x)
+{
+    return (x < 0.0f) ? -1.0f : 1.0f;
+}
+
+static float pl_clamp_abs(float x, float limit)
+{
+    if (x > limit) {
+        return limit;
+    }
+    if (x < -limit) {
+        return -limit;
+    }
+    return x;
+}
+
+float planner_braking_distance_rad(float rate_radps, float accel_radps2, float dt_s)
+{
+    if (!pl_is_finite(rate_radps) || !pl_is_finite(accel_radps2) || !pl_is_finite(dt_s) ||
+        (accel_radps2 <= 0.0f) || (dt_s <= 0.0f) || (rate_radps <= 0.0f)) {
+        return 0.0f;
+    }
+    float dv = accel_radps2 * dt_s;
+    float n = floorf(rate_radps / dv);
+    /* sum_{j=0..n} (v - j*dv) = (n+1) * (v - n*dv/2), the rates of the n+1
+     * steps it takes to come to rest, each held for dt. */
+    return dt_s * (n + 1.0f) * (rate_radps - (0.5f * n * dv));
+}
+
+/*
+ * Largest rate v >= 0 whose discrete braking distance D(v) (planner.h) fits in
+ * distance d. D is piecewise linear in v: for v = (n + f)*dv with 0 <= f < 1,
+ * D = dt*dv*(n + 1)*(n/2 + f). In units of E = d/(dt*dv) the break points are
+ * the triangular numbers n(n+1)/2, so n comes from the quadratic formula and is
+ * corrected by one either way for rounding.
+ */
+static float rate_cap_for_distance(float d_rad, float dv, float dt_s)
+{
+    float e = d_rad / (dv * dt_s);
+    if (e < 1.0f) {
+        return d_rad / dt_s;
+    }
+    float n = floorf(0.5f * (sqrtf(1.0f + (8.0f * e)) - 1.0f));
+    if (n > PLANNER_EXACT_STEPS_MAX) {
+        return n * dv;
+    }
+    if ((0.5f * n * (n + 1.0f)) > e) {
+        n -= 1.0f;
+    }
+    if ((0.5f * (n + 1.0f) * (n + 2.0f)) <= e) {
+        n += 1.0f;
+    }
+    float f = (e - (0.5f * n * (n + 1.0f))) / (n + 1.0f);
+    if (f < 0.0f) {
+        f = 0.0f;
+    }
+    if (f > 1.0f) {
+        f = 1.0f;
+    }
+    return (n + f) * dv;
+}
+
+bool planner_init(planner_t *pl, float dt_s, float rate_max_radps, float accel_max_radps2)
+{
+    bool ok = pl_is_finite(dt_s) && (dt_s > 0.0f) && pl_limits_ok(rate_max_radps, accel_max_radps2);
+    pl->mode = PLANNER_MODE_POSITION;
+    pl->dt_s = ok ? dt_s : 1.0e-3f;
+    pl->target = 0.0f;
+    pl->remaining_rad = 0.0f;
+    pl->rate_radps = 0.0f;
+    pl->rate_max_radps = ok ? rate_max_radps : 1.0f;
+    pl->accel_max_radps2 = ok ? accel_max_radps2 : 1.0f;
+    pl->done = true;
+    return ok;
+}
+
+bool planner_reset(planner_t *pl, float pos_rad, float rate_radps)
+{
+    if (!pl_is_finite(pos_rad) || !pl_is_finite(rate_radps)) {
+        return false;
+    }
+    float rate = pl_clamp_abs(rate_radps, pl->rate_max_radps);
+    pl->rate_radps = rate;
+    pl->remaining_rad = 0.0f;
+    switch (pl->mode) {
+    case PLANNER_MODE_RATE:
+        pl->target = rate;
+        pl->done = true;
+        break;
+    case PLANNER_MODE_POSITION:
+    default:
+        pl->mode = PLANNER_MODE_POSITION;
+        pl->target = pos_rad;
+        pl->done = !((rate > 0.0f) || (rate < 0.0f));
+        break;
+    }
+    return true;
+}
+
+bool planner_set_position_target(planner_t *pl, float target_rad, float from_pos_rad,
+                                 float rate_max_radps, float accel_max_radps2)
+{
+    if (!pl_is_finite(target_rad) || !pl_is_finite(from_pos_rad) ||
+        !pl_limits_ok(rate_max_radps, accel_max_radps2)) {
+        return false;
+    }
+    if (pl->mode == PLANNER_MODE_POSITION) {
+        /* Shift by the change of target so an unchanged target keeps the
+         * remaining distance bit for bit. */
+        pl->remaining_rad += target_rad - pl->target;
+    } else {
+        pl->mode = PLANNER_MODE_POSITION;
+        pl->remaining_rad = target_rad - from_pos_rad;
+    }
+    pl->target = target_rad;
+    pl->rate_max_radps = rate_max_radps;
+    pl->accel_max_radps2 = accel_max_radps2;
+    pl->done = false;
+    return true;
+}
+
+bool planner_set_rate_target(planner_t *pl, float target_radps, float rate_max_radps,
+                             float accel_max_radps2)
+{
+    if (!pl_is_finite(target_radps) || !pl_limits_ok(rate_max_radps, accel_max_radps2)) {
+        return false;
+    }
+    pl->mode = PLANNER_MODE_RATE;
+    pl->remaining_rad = 0.0f;
+    pl->rate_max_radps = rate_max_radps;
+    pl->accel_max_radps2 = accel_max_radps2;
+    pl->target = pl_clamp_abs(target_radps, rate_max_radps);
+    pl->done = false;
+    return true;
+}
+
+bool planner_stop(planner_t *pl, float decel_radps2)
+{
+    if (!pl_is_finite(decel_radps2) || (decel_radps2 <= 0.0f)) {
+        return false;
+    }
+    pl->accel_max_radps2 = decel_radps2;
+    switch (pl->mode) {
+    case PLANNER_MODE_RATE:
+        pl->target = 0.0f;
+        break;
+    case PLANNER_MODE_POSITION:
+    default: {
+        pl->mode = PLANNER_MODE_POSITION;
+        float pos = pl->target - pl->remaining_rad;
+        float s = pl_sign_of(pl->rate_radps);
+        float dv = decel_radps2 * pl->dt_s;
+        /* The next step already brakes to |v| - dv, so the stop point is the
+         * braking distance from that rate, not from the present one. */
+        float d = planner_braking_distance_rad(fabsf(pl->rate_radps) - dv, decel_radps2,
+                                               pl->dt_s);
+        pl->remaining_rad = s * d;
+        pl->target = pos + pl->remaining_rad;
+        break;
+    }
+    }
+    pl->done = false;
+    return true;
+}
+
+static void step_rate(planner_t *pl)
+{
+    float dv = pl->accel_max_radps2 * pl->dt_s;
+    float target = pl_clamp_abs(pl->target, pl->rate_max_radps);
+    float diff = target - pl->rate_radps;
+    if (fabsf(diff) <= dv) {
+        pl->rate_radps = target;
+        pl->done = true;
+    } else {
+        pl->rate_radps += pl_sign_of(diff) * dv;
+        pl->done = false;
+    }
+}
+
+static void step_position(planner_t *pl)
+{
+    float dt = pl->dt_s;
+    float dv = pl->accel_max_radps2 * dt;
+    /* On the target the "towards" direction is the present motion, so a rate
+     * left over after landing counts as arriving, not as leaving. */
+    float r = pl->remaining_rad;
+    float s = (r > 0.0f) ? 1.0f : ((r < 0.0f) ? -1.0f : pl_sign_of(pl->rate_radps));
+    float d = fabsf(r);
+    float u = s * pl->rate_radps; /* rate towards the target, < 0 if moving away */
+
+    /* The target is within one step at a rate from which the next step can
+     * stop (u_land <= dv) and that is reachable from u: land on it exactly.
+     * On the exact discrete braking sequence u_land is one acceleration step
+     * below u; float rounding of the remaining distance (its ulp at ~1 rad is
+     * ~1e-7, a sizeable fraction of a*dt^2) can put it a little lower, which
+     * the slack accepts rather than overshoot. The reported rate is kept
+     * within one acceleration step of the last one, so both limits hold; any
+     * rate left over decays on the following steps with the position held. */
+    float u_land = d / dt;
+    if ((u_land <= dv) && (u_land <= (u + dv)) &&
+        (u_land >= (u - (dv * (1.0f + PLANNER_LANDING_SLACK))))) {
+        float lo = u - dv;
+        float u_rep = (u_land < lo) ? lo : u_land;
+        pl->remaining_rad = 0.0f;
+        pl->rate_radps = s * u_rep;
+        pl->done = !((u_rep > 0.0f) || (u_rep < 0.0f));
+        return;
+    }
+
+    /* Braking reserve for float rounding: every step rounds the remaining
+     * distance by up to eps*d/2, and the cap below only corrects errors that
+     * lengthen it, so the braking decision keeps back eps*d*(steps + 4), a
+     * bound on what the remaining braking steps can lose. It vanishes near the
+     * target, where the landing test takes over. */
+    float steps_to_stop = 0.0f;
+    if (u > 0.0f) {
+        steps_to_stop = u / dv;
+    }
+    float reserve = FLT_EPSILON * d * (steps_to_stop + 4.0f);
+    float u_des = rate_cap_for_distance(d - reserve, dv, dt);
+    if (u_des > pl->rate_max_radps) {
+        u_des = pl->rate_max_radps;
+    }
+    /* Move towards u_des by at most one acceleration step. */
+    float u_new = u_des;
+    if ((u + dv) < u_des) {
+        u_new = u + dv;
+    } else if ((u - dv) > u_des) {
+        u_new = u - dv;
+    } else {
+        /* u_des is within one step: take it. */
+    }
+    pl->rate_radps = s * u_new;
+    pl->remaining_rad -= s * u_new * dt;
+    pl->done = false;
+}
+
+void planner_step(planner_t *pl)
+{
+    switch (pl->mode) {
+    case PLANNER_MODE_RATE:
+        step_rate(pl);
+        break;
+    case PLANNER_MODE_POSITION:
+        step_position(pl);
+        break;
+    default:
+        /* Corrupted mode: fall back to holding the reference at rest. */
+        pl->mode = PLANNER_MODE_POSITION;
+        pl->rate_radps = 0.0f;
+        pl->remaining_rad = 0.0f;
+        pl->done = true;
+        break;
+    }
+}
+
+float planner_pos_rad(const planner_t *pl)
+{
+    return (pl->mode == PLANNER_MODE_POSITION) ? (pl->target - pl->remaining_rad) : 0.0f;
+}
+
+float planner_rate_radps(const planner_t *pl)
+{
+    return pl->rate_radps;
+}
+
+float planner_step_travel_rad(const planner_t *pl)
+{
+    return pl->rate_radps * pl->dt_s;
+}
+
+bool planner_done(const planner_t *pl)
+{
+    return pl->done;
+}
+
+bool planner_rest_to_rest(float h_rad, float rate_max_radps, float accel_max_radps2,
+                          float lambda, planner_rtr_t *out)
+{
+    out->duration_s = 0.0f;
+    out->accel_radps2 = 0.0f;
+    out->peak_rate_radps = 0.0f;
+    out->accel_time_s = 0.0f;
+    if (!pl_is_finite(h_rad) || !pl_is_finite(rate_max_radps) || !pl_is_finite(accel_max_radps2) ||
+        !pl_is_finite(lambda) || (rate_max_radps <= 0.0f) || !(lambda > 0.0f) ||
+        (lambda > 0.5f)) {
+        return false;
+    }
+    float h = fabsf(h_rad);
+    if (!(h > 0.0f)) {
+        return true;
+    }
+    float c_v = 1.0f / (1.0f - lambda);
+    float c_a = 1.0f / (lambda * (1.0f - lambda));
+    float t = h * c_v / rate_max_radps;
+    if (accel_max_radps2 > 0.0f) {
+        float t_a = sqrtf(h * c_a / accel_max_radps2);
+        if (t_a > t) {
+            t = t_a;
+        }
+    }
+    out->duration_s = t;
+    out->accel_radps2 = h * c_a / (t * t);
+    out->peak_rate_radps = h * c_v / t;
+    out->accel_time_s = lambda * t;
+    return true;
+}

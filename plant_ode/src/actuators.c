@@ -1,0 +1,68 @@
+/* actuators.c — see actuators.h for the model. */
+#include "actuators.h"
+
+#include <math.h>
+
+int actuator_check_command(const plant_motor_cmd_t *cmd)
+{
+    if (!isfinite(cmd->current_a) || cmd->current_a < 0.0 || cmd->direction > 1U ||
+        cmd->enable > 1U) {
+        return PLANT_EARG;
+    }
+    return PLANT_OK;
+}
+
+double actuator_current_a(const rover_actuator_t *a, const plant_motor_cmd_t *cmd)
+{
+    if (cmd->enable == 0U) {
+        return 0.0;
+    }
+    double mag = fmin(cmd->current_a, a->current_limit_a);
+    return cmd->direction != 0U ? mag : -mag;
+}
+
+void actuator_eval(const rover_actuator_t *a, const plant_motor_cmd_t *cmd,
+                   double joint_rate_radps, actuator_out_t *out)
+{
+    double n = a->gear_ratio;
+    double eta_n = a->efficiency * n;
+    double motor_rate = n * joint_rate_radps;
+    out->current_a = actuator_current_a(a, cmd);
+    double drive = a->torque_constant_nm_per_a * out->current_a -
+                   a->viscous_friction_nms_per_rad * motor_rate;
+    double speed = fabs(motor_rate);
+    if (speed >= ACTUATOR_KINETIC_FACTOR * a->stiction_rate_radps) {
+        /* Clearly moving: Coulomb friction cannot reverse the motion within
+         * a step, so it is an explicit torque and costs no constraint row. */
+        drive -= copysign(a->coulomb_friction_nm, motor_rate);
+        out->friction_limit_nm = 0.0;
+        out->at_rest = false;
+        out->moving = true;
+    } else {
+        double tau_f = speed < a->stiction_rate_radps
+                           ? fmax(a->detent_torque_nm, a->coulomb_friction_nm)
+                           : a->coulomb_friction_nm;
+        out->friction_limit_nm = eta_n * tau_f;
+        out->at_rest = speed < a->stiction_rate_radps;
+        out->moving = false;
+    }
+    out->torque_nm = eta_n * drive;
+}
+
+double actuator_hold_rate_radps(const rover_actuator_t *a, double angle_rad, double hold_rad)
+{
+    double limit = 0.5 * a->stiction_rate_radps / a->gear_ratio;
+    double v = -(angle_rad - hold_rad) / ACTUATOR_HOLD_TAU_S;
+    return fmax(-limit, fmin(limit, v));
+}
+
+double actuator_reflected_inertia_kgm2(const rover_actuator_t *a)
+{
+    return a->gear_ratio * a->gear_ratio * a->rotor_inertia_kgm2;
+}
+
+double thermal_step_c(double temp_c, double power_w, double ambient_c, double r_th_k_per_w,
+                      double tau_s, double dt_s)
+{
+    return temp_c + dt_s * (power_w * r_th_k_per_w - (temp_c - ambient_c)) / tau_s;
+}

@@ -1,0 +1,60 @@
+/*
+ * plant_internal.h — the plant object shared by the plant's own sources.
+ * Not part of the API: use plant.h.
+ */
+#ifndef PLANT_INTERNAL_H
+#define PLANT_INTERNAL_H
+
+#include <ode/ode.h>
+
+#include "actuators.h"
+#include "noise.h"
+#include "plant.h"
+#include "terrain.h"
+
+enum { BOGIE_LEFT = 0, BOGIE_RIGHT = 1, BOGIE_REAR = 2, N_BOGIES = 3 };
+
+struct plant {
+    rover_config_t cfg;
+    plant_options_t opt;
+    terrain_t terrain;
+    dWorldID world;
+    dJointGroupID contact_group;
+    dBodyID body;
+    dBodyID bogie[N_BOGIES];
+    dBodyID wheel[PLANT_WHEELS];
+    dGeomID wheel_geom[PLANT_WHEELS];
+    dJointID pivot[N_BOGIES];
+    dJointID wheel_joint[PLANT_WHEELS]; /* hinge-2: axis 1 steering, axis 2 axle */
+    dJointID stand;                     /* fixed joint when opt.body_fixed */
+    dJointFeedback feedback[PLANT_WHEELS][PLANT_MAX_CONTACTS_PER_WHEEL];
+    dContactGeom contact_geom[PLANT_WHEELS][PLANT_MAX_CONTACTS_PER_WHEEL];
+    int n_contacts[PLANT_WHEELS];
+    unsigned long ode_rand_state; /* ODE's global generator, saved per plant */
+    bool ode_initialised;
+    noise_rng_t rng;
+    double time_s;
+    double wheel_raw_prev_rad[PLANT_WHEELS]; /* last ODE angle 2, for unwrapping */
+    double wheel_angle_rad[PLANT_WHEELS];    /* unwrapped, relative to the bogie */
+    double temperature_c[PLANT_WHEELS];
+    bool drive_holding[PLANT_WHEELS]; /* detent engaged at drive_hold_rad */
+    bool steer_holding[PLANT_WHEELS];
+    double drive_hold_rad[PLANT_WHEELS];
+    double steer_hold_rad[PLANT_WHEELS];
+    actuator_out_t drive_out[PLANT_WHEELS];
+    actuator_out_t steer_out[PLANT_WHEELS];
+    plant_truth_t truth;
+    plant_sensors_t sensors;
+};
+
+/* Which bogie carries wheel w. */
+int rover_bogie_of_wheel(int w);
+
+/* Creates bodies, joints and wheel geoms of the rover at its nominal
+ * configuration, then places it on the terrain as pose asks. */
+int rover_build(plant_t *p, const plant_pose_t *pose, char *err, size_t errlen);
+
+/* Recomputes p->truth from the ODE state (contacts from the last step). */
+void plant_update_truth(plant_t *p);
+
+#endif

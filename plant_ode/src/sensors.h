@@ -1,0 +1,29 @@
+/*
+ * sensors.h — quantisation of the plant's truth into the raw values the ADE
+ * reads. Pure functions; the noise values are drawn by the caller so that the
+ * number of draws per step never depends on the data.
+ */
+#ifndef PLANT_SENSORS_H
+#define PLANT_SENSORS_H
+
+#include <stdint.h>
+
+#include "noise.h"
+#include "plant.h"
+
+/* Incremental encoder: floor(θ_m·cpr/2π) modulo 2^16 (two's-complement wrap,
+ * so negative angles count down from 65535). */
+uint16_t sensor_encoder_counts(double motor_angle_rad, uint32_t counts_per_rev);
+
+/* Potentiometer ADC: round(zero + per_rad·θ) + noise, clamped to 0..2^bits−1. */
+uint16_t sensor_pot_counts(double joint_angle_rad, const rover_sensors_t *s, int32_t noise_counts);
+
+/* round(v) saturated to int16. NaN gives 0. */
+int16_t sensor_sat_i16(double v);
+
+/* Fills every sensor of out from the truth, drawing noise from rng. */
+void sensors_sample(const rover_config_t *cfg, const plant_truth_t *truth,
+                    const double wheel_angle_rel_rad[PLANT_WHEELS], noise_rng_t *rng,
+                    plant_sensors_t *out);
+
+#endif

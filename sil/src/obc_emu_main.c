@@ -1,0 +1,396 @@
+/* obc_emu_main.c — the obc-emu command line: ik, check, sim (see usage()). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ik.h"
+#include "obc_emu.h"
+#include "obc_script.h"
+#include "obc_sim.h"
+#include "rover_config.h"
+#include "rover_loco.h"
+
+#define EXIT_OK 0
+#define EXIT_BAD_INPUT 1
+#define EXIT_USAGE 2
+#define ERR_MAX 1024
+#define DEG_TO_RAD (M_PI / 180.0)
+
+static const char USAGE[] =
+    "usage: obc-emu <command> [arguments]\n"
+    "\n"
+    "The OBC emulator of ade-sil: plays CAN command scripts (YAML) on the flight bus,\n"
+    "hosts the locomotion sequencer, and commands the two ADEs.\n"
+    "\n"
+    "commands:\n"
+    "  ik --rover <exomars|ivbb|path.yaml> <manoeuvre> [--param value ...]\n"
+    "      Prints the wheel commands of one manoeuvre as one JSON object\n"
+    "      {\"steer_rad\": [6], \"rate_radps\": [6]} in the wheel order FL FR ML MR RL RR.\n"
+    "      Manoeuvres and their parameters:\n"
+    "        ackermann           --speed M_S --heading-deg D\n"
+    "        generic-ackermann   --icr-x M --icr-y M --speed M_S [--control-x M --control-y M]\n"
+    "        point-turn          --rate-deg-s D\n"
+    "        generic-point-turn  --icr-x M --icr-y M --rate-deg-s D\n"
+    "        crab                --speed M_S --angle-deg D\n"
+    "        straight            --speed M_S\n"
+    "        stop\n"
+    "      Signs: positive speed moves the rover (generic Ackermann: the control point,\n"
+    "      default the origin) forward; positive heading turns left; positive rate turns\n"
+    "      counter-clockwise seen from above; positive crab angle moves towards +y.\n"
+    "      ackermann takes its speed at the CM or at the front virtual wheel, as the rover\n"
+    "      file says (locomotion.ackermann_speed_at: ExoMars cm, IVBB virtual_wheel).\n"
+    "      A command beyond a rover limit is executed at the limit; each clamp prints one\n"
+    "      'warning:' line on stderr.\n"
+    "\n"
+    "  check <script.yaml>\n"
+    "      Validates a script: schema, times, ranges, DBC message and signal names, the\n"
+    "      rover file, and every manoeuvre against the rover's IK. Prints 'ok' on stdout.\n"
+    "\n"
+    "  sim <script.yaml> [--out DIR]\n"
+    "      Plays the script in-process against two ADE firmware instances whose axes are\n"
+    "      closed around a simple DC motor + gearbox + inertia model (no ground, no ODE):\n"
+    "      a quick look at the steer-then-drive sequence. Writes DIR/flight.log (candump -l,\n"
+    "      every flight-bus frame, simulated time, interface 'flight'), DIR/obc_events.csv\n"
+    "      and DIR/obc_wheels.csv (targets and measurements per OBC period).\n"
+    "      DIR defaults to out/obc-sim.\n"
+    "\n"
+    "  --can IF <script.yaml>\n"
+    "      (reserved) play the script over a SocketCAN interface; not available yet.\n"
+    "\n"
+    "  -h, --help    this text\n"
+    "\n"
+    "Script format: see sil/scripts/example.yaml and sil/src/obc_script.h.\n"
+    "Rover names are looked up in $ADE_SIL_ROOT/sil/rovers/ (default ./sil/rovers/).\n"
+    "\n"
+    "exit status: 0 ok, 1 bad input (one line 'file:line:col: message' on stderr),\n"
+    "2 usage error.\n";
+
+static int usage_error(const char *fmt, const char *arg)
+{
+    fprintf(stderr, "obc-emu: ");
+    fprintf(stderr, fmt, arg);
+    fprintf(stderr, "\n(obc-emu --help for usage)\n");
+    return EXIT_USAGE;
+}
+
+/* ------------------------------------------------------------------ ik */
+
+typedef enum { O_SPEED, O_HEADING, O_ICR_X, O_ICR_Y, O_CTRL_X, O_CTRL_Y, O_RATE, O_ANGLE,
+               O_COUNT } ik_opt_t;
+
+static const char *const IK_OPTS[O_COUNT] = { "--speed", "--heading-deg", "--icr-x",
+                                              "--icr-y", "--control-x",   "--control-y",
+                                              "--rate-deg-s", "--angle-deg" };
+
+/* Required and optional options of each manoeuvre, as bit masks over ik_opt_t. */
+typedef struct {
+    unsigned required, optional;
+} ik_kind_opts_t;
+
+#define B(o) (1U << (o))
+static const ik_kind_opts_t IK_KIND_OPTS[] = {
+    [LOCO_MAN_STOP] = { 0U, 0U },
+    [LOCO_MAN_STRAIGHT] = { B(O_SPEED), 0U },
+    [LOCO_MAN_ACKERMANN] = { B(O_SPEED) | B(O_HEADING), 0U },
+    [LOCO_MAN_GENERIC_ACKERMANN] = { B(O_ICR_X) | B(O_ICR_Y) | B(O_SPEED),
+                                     B(O_CTRL_X) | B(O_CTRL_Y) },
+    [LOCO_MAN_POINT_TURN] = { B(O_RATE), 0U },
+    [LOCO_MAN_GENERIC_POINT_TURN] = { B(O_ICR_X) | B(O_ICR_Y) | B(O_RATE), 0U },
+    [LOCO_MAN_CRAB] = { B(O_SPEED) | B(O_ANGLE), 0U },
+};
+
+static int parse_number(const char *s, double *v)
+{
+    char *end = NULL;
+    *v = strtod(s, &end);
+    return (end != s && *end == '\0' && isfinite(*v)) ? 0 : -1;
+}
+
+static void to_manoeuvre(loco_manoeuvre_kind_t kind, const double v[O_COUNT], loco_manoeuvre_t *m)
+{
+    memset(m, 0, sizeof *m);
+    m->kind = kind;
+    m->speed_mps = (float)v[O_SPEED];
+    m->heading_rad = (float)(v[O_HEADING] * DEG_TO_RAD);
+    m->icr_x_m = (float)v[O_ICR_X];
+    m->icr_y_m = (float)v[O_ICR_Y];
+    m->control_x_m = (float)v[O_CTRL_X];
+    m->control_y_m = (float)v[O_CTRL_Y];
+    m->yaw_rate_radps = (float)(v[O_RATE] * DEG_TO_RAD);
+    m->crab_angle_rad = (float)(v[O_ANGLE] * DEG_TO_RAD);
+}
+
+static void print_warnings(uint32_t w)
+{
+    static const char *const text[] = {
+        "Ackermann heading clamped to the rover's max_heading_deg",
+        "speed clamped to the rover's max_speed_mps",
+        "crab angle clamped to the rover's max_crab_deg",
+        "crab speed clamped to the rover's crab_speed_mps",
+        "reverse crab refused (the rover crabs forward only): speed set to 0",
+        "yaw rate clamped to the rover's max_yaw_rate_degps",
+        "heading / ICR / crab angle moved so that no wheel exceeds the steering joint limit",
+        "whole manoeuvre slowed so that no wheel exceeds the maximum wheel rate",
+    };
+    for (unsigned b = 0; b < sizeof text / sizeof text[0]; b++) {
+        if ((w & (1UL << b)) != 0U) {
+            fprintf(stderr, "warning: %s\n", text[b]);
+        }
+    }
+}
+
+static void print_array(const char *name, const float v[LOCO_WHEEL_COUNT])
+{
+    printf("\"%s\": [", name);
+    for (uint32_t i = 0; i < LOCO_WHEEL_COUNT; i++) {
+        printf("%s%.9g", i ? ", " : "", (double)v[i]);
+    }
+    printf("]");
+}
+
+static int load_rover_loco(const char *name, rover_loco_t *loco)
+{
+    static rover_config_t cfg;
+    char err[ERR_MAX];
+    if (rover_load_named(name, &cfg, err, sizeof err) != ROVER_OK ||
+        rover_loco_from_config(&cfg, loco, err, sizeof err) != 0) {
+        fprintf(stderr, "%s\n", err);
+        return EXIT_BAD_INPUT;
+    }
+    return EXIT_OK;
+}
+
+/* Parses "--rover R <manoeuvre> --opt v ..." in any order of the options. */
+static int parse_ik_args(int argc, char **argv, const char **rover, loco_manoeuvre_kind_t *kind,
+                         double v[O_COUNT], unsigned *given)
+{
+    const char *kind_name = NULL;
+    *rover = NULL;
+    *given = 0U;
+    for (int i = 0; i < argc; i++) {
+        const char *a = argv[i];
+        if (strncmp(a, "--", 2) != 0) {
+            if (kind_name != NULL) {
+                return usage_error("ik: unexpected argument '%s'", a);
+            }
+            kind_name = a;
+            continue;
+        }
+        if (i + 1 >= argc) {
+            return usage_error("ik: option %s needs a value", a);
+        }
+        const char *val = argv[++i];
+        if (strcmp(a, "--rover") == 0) {
+            *rover = val;
+            continue;
+        }
+        int o = 0;
+        while (o < O_COUNT && strcmp(a, IK_OPTS[o]) != 0) {
+            o++;
+        }
+        if (o == O_COUNT) {
+            return usage_error("ik: unknown option '%s'", a);
+        }
+        if (parse_number(val, &v[o]) != 0) {
+            return usage_error("ik: '%s' is not a finite number", val);
+        }
+        *given |= B(o);
+    }
+    if (*rover == NULL) {
+        return usage_error("ik: --rover is required%s", "");
+    }
+    if (kind_name == NULL) {
+        return usage_error("ik: name a manoeuvre%s", "");
+    }
+    if (!obc_manoeuvre_from_name(kind_name, kind)) {
+        return usage_error("ik: unknown manoeuvre '%s'", kind_name);
+    }
+    return EXIT_OK;
+}
+
+static int check_ik_opts(loco_manoeuvre_kind_t kind, unsigned given)
+{
+    const ik_kind_opts_t *k = &IK_KIND_OPTS[kind];
+    for (int o = 0; o < O_COUNT; o++) {
+        if ((k->required & B(o)) != 0U && (given & B(o)) == 0U) {
+            fprintf(stderr, "obc-emu: ik %s: %s is required\n", obc_manoeuvre_name(kind),
+                    IK_OPTS[o]);
+            return EXIT_USAGE;
+        }
+        if ((given & B(o)) != 0U && ((k->required | k->optional) & B(o)) == 0U) {
+            fprintf(stderr, "obc-emu: ik %s does not take %s\n", obc_manoeuvre_name(kind),
+                    IK_OPTS[o]);
+            return EXIT_USAGE;
+        }
+    }
+    return EXIT_OK;
+}
+
+static int cmd_ik(int argc, char **argv)
+{
+    const char *rover_name;
+    loco_manoeuvre_kind_t kind;
+    double v[O_COUNT] = { 0 };
+    unsigned given;
+    int rc = parse_ik_args(argc, argv, &rover_name, &kind, v, &given);
+    if (rc == EXIT_OK) {
+        rc = check_ik_opts(kind, given);
+    }
+    rover_loco_t loco;
+    if (rc == EXIT_OK) {
+        rc = load_rover_loco(rover_name, &loco);
+    }
+    if (rc != EXIT_OK) {
+        return rc;
+    }
+    loco_manoeuvre_t m;
+    to_manoeuvre(kind, v, &m);
+    loco_ik_result_t res;
+    const loco_status_t st = loco_ik_manoeuvre(&loco.rover, &m, NULL, &res);
+    if (st != LOCO_OK) {
+        fprintf(stderr, "obc-emu: ik %s: rejected by the IK: %s\n", obc_manoeuvre_name(kind),
+                loco_status_name(st));
+        return EXIT_BAD_INPUT;
+    }
+    print_warnings(res.warnings);
+    printf("{");
+    print_array("steer_rad", res.wheels.steer_rad);
+    printf(", ");
+    print_array("rate_radps", res.wheels.rate_radps);
+    printf("}\n");
+    return EXIT_OK;
+}
+
+/* ------------------------------------------------------------------ check / sim */
+
+/* Loads and fully validates a script and its rover; prints the error line itself. */
+static int load_checked(const char *path, obc_script_t *script, rover_config_t *rover,
+                        uint32_t *warnings)
+{
+    char err[ERR_MAX], rerr[ERR_MAX];
+    if (obc_script_load(path, script, err, sizeof err) != YDOC_OK) {
+        fprintf(stderr, "%s\n", err);
+        return EXIT_BAD_INPUT;
+    }
+    rover_loco_t loco;
+    if (rover_load_named(script->rover, rover, rerr, sizeof rerr) != ROVER_OK ||
+        rover_loco_from_config(rover, &loco, rerr, sizeof rerr) != 0) {
+        fprintf(stderr, "%s:%u:%u: rover '%s': %s\n", path, script->rover_line,
+                script->rover_column, script->rover, rerr);
+        obc_script_free(script);
+        return EXIT_BAD_INPUT;
+    }
+    if (obc_script_check_rover(&script->commands, path, &loco.rover, warnings, err, sizeof err) !=
+        YDOC_OK) {
+        fprintf(stderr, "%s\n", err);
+        obc_script_free(script);
+        return EXIT_BAD_INPUT;
+    }
+    return EXIT_OK;
+}
+
+static int cmd_check(int argc, char **argv)
+{
+    if (argc != 1) {
+        return usage_error("check takes exactly one script file%s", "");
+    }
+    static rover_config_t rover;
+    obc_script_t script;
+    uint32_t warnings = 0;
+    int rc = load_checked(argv[0], &script, &rover, &warnings);
+    if (rc == EXIT_OK) {
+        print_warnings(warnings);
+        printf("%s: ok (%zu commands, rover %s, %g s)\n", argv[0], script.commands.count,
+               rover.name, script.duration_s);
+        obc_script_free(&script);
+    }
+    return rc;
+}
+
+static int cmd_sim(int argc, char **argv)
+{
+    const char *script_path = NULL, *out_dir = "out/obc-sim";
+    for (int i = 0; i < argc; i++) {
+        if (strcmp(argv[i], "--out") == 0) {
+            if (i + 1 >= argc) {
+                return usage_error("sim: --out needs a folder%s", "");
+            }
+            out_dir = argv[++i];
+        } else if (strncmp(argv[i], "--", 2) == 0) {
+            return usage_error("sim: unknown option '%s'", argv[i]);
+        } else if (script_path == NULL) {
+            script_path = argv[i];
+        } else {
+            return usage_error("sim: unexpected argument '%s'", argv[i]);
+        }
+    }
+    if (script_path == NULL) {
+        return usage_error("sim: name a script file%s", "");
+    }
+    static rover_config_t rover;
+    obc_script_t script;
+    uint32_t warnings = 0;
+    int rc = load_checked(script_path, &script, &rover, &warnings);
+    if (rc != EXIT_OK) {
+        return rc;
+    }
+    print_warnings(warnings);
+    char err[ERR_MAX];
+    obc_sim_result_t res;
+    if (obc_sim_run(&script, &rover, out_dir, &res, err, sizeof err) != 0) {
+        fprintf(stderr, "%s\n", err);
+        obc_script_free(&script);
+        return EXIT_BAD_INPUT;
+    }
+    printf("%s: %g s simulated, %llu frames logged to %s/flight.log, bus load %.1f %%, "
+           "final state %s, %llu OBC frames sent, %llu telemetry frames received, "
+           "%llu stale steps, ADE rejected frames L %u R %u\n",
+           script_path, script.duration_s, (unsigned long long)res.frames_logged, out_dir,
+           res.bus_load_percent, loco_seq_state_name(res.final_state),
+           (unsigned long long)res.obc.frames_sent, (unsigned long long)res.obc.telemetry_received,
+           (unsigned long long)res.obc.stale_telemetry, res.ade_rejected[0], res.ade_rejected[1]);
+    obc_script_free(&script);
+    return EXIT_OK;
+}
+
+static int cmd_can(int argc, char **argv)
+{
+    (void)argc;
+    (void)argv;
+    fprintf(stderr, "obc-emu: --can (SocketCAN transport) is not available in this build yet\n");
+    return EXIT_USAGE;
+}
+
+/* ------------------------------------------------------------------ main */
+
+typedef struct {
+    const char *name;
+    int (*run)(int argc, char **argv);
+} subcommand_t;
+
+static const subcommand_t SUBCOMMANDS[] = {
+    { "ik", cmd_ik },
+    { "check", cmd_check },
+    { "sim", cmd_sim },
+    { "--can", cmd_can },
+};
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        fputs(USAGE, stderr);
+        return EXIT_USAGE;
+    }
+    if (strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "--help") == 0 ||
+        strcmp(argv[1], "help") == 0) {
+        fputs(USAGE, stdout);
+        return EXIT_OK;
+    }
+    for (size_t i = 0; i < sizeof SUBCOMMANDS / sizeof SUBCOMMANDS[0]; i++) {
+        if (strcmp(argv[1], SUBCOMMANDS[i].name) == 0) {
+            return SUBCOMMANDS[i].run(argc - 2, argv + 2);
+        }
+    }
+    return usage_error("unknown command '%s'", argv[1]);
+}
