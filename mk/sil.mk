@@ -47,3 +47,21 @@ $(HARNESS_TEST_BINS): $(B)/tests/sil/%: $(B)/obj/tests/sil/%.o $(HARNESS_LINK_LI
 .PHONY: harness
 harness: $(ADE_SIL_BIN)
 all: harness
+
+# ---------------------------------------------------------------- make run
+# The main job: the IVBB validation suite (seed 8.3, REFERENCE.md §5), then the
+# validation table (ours against the seed's rover, its simulation and the
+# kinematic truth) and where the reports are.
+VALIDATION_SCENARIOS := sil/scenarios/validation
+VALIDATION_OUT := out/validation
+
+.PHONY: run validation
+run: deps
+	@$(MAKE) --no-print-directory all
+	@$(MAKE) --no-print-directory validation
+
+validation: $(ADE_SIL_BIN)
+	@rm -rf $(VALIDATION_OUT)
+	@ADE_SIL_ROOT=$(CURDIR) $(ADE_SIL_BIN) suite $(VALIDATION_SCENARIOS) --out $(VALIDATION_OUT); rc=$$?; \
+	  echo; $(PY) sil/tools/validation_table.py $(VALIDATION_OUT)/*/; t=$$?; \
+	  [ $$rc -eq 0 ] && [ $$t -eq 0 ]

@@ -10,10 +10,10 @@
 
 static const char *const KIND_NAMES[EXP_KIND_COUNT] = {
     "x", "y", "heading", "distance", "lateral_drift", "heading_change", "radius", "direction",
-    "steer", "rate", "no_drive_before_steer", "flight_bus_load",
+    "steer", "rate", "no_drive_before_steer", "flight_bus_load", "steer_peak", "rate_peak",
 };
 static const char *const KIND_UNITS[EXP_KIND_COUNT] = {
-    "m", "m", "deg", "m", "m", "deg", "m", "deg", "deg", "rad/s", "deg", "%",
+    "m", "m", "deg", "m", "m", "deg", "m", "deg", "deg", "rad/s", "deg", "%", "deg", "rad/s",
 };
 
 const char *expect_kind_name(exp_kind_t k)
@@ -28,7 +28,42 @@ const char *expect_unit(exp_kind_t k)
 
 static bool is_bound(exp_kind_t k)
 {
-    return k == EXP_LATERAL_DRIFT || k == EXP_NO_DRIVE_BEFORE_STEER || k == EXP_FLIGHT_BUS_LOAD;
+    return k == EXP_LATERAL_DRIFT || k == EXP_NO_DRIVE_BEFORE_STEER || k == EXP_FLIGHT_BUS_LOAD ||
+           k == EXP_STEER_PEAK || k == EXP_RATE_PEAK;
+}
+
+static bool per_wheel(exp_kind_t k)
+{
+    return k == EXP_STEER || k == EXP_RATE || k == EXP_STEER_PEAK || k == EXP_RATE_PEAK;
+}
+
+/* `wheels: [FL, RR, ...]` as a bit mask; absent: all six. */
+static int parse_wheels(const ydoc_t *doc, const ydoc_node_t *m, unsigned *mask, char *err, size_t errlen)
+{
+    const ydoc_node_t *w = ydoc_find(m, "wheels");
+    *mask = 0x3Fu;
+    if (!w) {
+        return 0;
+    }
+    if (ydoc_kind(w) != YDOC_SEQUENCE || ydoc_count(w) == 0) {
+        return ydoc_error(doc, w, false, YDOC_ETYPE, err, errlen, "'wheels' must be a list of FL FR ML MR RL RR");
+    }
+    *mask = 0;
+    for (size_t i = 0; i < ydoc_count(w); i++) {
+        const char *t = ydoc_text(ydoc_at(w, i));
+        int found = -1;
+        for (int k = 0; t && k < SIG_WHEELS; k++) {
+            if (strcmp(t, SIG_WHEEL_NAMES[k]) == 0) {
+                found = k;
+            }
+        }
+        if (found < 0) {
+            return ydoc_error(doc, ydoc_at(w, i), false, YDOC_ERANGE, err, errlen,
+                              "unknown wheel '%s' (FL FR ML MR RL RR)", t ? t : "?");
+        }
+        *mask |= 1u << found;
+    }
+    return 0;
 }
 
 static int parse_ref(const ydoc_t *doc, const ydoc_node_t *map, expect_t *e, char *err, size_t errlen)
@@ -58,7 +93,7 @@ static int parse_one(const ydoc_t *doc, const ydoc_node_t *m, double duration_s,
 {
     static const char *const keys[] = { "kind", "name", "window_s", "expected", "tolerance",
                                         "tolerance_percent", "max", "values", "against",
-                                        "rate_threshold_radps", "reference" };
+                                        "rate_threshold_radps", "reference", "wheels" };
     expect_t e;
     memset(&e, 0, sizeof e);
     e.line = ydoc_line(m);
@@ -100,6 +135,7 @@ static int parse_one(const ydoc_t *doc, const ydoc_node_t *m, double duration_s,
         }
         rc = ydoc_get_double(doc, m, "max", -1e12, 1e12, &e.expected, err, errlen);
     } else if (rc == 0 && (e.kind == EXP_STEER || e.kind == EXP_RATE)) {
+        unsigned mask;
         const ydoc_node_t *vals = ydoc_find(m, "values");
         const ydoc_node_t *against = ydoc_find(m, "against");
         if (!!vals == !!against) {
@@ -130,9 +166,15 @@ static int parse_one(const ydoc_t *doc, const ydoc_node_t *m, double duration_s,
         if (rc == 0 && ref) {
             rc = parse_ref(doc, ref, &e, err, errlen);
         }
+        if (rc == 0) {
+            rc = parse_wheels(doc, m, &mask, err, errlen);
+        }
         char base[96];
         snprintf(base, sizeof base, "%s", e.name);
         for (int wh = 0; rc == 0 && wh < SIG_WHEELS; wh++) {
+            if (!(mask & (1u << wh))) {
+                continue;
+            }
             expect_t ew = e;
             ew.wheel = wh;
             ew.expected = v[wh];
@@ -163,6 +205,25 @@ static int parse_one(const ydoc_t *doc, const ydoc_node_t *m, double duration_s,
     const ydoc_node_t *ref = ydoc_find(m, "reference");
     if (rc == 0 && ref) {
         rc = parse_ref(doc, ref, &e, err, errlen);
+    }
+    if (rc == 0 && per_wheel(e.kind)) {
+        unsigned mask;
+        rc = parse_wheels(doc, m, &mask, err, errlen);
+        char base[96];
+        snprintf(base, sizeof base, "%s", e.name);
+        for (int wh = 0; rc == 0 && wh < SIG_WHEELS; wh++) {
+            if (mask & (1u << wh)) {
+                expect_t ew = e;
+                ew.wheel = wh;
+                snprintf(ew.name, sizeof ew.name, "%.80s %s", base, SIG_WHEEL_NAMES[wh]);
+                rc = push(out, &ew);
+            }
+        }
+        return rc;
+    }
+    if (rc == 0 && ydoc_find(m, "wheels")) {
+        return ydoc_error(doc, ydoc_find(m, "wheels"), true, YDOC_EKEY, err, errlen,
+                          "'wheels' applies to steer, rate, steer_peak and rate_peak only");
     }
     return rc == 0 ? push(out, &e) : rc;
 }
@@ -372,6 +433,18 @@ void expect_eval(const expect_t *e, const sig_table_t *t, const expect_context_t
         break;
     case EXP_FLIGHT_BUS_LOAD:
         r->value = ctx ? ctx->flight_bus_load_percent : NAN;
+        break;
+    case EXP_STEER_PEAK:
+    case EXP_RATE_PEAK:
+        if (have) {
+            double peak = 0;
+            for (size_t i = i0; i <= i1; i++) {
+                const double v = e->kind == EXP_STEER_PEAK ? fabs(t->rows[i].steer_rad[e->wheel]) * DEG
+                                                           : fabs(t->rows[i].rate_radps[e->wheel]);
+                peak = v > peak ? v : peak;
+            }
+            r->value = peak;
+        }
         break;
     case EXP_KIND_COUNT:
     default:

@@ -30,7 +30,10 @@
  *                           `rate_threshold_radps`, default 0.01), the largest
  *                           |steering angle - target| of the six wheels (deg; max)
  *   flight_bus_load         measured flight-bus load over the run (%; max)
- * steer and rate expand into one expectation per wheel.
+ *   steer_peak, rate_peak   largest |steering angle| (deg) / |wheel rate| (rad/s)
+ *                           of each wheel over the window (max), for overshoot
+ * steer, rate, steer_peak and rate_peak expand into one expectation per wheel;
+ * `wheels: [FL, ...]` restricts them to some wheels.
  */
 #ifndef EXPECT_H
 #define EXPECT_H
@@ -54,6 +57,8 @@ typedef enum {
     EXP_RATE,
     EXP_NO_DRIVE_BEFORE_STEER,
     EXP_FLIGHT_BUS_LOAD,
+    EXP_STEER_PEAK,
+    EXP_RATE_PEAK,
     EXP_KIND_COUNT
 } exp_kind_t;
 
@@ -69,7 +74,7 @@ typedef struct {
     double tolerance;          /* absolute */
     double tolerance_percent;
     bool against_ik;
-    int wheel;                 /* steer / rate: 0..5 */
+    int wheel;                 /* per-wheel kinds: 0..5 */
     double rate_threshold_radps;
     char ref_seed_rover[EXP_REF_MAX];
     char ref_seed_simulation[EXP_REF_MAX];

@@ -130,7 +130,7 @@ static int parse_start(const ydoc_t *doc, const ydoc_node_t *m, plant_pose_t *p,
 int scenario_load(const char *path, scenario_t *sc, char *err, size_t errlen)
 {
     static const char *const keys[] = { "name", "description", "rover", "seed", "duration_s", "rates",
-                                        "terrain", "start", "commands", "expect" };
+                                        "terrain", "start", "locomotion", "commands", "expect" };
     memset(sc, 0, sizeof(*sc));
     snprintf(sc->path, sizeof sc->path, "%s", path);
     ydoc_t *doc = NULL;
@@ -147,7 +147,9 @@ int scenario_load(const char *path, scenario_t *sc, char *err, size_t errlen)
     if (ydoc_kind(root) != YDOC_MAPPING) {
         rc = ydoc_error(doc, root, false, YDOC_ETYPE, err, errlen, "a scenario must be a mapping (name, rover, duration_s, commands, ...)");
     }
-    if (rc == 0) rc = ydoc_check_keys(doc, root, keys, 10, err, errlen);
+    if (rc == 0) rc = ydoc_check_keys(doc, root, keys, 11, err, errlen);
+    bool locomotion = true;
+    if (rc == 0) rc = ydoc_opt_bool(doc, root, "locomotion", true, &locomotion, err, errlen);
     if (rc == 0) rc = ydoc_get_string(doc, root, "name", sc->name, sizeof sc->name, err, errlen);
     if (rc == 0) rc = ydoc_opt_string(doc, root, "description", "", sc->description, sizeof sc->description, err, errlen);
     if (rc == 0) rc = ydoc_get_string(doc, root, "rover", sc->rover_name, sizeof sc->rover_name, err, errlen);
@@ -184,7 +186,7 @@ int scenario_load(const char *path, scenario_t *sc, char *err, size_t errlen)
         s->obc_period_ms = sc->obc_period_ms;
         s->heartbeat_period_ms = sc->heartbeat_period_ms;
         s->telemetry_timeout_ms = 100;
-        s->locomotion = true;
+        s->locomotion = locomotion;
     }
     ydoc_free(doc);
     if (rc != 0) {

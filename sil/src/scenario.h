@@ -28,6 +28,9 @@
  *     cell_m: 0.05, height_scale_m: 0.001, origin_x_m: -5, origin_y_m: -5
  *     boxes: [ {x_m, y_m, yaw_deg (opt.), length_m, width_m, height_m}, ... ]
  *   start:                          optional: x_m, y_m, yaw_deg (default 0)
+ *   locomotion: true                optional; false: the OBC runs no sequencer and sends
+ *                                   no axis commands (only the script's node and raw
+ *                                   messages, and heartbeats): single-axis runs
  *   commands: [...]                 required: obc_script.h command entries
  *   expect: [...]                   optional list of expectations (expect.h)
  *
