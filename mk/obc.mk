@@ -42,9 +42,13 @@ $(OBC_TEST_BINS): $(B)/tests/sil/%: $(B)/obj/tests/sil/%.o $(call obj,$(OBC_TEST
 obc: $(OBC_BIN) $(LIB_OBC)
 all: obc
 
+# test_obc_run writes its candump log where the CLI tests decode it with cantools.
+OBC_RUN_LOG := $(B)/obc-cli/test_obc_run_flight.log
+
 test-obc: $(OBC_BIN) $(OBC_TEST_BINS)
-	@ADE_SIL_ROOT=$(CURDIR) scripts/run_tests.sh obc $(OBC_TEST_BINS)
-	@ADE_SIL_ROOT=$(CURDIR) scripts/run_check.sh obc-cli tests/sil/obc/run_cli_tests.sh \
-	  $(OBC_BIN) $(B)/obc-cli
+	@mkdir -p $(B)/obc-cli; rm -f $(OBC_RUN_LOG)
+	@ADE_SIL_ROOT=$(CURDIR) OBC_RUN_LOG=$(OBC_RUN_LOG) scripts/run_tests.sh obc $(OBC_TEST_BINS)
+	@ADE_SIL_ROOT=$(CURDIR) PY=$(PY) scripts/run_check.sh obc-cli tests/sil/obc/run_cli_tests.sh \
+	  $(OBC_BIN) $(B)/obc-cli $(OBC_RUN_LOG)
 
 TEST_TARGETS += test-obc

@@ -65,3 +65,9 @@ validation: $(ADE_SIL_BIN)
 	@ADE_SIL_ROOT=$(CURDIR) $(ADE_SIL_BIN) suite $(VALIDATION_SCENARIOS) --out $(VALIDATION_OUT); rc=$$?; \
 	  echo; $(PY) sil/tools/validation_table.py $(VALIDATION_OUT)/*/; t=$$?; \
 	  [ $$rc -eq 0 ] && [ $$t -eq 0 ]
+
+.PHONY: test-harness
+test-harness: $(ADE_SIL_BIN)
+	@ADE_SIL_ROOT=$(CURDIR) tests/sil/harness/run_harness_tests.sh $(ADE_SIL_BIN) $(B)/harness-tests
+
+TEST_TARGETS += test-harness

@@ -132,6 +132,7 @@ void axis_init(axis_t *ax, axis_kind_t kind, const axis_params_t *p)
     ax->pos_err_rad = 0.0f;
     axis_params_temp_lookup(&ax->p, 0.0f, &ax->keepgoing_a, &ax->kick_a);
     ax->enabled = false;
+    ax->hold_pending = true;
     ax->state = rest_state(ax);
     reset_monitors(ax);
     ax->last_reset = AXIS_RESET_NONE;
@@ -159,6 +160,7 @@ axis_result_t axis_set_params(axis_t *ax, const axis_params_t *p, axis_param_id_
     ax->config_error = AXIS_PARAM_OK;
     apply_params(ax);
     ax->pos_err_rad = 0.0f;
+    ax->hold_pending = true;
     return AXIS_CMD_ACCEPTED;
 }
 
@@ -299,6 +301,9 @@ void axis_enable(axis_t *ax, bool on)
     } else if (ax->state == AXIS_STATE_DISABLED) {
         ax->state = AXIS_STATE_IDLE;
         sync_to_measurement(ax);
+        /* The measurement may predate this call (or not exist yet): hold
+         * where the next reading says the axis is. */
+        ax->hold_pending = true;
     } else {
         /* Already enabled: nothing changes. */
     }
@@ -317,6 +322,7 @@ void axis_fault_reset(axis_t *ax)
     }
     reset_monitors(ax);
     sync_to_measurement(ax);
+    ax->hold_pending = true;
     ax->state = rest_state(ax);
 }
 
@@ -397,6 +403,7 @@ static void check_arrival(axis_t *ax)
     bool arrived = planner_done(&ax->pl) && on_target && at_rest;
     if (fault_persist(&ax->pers_settle, arrived, ax->lim.settle)) {
         ax->state = AXIS_STATE_IDLE;
+        ax->hold_pending = false; /* keep holding the target just reached */
         if (ax->p.idle_bridge_off != 0u) {
             sync_to_measurement(ax);
         }
@@ -423,6 +430,10 @@ static void run_state(axis_t *ax)
             sync_to_measurement(ax);
             bridge_off(ax);
         } else {
+            if (ax->hold_pending) {
+                sync_to_measurement(ax);
+                ax->hold_pending = false;
+            }
             run_control(ax, true);
             monitor_motion(ax);
         }

@@ -14,9 +14,11 @@
  *
  * State machine
  *   DISABLED  bridge off. Left by axis_enable(ax, true) -> IDLE.
- *   IDLE      at rest. With idle_bridge_off = 1 (default) the bridge is off
- *             and the detent brake holds; with 0 the controller servoes the
- *             rest position (STR) or zero rate (DRV).
+ *   IDLE      at rest. With idle_bridge_off = 1 (the DRV default) the bridge
+ *             is off and the detent brake holds; with 0 (the STR default) the
+ *             controller servoes the rest position (STR) or zero rate (DRV).
+ *             Entered from DISABLED or FAULT, the hold point is the first
+ *             measurement taken in IDLE; entered on arrival, the target.
  *   MOVING    planner and controller running towards the last command.
  *             -> IDLE once the planner is done, the axis is at rest
  *             (|rate| <= rest_rate) and (STR) within in_pos_window of the
@@ -171,6 +173,7 @@ typedef struct {
     float kick_a;
     axis_state_t state;
     bool enabled;
+    bool hold_pending; /* IDLE hold: take the next measurement as the hold point */
     bool config_ok;
     axis_param_id_t config_error;
     fault_mask_t faults;

@@ -417,7 +417,7 @@ void expect_eval(const expect_t *e, const sig_table_t *t, const expect_context_t
                 const sig_row_t *row = &t->rows[i];
                 bool drive = false;
                 for (int w = 0; w < SIG_WHEELS; w++) {
-                    drive = drive || fabs(row->rate_radps[w]) > e->rate_threshold_radps;
+                    drive = drive || fabs(row->rate_ref_radps[w]) > e->rate_threshold_radps;
                 }
                 if (drive && !driving) {
                     any_onset = true;

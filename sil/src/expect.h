@@ -26,9 +26,12 @@
  *                           (deg); `values: [6 numbers]` (FL FR ML MR RL RR) or
  *                           `against: ik` (the OBC's commanded targets)
  *   rate                    mean wheel rate, same (rad/s)
- *   no_drive_before_steer   at each instant a wheel starts to drive (|rate| above
- *                           `rate_threshold_radps`, default 0.01), the largest
- *                           |steering angle - target| of the six wheels (deg; max)
+ *   no_drive_before_steer   at each instant the OBC starts to drive a wheel (a
+ *                           commanded |rate| above `rate_threshold_radps`, default
+ *                           0.01, after none was), the largest |measured steering
+ *                           angle - target| of the six wheels (deg; max). The
+ *                           commanded rate marks the onset because a wheel that is
+ *                           steered on the spot also turns a little by itself.
  *   flight_bus_load         measured flight-bus load over the run (%; max)
  *   steer_peak, rate_peak   largest |steering angle| (deg) / |wheel rate| (rad/s)
  *                           of each wheel over the window (max), for overshoot

@@ -245,15 +245,21 @@ static void check_bad_frame_is_counted_and_moves_nothing(ade_can_frame_t (*make)
     obc_t idle = { -1, 0, 0, true };
     ade_can_frame_t f = make(r);
     rig_push(r, &f);
+    double start[ADE_AXES];
+    for (uint32_t i = 0; i < ADE_AXES; i++) {
+        start[i] = motor_model_joint_rad(&r->m[i]);
+    }
     for (int k = 0; k < 300; k++) {
         run(r, &idle, 1);
+        /* An idle STR axis servoes its position (a few mA against pot noise);
+         * what must not happen is motion. */
         for (uint32_t i = 0; i < ADE_AXES; i++) {
-            assert_true(r->out.motor[i].current_ma == 0 || !r->out.motor[i].enable);
+            assert_true(fabs(motor_model_joint_radps(&r->m[i])) < 1e-3);
+            assert_true(fabs(motor_model_joint_rad(&r->m[i]) - start[i]) < 2e-3);
         }
     }
     for (uint32_t i = 0; i < ADE_AXES; i++) {
         assert_int_equal(tm_of(r, i).state, AXIS_STATE_IDLE);
-        assert_true(fabs(motor_model_joint_radps(&r->m[i])) < 1e-9);
     }
     struct flight_ade_errors_l_t e = errors_frame(r, &idle);
     const uint8_t *fields = (const uint8_t *)&e;

@@ -468,8 +468,11 @@ static void test_axis_drv_reversal_is_hard_and_slowing_down_is_soft(void **s)
 static void test_axis_zero_length_command_settles_to_idle_without_kick(void **s)
 {
     (void)s;
+    axis_params_t p;
+    axis_params_default(AXIS_KIND_STR, &p);
+    p.idle_bridge_off = 1u; /* so IDLE is visible on the bridge */
     axis_t ax;
-    axis_init(&ax, AXIS_KIND_STR, NULL);
+    axis_init(&ax, AXIS_KIND_STR, &p);
     axis_enable(&ax, true);
     axis_raw_t raw = { 0u, POT_AT(0.25), 0, 0 };
     axis_out_t out;
@@ -487,6 +490,39 @@ static void test_axis_zero_length_command_settles_to_idle_without_kick(void **s)
     assert_int_equal(ax.state, AXIS_STATE_IDLE);
     assert_int_equal(n, (uint32_t)ceilf(ax.p.settle_s * (float)ADE_STEP_HZ));
     assert_false(out.enable);
+}
+
+static void test_axis_hold_mode_holds_where_the_axis_is_when_enabled(void **s)
+{
+    (void)s;
+    axis_params_t p;
+    axis_params_default(AXIS_KIND_STR, &p);
+    p.idle_bridge_off = 0u;
+    axis_t ax;
+    axis_init(&ax, AXIS_KIND_STR, &p);
+    /* Enabled before any reading: must not servo towards 0 rad. */
+    axis_enable(&ax, true);
+    axis_raw_t raw = { 0u, POT_AT(0.6), 0, 0 };
+    axis_out_t out;
+    for (int k = 0; k < 200; k++) {
+        axis_step(&ax, &raw, 20.0f, &out);
+        assert_int_equal(ax.state, AXIS_STATE_IDLE);
+        assert_true(out.enable);
+        assert_true(out.current_ma < 20u);
+    }
+    assert_float_equal(tm_of(&ax).ref_pos_rad, 0.6f, 0.001f);
+    /* Same after a fault reset at another position. */
+    axis_raw_t open = { 0u, 4095u, 0, 0 };
+    for (uint32_t k = 0; k < ax.lim.sensor; k++) {
+        axis_step(&ax, &open, 20.0f, &out);
+    }
+    assert_int_equal(ax.state, AXIS_STATE_FAULT);
+    raw.pot_counts = POT_AT(-0.3);
+    axis_step(&ax, &raw, 20.0f, &out);
+    axis_fault_reset(&ax);
+    raw.pot_counts = POT_AT(-0.31);
+    axis_step(&ax, &raw, 20.0f, &out);
+    assert_float_equal(tm_of(&ax).ref_pos_rad, -0.31f, 0.001f);
 }
 
 static void test_axis_idle_hold_mode_keeps_the_bridge_on(void **s)
@@ -891,6 +927,7 @@ int main(void)
         cmocka_unit_test(test_axis_command_reversing_direction_is_a_hard_reset),
         cmocka_unit_test(test_axis_drv_reversal_is_hard_and_slowing_down_is_soft),
         cmocka_unit_test(test_axis_zero_length_command_settles_to_idle_without_kick),
+        cmocka_unit_test(test_axis_hold_mode_holds_where_the_axis_is_when_enabled),
         cmocka_unit_test(test_axis_idle_hold_mode_keeps_the_bridge_on),
         cmocka_unit_test(test_axis_fault_latch_holds_until_explicit_reset),
         cmocka_unit_test(test_fault_persist_latches_after_its_limit_and_never_wraps),
