@@ -20,8 +20,10 @@
  *     body, motor-side viscous friction, and a motor-side Coulomb friction that
  *     becomes a higher detent break-away torque when the axis is at rest. The
  *     joint torque is η·N·(k_t·i − b·ω_m) applied with dJointAddHinge2Torques;
- *     Coulomb/detent friction is ODE's zero-velocity joint motor with FMax equal
- *     to η·N times the friction torque (a friction model, not a drive).
+ *     Coulomb/detent friction is ODE's joint motor with FMax equal to η·N times
+ *     the friction torque and a target rate of zero (or, while held by the
+ *     detent, a slow pull back to the rest angle): a friction model, never a
+ *     drive. While clearly moving, Coulomb friction is an explicit torque.
  *   - sensors: DRV motor-side incremental encoder (uint16, wraps), STR joint
  *     potentiometer (ADC counts), STR motor-side rate (int16 counts), measured
  *     current per axis (int16 mA), temperature per wheel (int16 0.1 °C), all

@@ -23,7 +23,7 @@
 
 #include "plant.h"
 
-#define ACTUATOR_KINETIC_FACTOR 4.0
+#define ACTUATOR_KINETIC_FACTOR 25.0
 
 typedef struct {
     double current_a;         /* actual signed current after the bridge and clamp */

@@ -33,6 +33,7 @@ struct obc_emu {
     loco_request_t request;
     loco_seq_output_t out;
     loco_seq_state_t last_state;
+    loco_seq_reason_t last_change_reason;
     e2e_tx_t e2e[CAN_IDS];
     axis_cmd_sigs_t axis_cmd[OBC_SIDES][OBC_AXES];
     uint64_t period_ns, hb_period_ns, tm_timeout_ns;
@@ -454,6 +455,7 @@ static void log_seq_output(obc_emu_t *e, const loco_seq_output_t *o, uint64_t t_
         add_event(e, t_ns, "seq", "state", "%s -> %s (%s)", loco_seq_state_name(e->last_state),
                   loco_seq_state_name(o->state), loco_seq_reason_name(o->reason));
         e->last_state = o->state;
+        e->last_change_reason = o->reason;
     } else if (o->reason != LOCO_REASON_NONE) {
         add_event(e, t_ns, "seq", "event", "%s in %s", loco_seq_reason_name(o->reason),
                   loco_seq_state_name(o->state));
@@ -612,6 +614,7 @@ int obc_emu_create(obc_emu_t **out, const rover_config_t *rover, const obc_emu_c
     e->hb_period_ns = cfg->heartbeat_period_ms * NS_PER_MS;
     e->tm_timeout_ns = cfg->telemetry_timeout_ms * NS_PER_MS;
     e->last_state = LOCO_SEQ_INIT;
+    e->last_change_reason = LOCO_REASON_POWER_ON;
     e->out.state = LOCO_SEQ_INIT;
     e->out.reason = LOCO_REASON_POWER_ON;
     for (uint32_t w = 0; w < LOCO_WHEEL_COUNT; w++) {
@@ -681,7 +684,7 @@ loco_seq_state_t obc_emu_seq_state(const obc_emu_t *e)
 
 loco_seq_reason_t obc_emu_seq_reason(const obc_emu_t *e)
 {
-    return e->seq.last_reason;
+    return e->last_change_reason;
 }
 
 const loco_wheels_t *obc_emu_targets(const obc_emu_t *e)

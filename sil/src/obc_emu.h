@@ -177,7 +177,7 @@ bool obc_emu_finished(const obc_emu_t *emu, uint64_t t_ns);
 /** Output of the latest sequencer step (targets, state, reason, ...); zeroed before the first. */
 const loco_seq_output_t *obc_emu_seq_output(const obc_emu_t *emu);
 
-/** Current sequencer state and the reason of its last change. */
+/** Current sequencer state, and the reason of its last state change (POWER_ON before any). */
 loco_seq_state_t obc_emu_seq_state(const obc_emu_t *emu);
 loco_seq_reason_t obc_emu_seq_reason(const obc_emu_t *emu);
 

@@ -8,7 +8,8 @@
  *
  * Schema (unknown keys are rejected at every level):
  *
- *   rover: ivbb                  required; name in sil/rovers/ or a path (rover_load_named)
+ *   rover: ivbb                  required; name in sil/rovers/ or a path (rover_load_named;
+ *                                a relative path is taken from the working directory)
  *   duration_s: 60               required; (0, 86400]
  *   obc_period_ms: 50            optional, 1..1000: sequencer step and axis command period
  *   heartbeat_period_ms: 100     optional, 1..1000: OBC_HEARTBEAT period
@@ -38,7 +39,7 @@
  *   are magnitudes that end the manoeuvre (absent or 0: until the next
  *   command). Plausibility ranges (the rover's own limits are applied later
  *   by the IK, which clamps and warns): |speed_mps| <= 10,
- *   |heading_deg| < 90, |angle_deg| <= 90, |rate_degps| <= 360,
+ *   |heading_deg| <= 89.9, |angle_deg| <= 90, |rate_degps| <= 360,
  *   |icr_*|, |control_*| <= 1e6 m, 0 <= rotation_deg <= 1e6, 0 <= distance_m <= 1e6.
  *
  *   enable: all | L | R          NODE_CMD ENABLE to both ADEs / one ADE, every axis;

@@ -43,8 +43,8 @@ MAX_LISTED = 5
 # Payload lengths a CAN FD frame can have (DLC 0..15).
 FD_LENGTHS = frozenset((0, 1, 2, 3, 4, 5, 6, 7, 8, 12, 16, 20, 24, 32, 48, 64))
 
-# The fields cantools drops: FD marker and flags. Also used by --compare,
-# which must not depend on the DBC.
+# Our own reading of a line, for what cantools' DataFrame drops (the FD marker
+# and its flags); --compare uses it alone, so it needs no DBC.
 LINE_RE = re.compile(
     r"^\s*\((?P<ts>[0-9]+\.[0-9]+)\)\s+(?P<ifname>\S+)\s+"
     r"(?P<id>[0-9A-Fa-f]{3}|[0-9A-Fa-f]{8})#(?:#(?P<flags>[0-9A-Fa-f]))?"
@@ -129,6 +129,14 @@ def _open_log(path: Path) -> TextIO:
         raise CheckError(f"{path}: {e.strerror}") from None
 
 
+# cantools guesses the log format from the first line it can read; our logs
+# are candump -l only, so the pattern is fixed and a stray first line cannot
+# switch the parser to another format. tz=None: timestamps are simulated
+# time and never shown, so skip the time-zone conversion.
+_LOGREADER = Parser(None, tz=None)
+_LOGREADER.pattern = CandumpDefaultLogPattern(None)
+
+
 def _check_frame(db: cantools.database.can.Database, lineno: int, line: str,
                  res: DecodeResult) -> None:
     ours = parse_frame_line(line)
@@ -174,14 +182,6 @@ def _check_frame(db: cantools.database.can.Database, lineno: int, line: str,
         res.error(lineno, f"{msg.name}: decode failed: {e}")
         return
     res.decoded += 1
-
-
-# cantools guesses the log format from the first line it can read; our logs
-# are candump -l only, so the pattern is fixed and a stray first line cannot
-# switch the parser to another format. tz=None: timestamps are simulated
-# time and never shown, so skip the time-zone conversion.
-_LOGREADER = Parser(None, tz=None)
-_LOGREADER.pattern = CandumpDefaultLogPattern(None)
 
 
 def decode_log(db: cantools.database.can.Database, log_path: Path) -> DecodeResult:

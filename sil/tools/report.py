@@ -20,15 +20,19 @@ import sys
 from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
 
+sys.dont_write_bytecode = True  # no __pycache__ left in the source tree
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from sil_run import (  # noqa: E402
     PLOT_FILES,
     RunError,
     expectations,
+    expected_text,
+    flatten_metrics,
     fmt_num,
     fmt_pass,
     fmt_window,
     load_summary,
+    ref_value,
     run_passed,
     run_title,
 )
@@ -39,7 +43,7 @@ REPORT_FILE = "report.html"
 EVENTS_FOLD_AT = 20
 
 # Files of a run folder the page links to when they exist.
-RUN_FILES = ("summary.json", "signals.csv", "flight.log", "io.log")
+RUN_FILES = ("summary.json", "signals.csv", "obc_events.csv", "flight.log", "io.log")
 
 PLOT_CAPTIONS = {
     "steering.png": "Wheel steering positions (dashed: references)",
@@ -93,10 +97,12 @@ def _references(ref: Any) -> str:
         return "—"
     if not isinstance(ref, Mapping):
         return esc(ref)
-    parts = [f"{html.escape(label)}: {esc(ref[key])}" for key, label in REFERENCE_KEYS if key in ref]
-    # Keys we do not know yet are still shown rather than dropped.
-    parts += [f"{html.escape(str(k))}: {esc(v)}" for k, v in ref.items()
-              if k not in dict(REFERENCE_KEYS)]
+    known = dict(REFERENCE_KEYS)
+    # Keys we do not know yet are still shown rather than dropped; empty ones are not.
+    items = [(known[k], ref[k]) for k in known if k in ref]
+    items += [(str(k), v) for k, v in ref.items() if k not in known]
+    parts = [f"{html.escape(label)}: {esc(ref_value(v))}" for label, v in items
+             if ref_value(v) is not None]
     return "<br>".join(parts) if parts else "—"
 
 
@@ -112,7 +118,7 @@ def expectation_table(summary: Mapping[str, Any]) -> str:
         rows.append(((
             (esc(e.get("name", "—")), ""),
             (esc(e.get("value")), "num"),
-            (esc(e.get("expected")), "num"),
+            (esc(e.get("expected")) if "expected" in e else esc(expected_text(e)), "num"),
             (esc(e.get("tolerance")), "num"),
             (esc(e.get("unit", "")), ""),
             (esc(fmt_window(e.get("window_s"))), ""),
@@ -126,7 +132,7 @@ def metrics_table(summary: Mapping[str, Any]) -> str:
     metrics = summary.get("metrics") or {}
     if not metrics:
         return "<p>No metrics in this run.</p>"
-    rows = [(((esc(str(k)), ""), (esc(v), "num")), "") for k, v in metrics.items()]
+    rows = [(((esc(k), ""), (esc(v), "num")), "") for k, v in flatten_metrics(metrics)]
     return _table(("metric", "value"), rows)
 
 
@@ -138,13 +144,24 @@ def versions_table(summary: Mapping[str, Any]) -> str:
     return _table(("component", "version"), rows)
 
 
+def event_columns(events: Sequence[Mapping[str, Any]]) -> list[str]:
+    """t_s first, then every other key in the order it first appears: the
+    harness decides what an event carries (what/why, source/detail, ...)."""
+    cols = ["t_s"]
+    for e in events:
+        cols += [str(k) for k in e if str(k) not in cols]
+    return cols
+
+
 def events_section(summary: Mapping[str, Any]) -> str:
     events = [e for e in summary.get("events") or [] if isinstance(e, Mapping)]
     if not events:
         return "<p>No events.</p>"
-    rows = [(((esc(e.get("t_s")), "num"), (esc(e.get("what", "")), ""),
-              (esc(e.get("why", "")), "")), "") for e in events]
-    table = _table(("t [s]", "what", "why"), rows)
+    cols = event_columns(events)
+    headers = ["t [s]" if c == "t_s" else c for c in cols]
+    rows = [(tuple((esc(e.get(c, "")), "num" if c == "t_s" else "") for c in cols), "")
+            for e in events]
+    table = _table(headers, rows)
     if len(events) <= EVENTS_FOLD_AT:
         return table
     return f"<details><summary>{len(events)} events (click to show)</summary>\n{table}\n</details>"
@@ -164,8 +181,9 @@ def banner(summary: Mapping[str, Any]) -> str:
 
 def header_table(summary: Mapping[str, Any]) -> str:
     fields = (("scenario", "scenario"), ("rover", "rover"), ("seed", "seed"),
-              ("duration_s", "simulated time [s]"), ("wall_s", "wall time [s]"),
-              ("rtf", "real-time factor"))
+              ("status", "status"), ("interrupted", "interrupted"),
+              ("duration_s", "duration [s]"), ("simulated_s", "simulated time [s]"),
+              ("wall_s", "wall time [s]"), ("rtf", "real-time factor"))
     rows = [(((html.escape(label), ""), (esc(summary[key]), "")), "")
             for key, label in fields if key in summary]
     return _table(("run", "value"), rows) if rows else ""

@@ -221,3 +221,55 @@ def fmt_pass(value: Any) -> str:
     if value is False:
         return "FAIL"
     return "—"
+
+
+def ref_value(value: Any) -> Any:
+    """A seed reference as given, with '' read as absent and a number written
+    as text ("246") read as the number, so it gets its unit like any other."""
+    if value is None or (isinstance(value, str) and not value.strip()):
+        return None
+    if isinstance(value, str):
+        try:
+            number = float(value)
+        except ValueError:
+            return value
+        return number if math.isfinite(number) else value
+    return value
+
+
+def with_unit(value: Any, unit: str) -> str:
+    """fmt_num(value) followed by the unit, but only after a number: words stay as written."""
+    text = fmt_num(value)
+    if unit and isinstance(value, (int, float)) and not isinstance(value, bool):
+        return f"{text} {unit}"
+    return text
+
+
+def expected_text(e: Mapping[str, Any], unit: str = "") -> str:
+    """What an expectation asks for: 'x ± tol', '≤ max', '≥ min', 'min … max', or '—'."""
+    if "expected" in e:
+        tol = e.get("tolerance")
+        if tol is None:
+            return with_unit(e["expected"], unit)
+        return f"{fmt_num(e['expected'])} ± {with_unit(tol, unit)}"
+    lo, hi = e.get("min"), e.get("max")
+    if lo is not None and hi is not None:
+        return f"{fmt_num(lo)} … {with_unit(hi, unit)}"
+    if hi is not None:
+        return f"≤ {with_unit(hi, unit)}"
+    if lo is not None:
+        return f"≥ {with_unit(lo, unit)}"
+    return "—"
+
+
+def flatten_metrics(metrics: Mapping[str, Any], prefix: str = "") -> list[tuple[str, Any]]:
+    """Nested metric objects as dotted names ('ade_l.crc_errors'), in file order.
+    The nesting depth of a summary is small and fixed by the harness."""
+    out: list[tuple[str, Any]] = []
+    for key, value in metrics.items():
+        name = f"{prefix}{key}"
+        if isinstance(value, Mapping) and value:
+            out.extend(flatten_metrics(value, name + "."))
+        else:
+            out.append((name, value))
+    return out

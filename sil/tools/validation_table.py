@@ -18,15 +18,18 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
+sys.dont_write_bytecode = True  # no __pycache__ left in the source tree
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from sil_run import (  # noqa: E402
     RunError,
     expectations,
-    fmt_num,
+    expected_text,
     fmt_pass,
     load_summary,
+    ref_value,
     run_passed,
     run_title,
+    with_unit,
 )
 
 HEADERS = ("run", "metric", "ours", "expected", "seed rover", "seed simulation",
@@ -48,23 +51,6 @@ class RunRows:
     error: str | None = None
 
 
-def _with_unit(value: Any, unit: str) -> str:
-    text = fmt_num(value)
-    # Units go only after numbers: a seed reference in words stays as written.
-    if unit and isinstance(value, (int, float)) and not isinstance(value, bool):
-        return f"{text} {unit}"
-    return text
-
-
-def _expected(e: Mapping[str, Any], unit: str) -> str:
-    if "expected" not in e:
-        return "—"
-    tol = e.get("tolerance")
-    if tol is None:
-        return _with_unit(e["expected"], unit)
-    return _with_unit(e["expected"], "") + " ± " + _with_unit(tol, unit)
-
-
 def expectation_row(title: str, e: Mapping[str, Any]) -> Row:
     unit = str(e.get("unit") or "")
     ref = e.get("reference")
@@ -73,11 +59,11 @@ def expectation_row(title: str, e: Mapping[str, Any]) -> Row:
     return Row(cells=(
         title,
         str(e.get("name", "—")),
-        _with_unit(e.get("value"), unit),
-        _expected(e, unit),
-        _with_unit(ref.get("seed_rover"), unit),
-        _with_unit(ref.get("seed_simulation"), unit),
-        _with_unit(ref.get("truth"), unit),
+        with_unit(e.get("value"), unit),
+        expected_text(e, unit),
+        with_unit(ref_value(ref.get("seed_rover")), unit),
+        with_unit(ref_value(ref.get("seed_simulation")), unit),
+        with_unit(ref_value(ref.get("truth")), unit),
         fmt_pass(verdict),
     ), passed=verdict)
 

@@ -177,7 +177,7 @@ static void test_actuator_friction_switches_from_detent_to_coulomb_to_explicit(v
     double slow = 2.0 * a->stiction_rate_radps / a->gear_ratio;
     actuator_eval(a, &cmd, slow, &o);
     assert_true(fabs(o.friction_limit_nm - eta_n * a->coulomb_friction_nm) < 1e-12);
-    double fast = 10.0 * a->stiction_rate_radps / a->gear_ratio;
+    double fast = 2.0 * ACTUATOR_KINETIC_FACTOR * a->stiction_rate_radps / a->gear_ratio;
     actuator_eval(a, &cmd, -fast, &o);
     assert_true(o.friction_limit_nm == 0.0);
     double expect = eta_n * (a->coulomb_friction_nm +

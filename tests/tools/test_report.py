@@ -117,3 +117,31 @@ def test_cli_exits_0_and_prints_the_page_path(plotted_run):
     r = run_cli(plotted_run)
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip().endswith("report.html")
+
+
+def harness_style_summary():
+    """The shape the C harness writes today: bound expectations, nested
+    metrics, events with source/detail, references as text."""
+    doc = synth.summary()
+    doc["status"] = "fail"
+    doc["pass"] = False
+    doc["expectations"].append({"name": "flight-bus load", "kind": "flight_bus_load",
+                                "value": 12.0, "max": 30, "unit": "%", "pass": True})
+    doc["expectations"][0]["reference"] = {"seed_rover": "246", "seed_simulation": "",
+                                           "truth": "300"}
+    doc["metrics"]["ade_l"] = {"crc_errors": 0, "accepted": 16251}
+    doc["events"] = [{"t_s": 0, "source": "seq", "what": "state", "detail": "init -> stop"},
+                     {"t_s": 0.05, "source": "script", "what": "enable", "extra": 1}]
+    return doc
+
+
+def test_harness_style_summary_renders_bounds_nested_metrics_and_event_keys(plotted_run):
+    synth.write_summary(plotted_run, harness_style_summary())
+    page = report.write_report(plotted_run)[0].read_text(encoding="utf-8")
+    assert '<td>flight-bus load</td><td class="num">12</td><td class="num">≤ 30</td>' in page
+    assert "<td>ade_l.crc_errors</td>" in page and "<td>ade_l.accepted</td>" in page
+    assert "<tr><th>t [s]</th><th>source</th><th>what</th><th>detail</th><th>extra</th></tr>" in page
+    assert "init -&gt; stop" in page
+    assert "seed rover: 246<br>truth: 300</td>" in page  # the empty reference is left out
+    assert "<td>status</td><td>fail</td>" in page
+    assert 'class="banner fail"' in page

@@ -104,3 +104,29 @@ def test_number_formatting_is_short_and_total():
     assert fmt_window(None) == "—"
     assert fmt_window("all") == "all"
     assert [fmt_pass(v) for v in (True, False, None, "x")] == ["pass", "FAIL", "—", "—"]
+
+
+def test_seed_references_read_empty_as_absent_and_numeric_text_as_numbers():
+    from sil_run import ref_value
+    assert ref_value("") is None and ref_value("  ") is None and ref_value(None) is None
+    assert ref_value("246") == 246.0 and ref_value("297.18") == 297.18
+    assert ref_value("REFERENCE.md §2") == "REFERENCE.md §2"
+    assert ref_value("nan") == "nan"
+    assert ref_value(1.0) == 1.0
+
+
+def test_expected_text_covers_tolerance_bounds_and_ranges():
+    from sil_run import expected_text
+    assert expected_text({"expected": 300, "tolerance": 3}, "deg") == "300 ± 3 deg"
+    assert expected_text({"expected": 1.0}, "m") == "1 m"
+    assert expected_text({"max": 30}, "%") == "≤ 30 %"
+    assert expected_text({"min": 0.5}, "m") == "≥ 0.5 m"
+    assert expected_text({"min": 1, "max": 2}, "s") == "1 … 2 s"
+    assert expected_text({}, "m") == "—"
+
+
+def test_nested_metrics_flatten_to_dotted_names_in_file_order():
+    from sil_run import flatten_metrics
+    m = {"a": 1, "ade_l": {"crc_errors": 0, "x": {"y": 2}}, "empty": {}, "b": [1, 2]}
+    assert flatten_metrics(m) == [("a", 1), ("ade_l.crc_errors", 0), ("ade_l.x.y", 2),
+                                  ("empty", {}), ("b", [1, 2])]

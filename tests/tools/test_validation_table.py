@@ -59,7 +59,8 @@ def test_missing_summary_is_a_failing_row_and_an_error(tmp_path, capsys):
     good, _ = runs(tmp_path)
     assert vt.main([str(good), str(tmp_path / "absent")]) == 1
     captured = capsys.readouterr()
-    assert "absent         summary.json" in captured.out
+    row = [line.split() for line in captured.out.splitlines() if line.startswith("absent")]
+    assert row == [["absent", "summary.json", "—", "—", "—", "—", "—", "FAIL"]]
     assert "summary.json: not found" in captured.err
 
 
@@ -96,3 +97,20 @@ def test_units_follow_numbers_only():
     assert bare.cells == ("r", "x", "—", "—", "—", "—", "—", "—") and bare.passed is None
     no_tol = vt.expectation_row("r", {"name": "x", "expected": 5, "unit": "s"})
     assert no_tol.cells[3] == "5 s"
+
+
+def test_bounds_and_text_references_in_harness_style_summaries(tmp_path, capsys):
+    doc = synth.summary()
+    doc["expectations"] = [
+        {"name": "heading change", "value": 285.45, "expected": 300, "tolerance": 3,
+         "unit": "deg", "pass": False,
+         "reference": {"seed_rover": "246", "seed_simulation": "297.18", "truth": "300"}},
+        {"name": "flight-bus load", "value": 12.0, "max": 30, "unit": "%", "pass": True},
+    ]
+    synth.write_signals(tmp_path)
+    synth.write_summary(tmp_path, doc)
+    assert vt.main(["--markdown", str(tmp_path)]) == 1
+    table = capsys.readouterr().out.split("\n\n")[0].splitlines()
+    assert table[2] == ("| M1 Ackermann | heading change | 285.45 deg | 300 ± 3 deg | 246 deg | "
+                        "297.18 deg | 300 deg | FAIL |")
+    assert table[3] == "| M1 Ackermann | flight-bus load | 12 % | ≤ 30 % | — | — | — | pass |"

@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
-# run_cli_tests.sh OBC_EMU OUT_DIR — tests of the obc-emu command line:
+# run_cli_tests.sh OBC_EMU OUT_DIR [RUN_LOG] — tests of the obc-emu command line:
 # help and usage errors, the `ik` check values of REFERENCE.md §2 on the IVBB,
 # `check` on good and bad scripts (one error line each, with file:line:col),
 # and `sim` of the M1 Ackermann script with its flight.log decoded by cantools.
+# RUN_LOG, if given, is the candump log test_obc_run wrote (the library run
+# against the test-side motor model): it is decoded and checked the same way.
 # Prints one line per test and a summary; exit 1 if any failed.
 set -uo pipefail
 emu=$1
 out=$2
+run_log=${3:-}
 here=$(cd "$(dirname "$0")" && pwd)
 py=${PY:-.venv/bin/python}
 mkdir -p "$out"
@@ -116,6 +119,14 @@ if "$emu" sim "$here/ackermann_m1.yaml" --out "$sim_out" >"$out/sim.out" 2>"$out
   if [ "$n_unknown" -eq 0 ]; then ok "cantools decode: 0 unknown frame ids"; else bad "cantools decode: $n_unknown unknown frame ids"; fi
 else
   bad "sim ackermann_m1 failed" "$(cat "$out/sim.err")"
+fi
+if [ -n "$run_log" ]; then
+  if [ -s "$run_log" ] && "$py" "$here/check_flight_log.py" can_db/flight.dbc "$run_log" "$out/sim_m1/ik.json" \
+       >"$out/decode_run.out" 2>&1; then
+    ok "test_obc_run log: $(head -1 "$out/decode_run.out"); steer-then-drive; rates within 3 % of the IK"
+  else
+    bad "test_obc_run log check failed ($run_log)" "$(cat "$out/decode_run.out" 2>/dev/null)"
+  fi
 fi
 expect_rc sim_bad_script 1 "$emu" sim "$here/bad_unknown_key.yaml" --out "$out/sim_bad"
 
