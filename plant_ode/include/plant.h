@@ -144,6 +144,8 @@ typedef struct {
     int quickstep_iterations;    /* 1..1000, default 20 */
     double quickstep_sor_w;      /* over-relaxation, (0, 2), default 1.3 (ODE's) */
     int contacts_per_wheel;      /* 1..PLANT_MAX_CONTACTS_PER_WHEEL, default 2 */
+    bool merge_contacts;         /* merge a wheel's points on one surface into one at their
+                                    centre (default true: no edge-scrub artefact, plant.c) */
     double contact_stiffness_npm;  /* per wheel, default 1e6 N/m (rigid ground) */
     double contact_damping_nspm;   /* per wheel, default 5e3 N·s/m */
     bool body_fixed;             /* test stand: chassis welded to the world, bogie

@@ -45,6 +45,7 @@ void plant_options_default(plant_options_t *o)
     o->quickstep_iterations = 20;
     o->quickstep_sor_w = 1.3;
     o->contacts_per_wheel = 2;
+    o->merge_contacts = true;
     o->contact_stiffness_npm = 1e6;
     o->contact_damping_nspm = 5e3;
     o->body_fixed = false;
@@ -256,6 +257,53 @@ static void normalise(double v[3])
     }
 }
 
+/*
+ * Merges the contact points of one wheel that lie on one surface (normals
+ * within about 10 degrees) into a single point at their centre, with the mean
+ * normal and the largest depth. A rigid cylinder on a plane touches along a
+ * line and ODE reports its two end points: that puts the whole load on the
+ * wheel's edges and gives a scrub torque about the steering axis with a moment
+ * arm of half the wheel width, far more than a tyre whose load spreads across
+ * its width (seen as a 5 % yaw-rate deficit in a point turn). Points on
+ * different surfaces (ground and a step edge) stay separate.
+ */
+static void merge_contacts(plant_t *p, int w)
+{
+    int n = p->n_contacts[w];
+    dContactGeom *c = p->contact_geom[w];
+    for (int a = 0; a < n; a++) {
+        double pos[3] = {c[a].pos[0], c[a].pos[1], c[a].pos[2]};
+        double nrm[3] = {c[a].normal[0], c[a].normal[1], c[a].normal[2]};
+        double na[3] = {c[a].normal[0], c[a].normal[1], c[a].normal[2]};
+        dReal depth = c[a].depth;
+        int members = 1;
+        for (int b = a + 1; b < n;) {
+            double nb[3] = {c[b].normal[0], c[b].normal[1], c[b].normal[2]};
+            if (dot(na, nb) > 0.985) {
+                for (int i = 0; i < 3; i++) {
+                    pos[i] += c[b].pos[i];
+                    nrm[i] += c[b].normal[i];
+                }
+                depth = c[b].depth > depth ? c[b].depth : depth;
+                members++;
+                c[b] = c[n - 1];
+                n--;
+            } else {
+                b++;
+            }
+        }
+        if (members > 1) {
+            normalise(nrm);
+            for (int i = 0; i < 3; i++) {
+                c[a].pos[i] = (dReal)(pos[i] / members);
+                c[a].normal[i] = (dReal)nrm[i];
+            }
+            c[a].depth = depth;
+        }
+    }
+    p->n_contacts[w] = n;
+}
+
 static void make_contact_joints(plant_t *p)
 {
     double h = p->opt.step_s;
@@ -273,6 +321,9 @@ static void make_contact_joints(plant_t *p)
             for (int k = 0; k < n; k++) {
                 keep_contact(p, w, &buf[k]);
             }
+        }
+        if (p->opt.merge_contacts) {
+            merge_contacts(p, w);
         }
         int n = p->n_contacts[w];
         if (n == 0) {
