@@ -644,8 +644,9 @@ harness_status_t harness_run(const scenario_t *sc, const harness_options_t *opt,
     if (opt->out_dir && r->flight_bus) {
         write_summary(r, res, er, interrupted, err, opt->seed_given ? opt->seed : sc->seed);
     }
+    const bool have_rows = r->sig.n > 0;
     teardown(r);
-    if (opt->out_dir && opt->report && r->sig.n) {
+    if (opt->out_dir && opt->report && have_rows) {
         run_report(r);
     }
     for (size_t i = 0; er && !opt->quiet && i < sc->expect.count; i++) {
