@@ -1,29 +1,12 @@
 /* axis.c - per-axis initialization logic, control and monitoring (see axis.h). */
 #include "axis.h"
 
-#include <float.h>
+#include "fw_math.h"
+
 #include <math.h>
 #include <stddef.h>
 
 #include "fw_config.h"
-
-static bool ax_is_finite(float x)
-{
-    return (x >= -FLT_MAX) && (x <= FLT_MAX);
-}
-
-static int8_t sign_i8(float x)
-{
-    int8_t s = 0;
-    if (x > 0.0f) {
-        s = 1;
-    } else if (x < 0.0f) {
-        s = -1;
-    } else {
-        /* zero has no direction */
-    }
-    return s;
-}
 
 static uint32_t steps_from_s(float t_s)
 {
@@ -208,7 +191,7 @@ static axis_result_t check_mode(const axis_t *ax, axis_mode_t mode)
 /* 0 -> default; (0, max] -> itself; anything else (negative, NaN, > max) -> -1. */
 static float resolve_limit(float asked, float dflt, float max)
 {
-    if (!ax_is_finite(asked) || (asked < 0.0f) || (asked > max)) {
+    if (!fw_is_finite(asked) || (asked < 0.0f) || (asked > max)) {
         return -1.0f;
     }
     return (asked > 0.0f) ? asked : dflt;
@@ -224,13 +207,13 @@ static axis_result_t reject(axis_t *ax, axis_result_t why)
 static void start_move(axis_t *ax, const axis_cmd_t *cmd, float rate_lim, float accel_lim)
 {
     float ref_rate = planner_rate_radps(&ax->pl);
-    int8_t moving_dir = sign_i8(ref_rate);
+    int8_t moving_dir = fw_sign_i8(ref_rate);
     bool at_rest = (ax->state == AXIS_STATE_IDLE) ||
                    ((moving_dir == 0) && (fabsf(ax->meas.rate_radps) <= ax->p.rest_rate_radps));
     float from_pos = at_rest ? ax->meas.pos_rad : planner_pos_rad(&ax->pl);
-    int8_t new_dir = sign_i8(cmd->target); /* DRV: the sign of the new rate */
+    int8_t new_dir = fw_sign_i8(cmd->target); /* DRV: the sign of the new rate */
     if (is_str(ax)) {
-        new_dir = sign_i8(cmd->target - from_pos);
+        new_dir = fw_sign_i8(cmd->target - from_pos);
     }
     bool reversal = (moving_dir != 0) && (new_dir != 0) && (new_dir != moving_dir);
 
@@ -276,7 +259,7 @@ axis_result_t axis_command(axis_t *ax, const axis_cmd_t *cmd)
                                    ax->p.rate_max_radps);
     float accel_lim = resolve_limit(cmd->accel_limit_radps2, ax->p.accel_default_radps2,
                                     ax->p.accel_max_radps2);
-    if ((rate_lim < 0.0f) || (accel_lim < 0.0f) || !ax_is_finite(cmd->target)) {
+    if ((rate_lim < 0.0f) || (accel_lim < 0.0f) || !fw_is_finite(cmd->target)) {
         return reject(ax, AXIS_CMD_REJECTED_RANGE);
     }
     bool in_range = is_str(ax)

@@ -4,9 +4,8 @@
  */
 #include "cmd.h"
 
-#include <float.h>
-
 #include "flight.h"
+#include "fw_math.h"
 
 static void count_up(uint32_t *counter)
 {
@@ -165,8 +164,7 @@ static cmd_kind_t decode_node(cmd_rx_t *rx, const ade_can_frame_t *frame, cmd_ms
     if (command > (uint8_t)CMD_NODE_PARAM_READ) {
         count_up(&rx->count.mode);
         msg->reject = CMD_REJ_MODE;
-    } else if (((axis >= ADE_AXES) && (axis != ADE_AXIS_ALL)) || !((value >= -FLT_MAX) && (value <= FLT_MAX))) {
-        /* The range test is false for NaN and both infinities. */
+    } else if (((axis >= ADE_AXES) && (axis != ADE_AXIS_ALL)) || !fw_is_finite(value)) {
         count_up(&rx->count.range);
         msg->reject = CMD_REJ_RANGE;
     } else {

@@ -1,43 +1,15 @@
 /* ctrl.c - per-axis current controller (see ctrl.h). */
 #include "ctrl.h"
 
-#include <float.h>
+#include "fw_math.h"
+
 #include <math.h>
 
 #define CTRL_TWO_PI 6.28318530717958647692f
 
-static bool ctl_is_finite(float x)
-{
-    return (x >= -FLT_MAX) && (x <= FLT_MAX);
-}
-
 static bool non_negative(float x)
 {
-    return ctl_is_finite(x) && (x >= 0.0f);
-}
-
-static int8_t ctl_sign(float x)
-{
-    int8_t s = 0;
-    if (x > 0.0f) {
-        s = 1;
-    } else if (x < 0.0f) {
-        s = -1;
-    } else {
-        /* zero has no direction */
-    }
-    return s;
-}
-
-static float ctl_clamp_abs(float x, float limit)
-{
-    if (x > limit) {
-        return limit;
-    }
-    if (x < -limit) {
-        return -limit;
-    }
-    return x;
+    return fw_is_finite(x) && (x >= 0.0f);
 }
 
 float ctrl_lpf_alpha(float f_hz, float dt_s)
@@ -56,16 +28,16 @@ static bool config_ok(const ctrl_config_t *cfg, float dt_s)
            non_negative(cfg->w_pos_per_s) && non_negative(cfg->rate_lpf_hz) &&
            (cfg->rate_lpf_hz < nyquist_hz) && non_negative(cfg->pos_lpf_hz) &&
            (cfg->pos_lpf_hz < nyquist_hz) && non_negative(cfg->integ_limit_a) &&
-           ctl_is_finite(cfg->out_limit_a) && (cfg->out_limit_a > 0.0f) &&
-           ctl_is_finite(cfg->fb_w_rate) && ctl_is_finite(cfg->fb_w_pos_per_s) &&
+           fw_is_finite(cfg->out_limit_a) && (cfg->out_limit_a > 0.0f) &&
+           fw_is_finite(cfg->fb_w_rate) && fw_is_finite(cfg->fb_w_pos_per_s) &&
            non_negative(cfg->fb_deadband_radps) && non_negative(cfg->kick_max_s) &&
-           ctl_is_finite(cfg->kick_end_radps) && (cfg->kick_end_radps > 0.0f);
+           fw_is_finite(cfg->kick_end_radps) && (cfg->kick_end_radps > 0.0f);
 }
 
 bool ctrl_init(ctrl_t *c, const ctrl_config_t *cfg, float dt_s)
 {
-    bool ok = ctl_is_finite(dt_s) && (dt_s > 0.0f) && config_ok(cfg, dt_s);
-    c->dt_s = (ctl_is_finite(dt_s) && (dt_s > 0.0f)) ? dt_s : 1.0e-3f;
+    bool ok = fw_is_finite(dt_s) && (dt_s > 0.0f) && config_ok(cfg, dt_s);
+    c->dt_s = (fw_is_finite(dt_s) && (dt_s > 0.0f)) ? dt_s : 1.0e-3f;
     if (ok) {
         c->cfg = *cfg;
     } else {
@@ -98,7 +70,7 @@ void ctrl_reset(ctrl_t *c)
 
 void ctrl_arm_kick(ctrl_t *c, int8_t dir)
 {
-    c->kick_dir = ctl_sign((float)dir);
+    c->kick_dir = fw_sign_i8((float)dir);
     c->kick_armed = (c->kick_dir != 0) && (c->kick_max_steps > 0u);
     c->kick_active = false;
     c->kick_steps = 0u;
@@ -108,7 +80,7 @@ void ctrl_arm_kick(ctrl_t *c, int8_t dir)
 static float friction_boost(ctrl_t *c, float arg_radps, float keepgoing_a)
 {
     float db = c->cfg.fb_deadband_radps;
-    int8_t s = ctl_sign(arg_radps);
+    int8_t s = fw_sign_i8(arg_radps);
     float mag = fabsf(arg_radps);
     if ((mag >= db) && (s != 0)) {
         c->boost_sign = s;
@@ -164,7 +136,7 @@ void ctrl_step(ctrl_t *c, const ctrl_in_t *in, ctrl_out_t *out)
                                         (k->fb_w_pos_per_s * c->pos_err_f),
                                  in->keepgoing_a);
     float u = (k->kp_a_per_radps * e) + c->integ_a + (k->kd_a_per_radps2 * de) + boost;
-    float limited = ctl_clamp_abs(u, k->out_limit_a);
+    float limited = fw_clamp_abs(u, k->out_limit_a);
     bool saturated = (u > k->out_limit_a) || (u < -k->out_limit_a);
     bool kick = kick_update(c, in->rate_ref_radps, in->rate_meas_radps);
 
@@ -172,7 +144,7 @@ void ctrl_step(ctrl_t *c, const ctrl_in_t *in, ctrl_out_t *out)
      * and the error pushes the same way; the kick freezes it too. */
     bool winding = saturated && ((u * e) > 0.0f);
     if (!kick && !winding) {
-        c->integ_a = ctl_clamp_abs(c->integ_a + (k->ki_a_per_rad * e * c->dt_s), k->integ_limit_a);
+        c->integ_a = fw_clamp_abs(c->integ_a + (k->ki_a_per_rad * e * c->dt_s), k->integ_limit_a);
     }
 
     float cmd = limited;

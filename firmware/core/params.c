@@ -4,7 +4,8 @@
  */
 #include "params.h"
 
-#include <float.h>
+#include "fw_math.h"
+
 #include <stddef.h>
 
 #include "fw_config.h"
@@ -15,11 +16,6 @@ _Static_assert((uint32_t)AXIS_PARAM_RATE_SENSOR_SCALE == PARAM_ID_AXIS_SCALAR_LA
                "scalar axis parameters are identifiers 1..43");
 _Static_assert((uint32_t)AXIS_PARAM_TEMP_C == PARAM_ID_TEMP_C, "temperature table follows");
 _Static_assert(AXIS_TEMP_POINTS == 3, "three temperature break points per table");
-
-static bool finite(float v)
-{
-    return (v >= -FLT_MAX) && (v <= FLT_MAX);
-}
 
 /* The float field of a scalar identifier, or NULL for the integer fields and unknown ids. */
 static float *float_field(axis_params_t *p, uint8_t pid)
@@ -194,7 +190,7 @@ static tm_param_status_t int_set(axis_params_t *p, uint8_t pid, float value)
 {
     tm_param_status_t st = TM_PARAM_OK;
     const float maxv = ((pid == (uint8_t)AXIS_PARAM_POT_MIN) || (pid == (uint8_t)AXIS_PARAM_POT_MAX)) ? 65535.0f : 255.0f;
-    if (!finite(value) || (value < 0.0f) || (value > maxv) || ((float)(uint32_t)value < value)) {
+    if (!fw_is_finite(value) || (value < 0.0f) || (value > maxv) || ((float)(uint32_t)value < value)) {
         st = TM_PARAM_OUT_OF_RANGE;
     } else {
         switch (pid) {
@@ -245,7 +241,7 @@ tm_param_status_t params_write_axis(axis_kind_t kind, axis_params_t *p, uint8_t 
         f = table_field(&copy, pid);
     }
     if (f != NULL) {
-        if (finite(value)) {
+        if (fw_is_finite(value)) {
             *f = value;
         } else {
             st = TM_PARAM_OUT_OF_RANGE;
@@ -311,7 +307,7 @@ tm_param_status_t params_write_node(node_params_t *p, uint8_t pid, float value)
     case PARAM_ID_CMD_TIMEOUT:
     case PARAM_ID_HB_TIMEOUT:
         /* At least two steps, at most ten seconds. */
-        if (finite(value) && (value >= (2.0f * ADE_STEP_S)) && (value <= 10.0f)) {
+        if (fw_is_finite(value) && (value >= (2.0f * ADE_STEP_S)) && (value <= 10.0f)) {
             if (pid == PARAM_ID_CMD_TIMEOUT) {
                 p->cmd_timeout_s = value;
             } else {
@@ -322,7 +318,7 @@ tm_param_status_t params_write_node(node_params_t *p, uint8_t pid, float value)
         }
         break;
     case PARAM_ID_E2E_MAX_DELTA:
-        if (finite(value) && (value >= 1.0f) && (value <= 7.0f) && ((float)(uint32_t)value >= value)) {
+        if (fw_is_finite(value) && (value >= 1.0f) && (value <= 7.0f) && ((float)(uint32_t)value >= value)) {
             p->e2e_max_delta = (uint8_t)value;
         } else {
             st = TM_PARAM_OUT_OF_RANGE;

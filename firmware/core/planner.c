@@ -1,6 +1,8 @@
 /* planner.c - online trapezoidal path planner (see planner.h). */
 #include "planner.h"
 
+#include "fw_math.h"
+
 #include <float.h>
 #include <math.h>
 
@@ -13,14 +15,9 @@
  * step (see step_position). */
 #define PLANNER_LANDING_SLACK 0.25f
 
-static bool pl_is_finite(float x)
-{
-    return (x >= -FLT_MAX) && (x <= FLT_MAX);
-}
-
 static bool pl_limits_ok(float rate_max_radps, float accel_max_radps2)
 {
-    return pl_is_finite(rate_max_radps) && pl_is_finite(accel_max_radps2) &&
+    return fw_is_finite(rate_max_radps) && fw_is_finite(accel_max_radps2) &&
            (rate_max_radps > 0.0f) && (accel_max_radps2 > 0.0f);
 }
 
@@ -29,20 +26,9 @@ static float pl_sign_of(float x)
     return (x < 0.0f) ? -1.0f : 1.0f;
 }
 
-static float pl_clamp_abs(float x, float limit)
-{
-    if (x > limit) {
-        return limit;
-    }
-    if (x < -limit) {
-        return -limit;
-    }
-    return x;
-}
-
 float planner_braking_distance_rad(float rate_radps, float accel_radps2, float dt_s)
 {
-    if (!pl_is_finite(rate_radps) || !pl_is_finite(accel_radps2) || !pl_is_finite(dt_s) ||
+    if (!fw_is_finite(rate_radps) || !fw_is_finite(accel_radps2) || !fw_is_finite(dt_s) ||
         (accel_radps2 <= 0.0f) || (dt_s <= 0.0f) || (rate_radps <= 0.0f)) {
         return 0.0f;
     }
@@ -88,7 +74,7 @@ static float rate_cap_for_distance(float d_rad, float dv, float dt_s)
 
 bool planner_init(planner_t *pl, float dt_s, float rate_max_radps, float accel_max_radps2)
 {
-    bool ok = pl_is_finite(dt_s) && (dt_s > 0.0f) && pl_limits_ok(rate_max_radps, accel_max_radps2);
+    bool ok = fw_is_finite(dt_s) && (dt_s > 0.0f) && pl_limits_ok(rate_max_radps, accel_max_radps2);
     pl->mode = PLANNER_MODE_POSITION;
     pl->dt_s = ok ? dt_s : 1.0e-3f;
     pl->target = 0.0f;
@@ -102,10 +88,10 @@ bool planner_init(planner_t *pl, float dt_s, float rate_max_radps, float accel_m
 
 bool planner_reset(planner_t *pl, float pos_rad, float rate_radps)
 {
-    if (!pl_is_finite(pos_rad) || !pl_is_finite(rate_radps)) {
+    if (!fw_is_finite(pos_rad) || !fw_is_finite(rate_radps)) {
         return false;
     }
-    float rate = pl_clamp_abs(rate_radps, pl->rate_max_radps);
+    float rate = fw_clamp_abs(rate_radps, pl->rate_max_radps);
     pl->rate_radps = rate;
     pl->remaining_rad = 0.0f;
     switch (pl->mode) {
@@ -126,7 +112,7 @@ bool planner_reset(planner_t *pl, float pos_rad, float rate_radps)
 bool planner_set_position_target(planner_t *pl, float target_rad, float from_pos_rad,
                                  float rate_max_radps, float accel_max_radps2)
 {
-    if (!pl_is_finite(target_rad) || !pl_is_finite(from_pos_rad) ||
+    if (!fw_is_finite(target_rad) || !fw_is_finite(from_pos_rad) ||
         !pl_limits_ok(rate_max_radps, accel_max_radps2)) {
         return false;
     }
@@ -148,21 +134,21 @@ bool planner_set_position_target(planner_t *pl, float target_rad, float from_pos
 bool planner_set_rate_target(planner_t *pl, float target_radps, float rate_max_radps,
                              float accel_max_radps2)
 {
-    if (!pl_is_finite(target_radps) || !pl_limits_ok(rate_max_radps, accel_max_radps2)) {
+    if (!fw_is_finite(target_radps) || !pl_limits_ok(rate_max_radps, accel_max_radps2)) {
         return false;
     }
     pl->mode = PLANNER_MODE_RATE;
     pl->remaining_rad = 0.0f;
     pl->rate_max_radps = rate_max_radps;
     pl->accel_max_radps2 = accel_max_radps2;
-    pl->target = pl_clamp_abs(target_radps, rate_max_radps);
+    pl->target = fw_clamp_abs(target_radps, rate_max_radps);
     pl->done = false;
     return true;
 }
 
 bool planner_stop(planner_t *pl, float decel_radps2)
 {
-    if (!pl_is_finite(decel_radps2) || (decel_radps2 <= 0.0f)) {
+    if (!fw_is_finite(decel_radps2) || (decel_radps2 <= 0.0f)) {
         return false;
     }
     pl->accel_max_radps2 = decel_radps2;
@@ -192,7 +178,7 @@ bool planner_stop(planner_t *pl, float decel_radps2)
 static void step_rate(planner_t *pl)
 {
     float dv = pl->accel_max_radps2 * pl->dt_s;
-    float target = pl_clamp_abs(pl->target, pl->rate_max_radps);
+    float target = fw_clamp_abs(pl->target, pl->rate_max_radps);
     float diff = target - pl->rate_radps;
     if (fabsf(diff) <= dv) {
         pl->rate_radps = target;
@@ -307,8 +293,8 @@ bool planner_rest_to_rest(float h_rad, float rate_max_radps, float accel_max_rad
     out->accel_radps2 = 0.0f;
     out->peak_rate_radps = 0.0f;
     out->accel_time_s = 0.0f;
-    if (!pl_is_finite(h_rad) || !pl_is_finite(rate_max_radps) || !pl_is_finite(accel_max_radps2) ||
-        !pl_is_finite(lambda) || (rate_max_radps <= 0.0f) || !(lambda > 0.0f) ||
+    if (!fw_is_finite(h_rad) || !fw_is_finite(rate_max_radps) || !fw_is_finite(accel_max_radps2) ||
+        !fw_is_finite(lambda) || (rate_max_radps <= 0.0f) || !(lambda > 0.0f) ||
         (lambda > 0.5f)) {
         return false;
     }

@@ -4,10 +4,9 @@
  */
 #include "tm.h"
 
-#include <float.h>
-
 #include "flight.h"
 #include "fw_config.h"
+#include "fw_math.h"
 
 #define TM_PI_F     3.14159265358979f
 #define TM_TWO_PI_F 6.28318530717959f
@@ -19,7 +18,7 @@
 static float clampf(float v, float lo, float hi)
 {
     float r = v;
-    if (!((v >= -FLT_MAX) && (v <= FLT_MAX))) {
+    if (!fw_is_finite(v)) {
         r = 0.0f;
     } else if (v < lo) {
         r = lo;

@@ -1,0 +1,51 @@
+/* Unit tests of firmware/core/fw_math: the shared float helpers. */
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdint.h>
+#include <float.h>
+#include <math.h>
+#include <cmocka.h>
+
+#include "fw_math.h"
+
+static void test_is_finite_rejects_nan_and_both_infinities(void **state)
+{
+    (void)state;
+    assert_true(fw_is_finite(0.0f));
+    assert_true(fw_is_finite(-FLT_MAX));
+    assert_true(fw_is_finite(FLT_MAX));
+    assert_true(fw_is_finite(FLT_MIN));
+    assert_false(fw_is_finite(NAN));
+    assert_false(fw_is_finite(INFINITY));
+    assert_false(fw_is_finite(-INFINITY));
+}
+
+static void test_sign_gives_no_direction_to_zero(void **state)
+{
+    (void)state;
+    assert_int_equal(fw_sign_i8(3.5f), 1);
+    assert_int_equal(fw_sign_i8(-1e-30f), -1);
+    assert_int_equal(fw_sign_i8(0.0f), 0);
+    assert_int_equal(fw_sign_i8(-0.0f), 0);
+    assert_int_equal(fw_sign_i8(NAN), 0);
+}
+
+static void test_clamp_abs_limits_both_sides_and_passes_values_inside(void **state)
+{
+    (void)state;
+    assert_float_equal(fw_clamp_abs(2.0f, 1.5f), 1.5, 0.0);
+    assert_float_equal(fw_clamp_abs(-2.0f, 1.5f), -1.5, 0.0);
+    assert_float_equal(fw_clamp_abs(0.25f, 1.5f), 0.25, 0.0);
+    assert_float_equal(fw_clamp_abs(-0.25f, 0.0f), 0.0, 0.0);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_is_finite_rejects_nan_and_both_infinities),
+        cmocka_unit_test(test_sign_gives_no_direction_to_zero),
+        cmocka_unit_test(test_clamp_abs_limits_both_sides_and_passes_values_inside),
+    };
+    return cmocka_run_group_tests_name("fw_math", tests, NULL, NULL);
+}
