@@ -71,3 +71,12 @@ test-harness: $(ADE_SIL_BIN)
 	@ADE_SIL_ROOT=$(CURDIR) tests/sil/harness/run_harness_tests.sh $(ADE_SIL_BIN) $(B)/harness-tests
 
 TEST_TARGETS += test-harness
+
+# Every shipped scenario is a self-checking test: the IVBB validation runs
+# (REFERENCE.md §5), the tuning and profile runs, and the ExoMars manoeuvres.
+.PHONY: test-scenarios
+test-scenarios: $(ADE_SIL_BIN)
+	@ADE_SIL_ROOT=$(CURDIR) scripts/run_scenarios.sh $(ADE_SIL_BIN) $(B)/scenario-tests \
+	  $(sort $(wildcard sil/scenarios/validation/*.yaml) $(wildcard sil/scenarios/*.yaml))
+
+TEST_TARGETS += test-scenarios
