@@ -26,7 +26,7 @@ test-sil: sil-build
 TEST_TARGETS += test-sil
 
 # ---------------------------------------------------------------- harness
-HARNESS_SRC := sil/src/harness.c sil/src/scenario.c sil/src/expect.c sil/src/signals.c \
+HARNESS_SRC := sil/src/harness.c sil/src/scenario.c sil/src/expect.c sil/src/signals.c sil/src/fault_inject.c \
                sil/src/json_out.c firmware/port/sil/ade_port_sil.c
 LIB_HARNESS := $(B)/lib/libharness.a
 $(LIB_HARNESS): $(call obj,$(HARNESS_SRC))
@@ -77,6 +77,7 @@ TEST_TARGETS += test-harness
 .PHONY: test-scenarios
 test-scenarios: $(ADE_SIL_BIN)
 	@ADE_SIL_ROOT=$(CURDIR) scripts/run_scenarios.sh $(ADE_SIL_BIN) $(B)/scenario-tests \
-	  $(sort $(wildcard sil/scenarios/validation/*.yaml) $(wildcard sil/scenarios/*.yaml))
+	  $(sort $(wildcard sil/scenarios/validation/*.yaml) $(wildcard sil/scenarios/*.yaml) \
+	    $(wildcard sil/scenarios/faults/*.yaml))
 
 TEST_TARGETS += test-scenarios

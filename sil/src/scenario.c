@@ -130,7 +130,7 @@ static int parse_start(const ydoc_t *doc, const ydoc_node_t *m, plant_pose_t *p,
 int scenario_load(const char *path, scenario_t *sc, char *err, size_t errlen)
 {
     static const char *const keys[] = { "name", "description", "rover", "seed", "duration_s", "rates",
-                                        "terrain", "start", "locomotion", "commands", "expect" };
+                                        "terrain", "start", "locomotion", "commands", "expect", "faults" };
     memset(sc, 0, sizeof(*sc));
     snprintf(sc->path, sizeof sc->path, "%s", path);
     ydoc_t *doc = NULL;
@@ -147,7 +147,7 @@ int scenario_load(const char *path, scenario_t *sc, char *err, size_t errlen)
     if (ydoc_kind(root) != YDOC_MAPPING) {
         rc = ydoc_error(doc, root, false, YDOC_ETYPE, err, errlen, "a scenario must be a mapping (name, rover, duration_s, commands, ...)");
     }
-    if (rc == 0) rc = ydoc_check_keys(doc, root, keys, 11, err, errlen);
+    if (rc == 0) rc = ydoc_check_keys(doc, root, keys, 12, err, errlen);
     bool locomotion = true;
     if (rc == 0) rc = ydoc_opt_bool(doc, root, "locomotion", true, &locomotion, err, errlen);
     if (rc == 0) rc = ydoc_get_string(doc, root, "name", sc->name, sizeof sc->name, err, errlen);
@@ -178,6 +178,7 @@ int scenario_load(const char *path, scenario_t *sc, char *err, size_t errlen)
     if (rc == 0) rc = ydoc_get_seq(doc, root, "commands", &cmds, err, errlen);
     if (rc == 0) rc = obc_script_parse_commands(doc, cmds, sc->duration_s, &sc->script.commands, err, errlen);
     if (rc == 0 && (n = ydoc_find(root, "expect")) != NULL) rc = expect_parse(doc, n, sc->duration_s, &sc->expect, err, errlen);
+    if (rc == 0 && (n = ydoc_find(root, "faults")) != NULL) rc = fi_parse(doc, n, sc->duration_s, &sc->faults, err, errlen);
     if (rc == 0) {
         obc_script_t *s = &sc->script;
         snprintf(s->rover, sizeof s->rover, "%s", sc->rover_name);
@@ -199,4 +200,5 @@ void scenario_free(scenario_t *sc)
 {
     obc_cmd_list_free(&sc->script.commands);
     expect_list_free(&sc->expect);
+    fi_list_free(&sc->faults);
 }

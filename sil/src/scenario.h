@@ -32,6 +32,7 @@
  *                                   no axis commands (only the script's node and raw
  *                                   messages, and heartbeats): single-axis runs
  *   commands: [...]                 required: obc_script.h command entries
+ *   faults: [...]                   optional: bus faults (fault_inject.h)
  *   expect: [...]                   optional list of expectations (expect.h)
  *
  * Error contract: scenario_load returns 0 or a negative YDOC_E... code
@@ -44,6 +45,7 @@
 #include <stdint.h>
 
 #include "expect.h"
+#include "fault_inject.h"
 #include "obc_script.h"
 #include "plant.h"
 #include "rover_config.h"
@@ -67,6 +69,7 @@ typedef struct {
     plant_pose_t start;
     obc_script_t script;        /* commands, rates, rover as the OBC emulator takes them */
     expect_list_t expect;
+    fi_list_t faults;
 } scenario_t;
 
 /* Loads and validates path into *sc (heap-owned parts freed by scenario_free). */
