@@ -14,6 +14,7 @@
 #include "bus_sim.h"
 #include "can_port.h"
 #include "canlog.h"
+#include "fault_inject.h"
 #include "json_out.h"
 #include "obc_emu.h"
 #include "plant.h"
@@ -44,6 +45,7 @@ typedef struct {
     plant_t *plant;
     plant_command_t cmd;
     sig_table_t sig;
+    fi_injector_t fi[2];        /* bus faults: [0] flight, [1] I/O */
     double heading_unwrapped, last_yaw;
     uint64_t deadline_misses;
     uint64_t ticks;
@@ -63,6 +65,59 @@ static double now_s(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* ---- profiling hook (bench/): off unless ADE_SIL_PROFILE is set --------------
+ * Splits the wall time of the tick loop into phases: the clock is read at each
+ * phase switch and the elapsed time is charged to the phase being left, so the
+ * shares add up to the loop's wall time. Off by default: then each hook is one
+ * predictable branch. Outputs are unaffected either way (no clock value reaches
+ * a log). */
+enum { PROF_OTHER, PROF_PLANT, PROF_FW, PROF_OBC, PROF_BUS, PROF_LOG, PROF_N };
+static struct {
+    bool on;
+    int cur;
+    double mark, acc[PROF_N];
+} prof;
+
+static int prof_switch(int phase)
+{
+    const int prev = prof.cur;
+    if (prof.on) {
+        const double t = now_s();
+        prof.acc[prof.cur] += t - prof.mark;
+        prof.mark = t;
+        prof.cur = phase;
+    }
+    return prev;
+}
+
+static void prof_begin(void)
+{
+    memset(&prof, 0, sizeof prof);
+    const char *e = getenv("ADE_SIL_PROFILE");
+    prof.on = e && *e && strcmp(e, "0") != 0;
+    prof.mark = now_s();
+}
+
+static void prof_end(void)
+{
+    if (!prof.on) {
+        return;
+    }
+    prof_switch(PROF_OTHER);
+    static const char *const names[PROF_N] = { "other", "plant", "firmware", "obc", "bus", "logging" };
+    double total = 0;
+    for (int i = 0; i < PROF_N; i++) {
+        total += prof.acc[i];
+    }
+    fprintf(stderr, "ade-sil: profile: loop_wall_s %.6f", total);
+    for (int i = 0; i < PROF_N; i++) {
+        fprintf(stderr, " %s_s %.6f", names[i], prof.acc[i]);
+    }
+    fputc('\n', stderr);
+    prof.on = false;
+}
+/* ---- end of profiling hook ------------------------------------------------- */
+
 static const char *out_path(run_t *r, const char *name)
 {
     snprintf(r->path, sizeof r->path, "%s/%s", r->opt->out_dir, name);
@@ -73,13 +128,17 @@ static const char *out_path(run_t *r, const char *name)
 static void log_flight(void *ctx, int src, const sil_frame_t *f, uint64_t t_end_ns)
 {
     (void)src;
+    const int prev = prof_switch(PROF_LOG);
     canlog_write(ctx, t_end_ns, "flight", f);
+    prof_switch(prev);
 }
 
 static void log_io(void *ctx, int src, const sil_frame_t *f, uint64_t t_end_ns)
 {
     (void)src;
+    const int prev = prof_switch(PROF_LOG);
     canlog_write(ctx, t_end_ns, "io", f);
+    prof_switch(prev);
 }
 
 static int mkdir_p(const char *dir)
@@ -227,7 +286,10 @@ static void step_ade(run_t *r, ade_node_t *a, uint64_t horizon)
             }
         }
         ade_port_sil_out_t out;
-        if (ade_port_sil_io_rx(&a->port, f.id, f.data, f.len, &out)) {
+        prof_switch(PROF_FW);
+        const bool stepped = ade_port_sil_io_rx(&a->port, f.id, f.data, f.len, &out);
+        prof_switch(PROF_BUS);
+        if (stepped) {
             for (uint32_t k = 0; k < out.n_flight; k++) {
                 const sil_frame_t s = to_sil(&out.flight[k]);
                 can_port_send(&a->flight, &s, t_rx);
@@ -335,6 +397,16 @@ static int setup(run_t *r, char *err, size_t errlen)
     }
     const sil_filter_t motor_flt[1] = { { 0x030, 0x7FE } };
     sil_bus_set_filters(r->io_bus, r->plant_sim.node, motor_flt, 1);
+
+    const uint64_t run_seed = r->opt->seed_given ? r->opt->seed : sc->seed;
+    sil_bus_t *buses[2] = { r->flight_bus, r->io_bus };
+    for (int b = 0; b < 2 && sc->faults.count > 0; b++) {
+        if (fi_injector_init(&r->fi[b], &sc->faults, b, buses[b], run_seed) != 0) {
+            snprintf(err, errlen, "%s: cannot set up the bus faults", sc->path);
+            return -1;
+        }
+        sil_bus_set_hook(buses[b], fi_hook, &r->fi[b]);
+    }
 
     plant_options_t po;
     plant_options_default(&po);
@@ -489,6 +561,21 @@ static void write_summary(run_t *r, harness_result_t *res, const expect_result_t
         json_obj_close(&j);
     }
     json_obj_close(&j);
+    json_key(&j, "faults");
+    json_arr_open(&j);
+    for (size_t i = 0; i < sc->faults.count; i++) {
+        const fi_fault_t *f = &sc->faults.items[i];
+        const fi_stats_t *st = &r->fi[f->bus].stats[i];
+        json_obj_open(&j);
+        json_key(&j, "kind"); json_str(&j, fi_kind_name(f->kind));
+        json_key(&j, "bus"); json_str(&j, f->bus ? "io" : "flight");
+        json_key(&j, "source"); json_str(&j, f->source);
+        json_key(&j, "line"); json_int(&j, f->line);
+        json_key(&j, "matched"); json_int(&j, (int64_t)st->matched);
+        json_key(&j, "applied"); json_int(&j, (int64_t)st->applied);
+        json_obj_close(&j);
+    }
+    json_arr_close(&j);
     json_key(&j, "events");
     json_arr_open(&j);
     size_t nev = 0;
@@ -570,12 +657,14 @@ harness_status_t harness_run(const scenario_t *sc, const harness_options_t *opt,
     if (status == HARNESS_PASS) {
         record(r, 0.0);
     }
+    prof_begin();
     for (uint64_t k = 0; status == HARNESS_PASS && k < n_ticks; k++) {
         if (opt->stop && *opt->stop) {
             interrupted = true;
             break;
         }
         const uint64_t t = k * TICK_NS, horizon = t + TICK_NS;
+        prof_switch(PROF_BUS);
         send_sensors(r, (uint32_t)k, t);
         sil_bus_run_until(r->io_bus, horizon);
         step_ade(r, &r->ade[0], horizon);
@@ -590,18 +679,23 @@ harness_status_t harness_run(const scenario_t *sc, const harness_options_t *opt,
             r->deadline_misses++;
             bridges_off(&r->cmd, (~got) & 3u);
         }
+        prof_switch(PROF_OBC);
         obc_emu_step(r->obc, t);
+        prof_switch(PROF_BUS);
         sil_bus_run_until(r->flight_bus, horizon);
         char perr[256];
+        prof_switch(PROF_PLANT);
         if (plant_step(r->plant, &r->cmd, 1e-3, perr, sizeof perr) != 0) {
             snprintf(err, errlen, "%s: plant step failed at t = %.3f s: %s", sc->path, (double)k * 1e-3, perr);
             status = HARNESS_ERROR;
             break;
         }
         r->ticks = k + 1;
+        prof_switch(PROF_LOG);
         if ((k + 1) % rec_every == 0) {
             record(r, (double)(k + 1) * 1e-3);
         }
+        prof_switch(PROF_OTHER);
         if (opt->slow_us_per_tick) {
             usleep(opt->slow_us_per_tick);
         }
@@ -612,6 +706,7 @@ harness_status_t harness_run(const scenario_t *sc, const harness_options_t *opt,
             next_progress += 1.0;
         }
     }
+    prof_end();
     if (opt->progress) {
         fprintf(stderr, "\r%*s\r", 80, "");
     }
