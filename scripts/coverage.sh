@@ -5,16 +5,17 @@
 # builds and runs the tests in build/cov, then calls this with build/cov).
 # With Debian's gcovr: line and branch coverage of firmware/core and
 # firmware/locomotion, reported separately; unreachable branches (those on
-# lines gcov marks as non-code, e.g. a closing brace) are excluded. The core
-# is gated at >= 90 % lines and >= 80 % branches. HTML report with per-file
+# lines gcov marks as non-code, e.g. a closing brace) are excluded. Each part
+# (all of firmware/ that is flight code) is gated at >= 95 % lines and >= 90 %
+# branches (FW_MIN_LINES / FW_MIN_BRANCHES override). HTML report with per-file
 # pages: COV_BUILD_DIR/coverage.html. Exit status 1 when the gate fails or
 # there is no coverage data.
 set -uo pipefail
 cd "$(dirname "$0")/.." || exit 2
 
 COV=${1:-build/cov}
-CORE_MIN_LINES=${CORE_MIN_LINES:-90}
-CORE_MIN_BRANCHES=${CORE_MIN_BRANCHES:-80}
+FW_MIN_LINES=${FW_MIN_LINES:-95}
+FW_MIN_BRANCHES=${FW_MIN_BRANCHES:-90}
 
 command -v gcovr >/dev/null 2>&1 || { echo "coverage: gcovr not found (run make deps)" >&2; exit 2; }
 if [ -z "$(find "$COV" -name '*.gcda' 2>/dev/null | head -1)" ]; then
@@ -71,19 +72,17 @@ for part in firmware/core firmware/locomotion; do
   lp=$(pct "$lc" "$lt")
   bp=$(pct "$bc" "$bt")
   verdict=""
-  if [ "$part" = firmware/core ]; then
-    if [ "$lt" -eq 0 ]; then
-      verdict=" FAIL (no line of the core was executed by any test)"
-      status=1
-    # Gate on the exact ratios, not the rounded percentages printed.
-    elif awk -v lc="$lc" -v lt="$lt" -v bc="$bc" -v bt="$bt" \
-         -v ml="$CORE_MIN_LINES" -v mb="$CORE_MIN_BRANCHES" \
-         'BEGIN {exit !(100 * lc >= ml * lt && 100 * bc >= mb * bt)}'; then
-      verdict=" ok (gate: lines >= $CORE_MIN_LINES %, branches >= $CORE_MIN_BRANCHES %)"
-    else
-      verdict=" FAIL (gate: lines >= $CORE_MIN_LINES %, branches >= $CORE_MIN_BRANCHES %)"
-      status=1
-    fi
+  if [ "$lt" -eq 0 ]; then
+    verdict=" FAIL (no line of $part was executed by any test)"
+    status=1
+  # Gate on the exact ratios, not the rounded percentages printed.
+  elif awk -v lc="$lc" -v lt="$lt" -v bc="$bc" -v bt="$bt" \
+       -v ml="$FW_MIN_LINES" -v mb="$FW_MIN_BRANCHES" \
+       'BEGIN {exit !(100 * lc >= ml * lt && 100 * bc >= mb * bt)}'; then
+    verdict=" ok (gate: lines >= $FW_MIN_LINES %, branches >= $FW_MIN_BRANCHES %)"
+  else
+    verdict=" FAIL (gate: lines >= $FW_MIN_LINES %, branches >= $FW_MIN_BRANCHES %)"
+    status=1
   fi
   printf 'coverage: %-20s lines %5s %% (%d/%d), branches %5s %% (%d/%d)%s\n' \
     "$part" "$lp" "$lc" "$lt" "$bp" "$bc" "$bt" "$verdict"

@@ -40,6 +40,10 @@ static int parse_one(const ydoc_t *doc, const ydoc_node_t *m, double duration_s,
     if (rc == 0 && kind == FI_MASQUERADE && !ydoc_find(m, "new_id")) {
         rc = ydoc_error(doc, m, false, YDOC_EMISSING, err, errlen, "a masquerade fault needs 'new_id'");
     }
+    if (rc != 0) {
+        /* The defaults (dur = -1) are not valid values: converting them is undefined (found by fuzz_scenario). */
+        return rc;
+    }
     f->kind = (fi_kind_t)kind;
     f->bus = (int)bus;
     snprintf(f->source, sizeof f->source, "%s", sources[src]);

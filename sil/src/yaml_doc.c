@@ -47,6 +47,13 @@ static int vformat_error(const char *name, unsigned line, unsigned col, int code
     if (n >= 0 && (size_t)n < errlen) {
         (void)vsnprintf(err + n, errlen - (size_t)n, fmt, ap);
     }
+    /* Messages quote scalars from the file, which may hold newlines or other
+     * control characters; the contract is one line (found by the fuzzers). */
+    for (char *p = err; *p != '\0'; p++) {
+        if ((unsigned char)*p < 0x20U || *p == 0x7F) {
+            *p = ' ';
+        }
+    }
     return code;
 }
 

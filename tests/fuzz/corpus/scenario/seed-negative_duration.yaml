@@ -1,0 +1,4 @@
+name: negative duration
+rover: ivbb
+duration_s: -5
+commands: []

@@ -1,0 +1,4 @@
+name: unknown rover
+rover: perseverance
+duration_s: 5
+commands: []
