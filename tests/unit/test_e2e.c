@@ -35,6 +35,19 @@ static void test_crc8_matches_published_sae_j1850_check_values(void **state)
     assert_int_equal(crc_of(v7, 4U), 0x74);
 }
 
+static void test_crc8_table_equals_the_bitwise_polynomial_division(void **state)
+{
+    (void)state;
+    for (unsigned v = 0; v < 256; v++) {
+        uint8_t c = (uint8_t)v;
+        for (int bit = 0; bit < 8; bit++) {
+            c = (c & 0x80U) ? (uint8_t)((uint8_t)(c << 1) ^ 0x1DU) : (uint8_t)(c << 1);
+        }
+        const uint8_t zero = 0;
+        assert_int_equal(e2e_crc8_update((uint8_t)v, &zero, 1U), c);
+    }
+}
+
 static void make_frame(e2e_tx_t *tx, uint16_t id, uint8_t f[8], uint8_t seed)
 {
     for (uint8_t i = 1U; i < 8U; i++) {
@@ -177,6 +190,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_crc8_matches_published_sae_j1850_check_values),
+        cmocka_unit_test(test_crc8_table_equals_the_bitwise_polynomial_division),
         cmocka_unit_test(test_protected_frame_passes_and_counts_up),
         cmocka_unit_test(test_every_single_and_double_bit_error_is_detected),
         cmocka_unit_test(test_frame_built_for_another_id_fails_the_crc),
