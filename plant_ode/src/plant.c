@@ -578,11 +578,15 @@ static void body_truth(const plant_t *p, plant_truth_t *t)
     }
 }
 
+/* Every step keeps the joint-level truth the sensors are sampled from; the
+ * body pose, CM and contact figures (atan2, asin, ten dBodyGetMass, slip) are
+ * computed only when plant_truth() asks, from the same ODE state, so the values
+ * are the same and a 1 kHz loop that records at 100 Hz does not pay for them
+ * every step (about 3 % of the SIL loop, bench/README.md). */
 void plant_update_truth(plant_t *p)
 {
     plant_truth_t *t = &p->truth;
     t->time_s = p->time_s;
-    body_truth(p, t);
     for (int b = 0; b < N_BOGIES; b++) {
         t->bogie_angle_rad[b] = dJointGetHingeAngle(p->pivot[b]);
     }
@@ -597,13 +601,19 @@ void plant_update_truth(plant_t *p)
         t->drive_torque_nm[w] = p->drive_out[w].torque_nm;
         t->steer_torque_nm[w] = p->steer_out[w].torque_nm;
         t->temperature_c[w] = p->temperature_c[w];
-        contact_truth(p, w, &t->contact[w]);
     }
 }
 
 void plant_sensors(const plant_t *p, plant_sensors_t *out) { *out = p->sensors; }
 
-void plant_truth(const plant_t *p, plant_truth_t *out) { *out = p->truth; }
+void plant_truth(const plant_t *p, plant_truth_t *out)
+{
+    *out = p->truth;
+    body_truth(p, out);
+    for (int w = 0; w < PLANT_WHEELS; w++) {
+        contact_truth(p, w, &out->contact[w]);
+    }
+}
 
 double plant_time_s(const plant_t *p) { return p->time_s; }
 

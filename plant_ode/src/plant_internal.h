@@ -54,7 +54,8 @@ int rover_bogie_of_wheel(int w);
  * configuration, then places it on the terrain as pose asks. */
 int rover_build(plant_t *p, const plant_pose_t *pose, char *err, size_t errlen);
 
-/* Recomputes p->truth from the ODE state (contacts from the last step). */
+/* Recomputes the joint-level part of p->truth (what the sensors need); plant_truth()
+ * adds the body pose, CM and contacts from the same ODE state when asked. */
 void plant_update_truth(plant_t *p);
 
 #endif

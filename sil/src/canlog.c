@@ -25,10 +25,36 @@ int canlog_open(canlog_t *log, const char *path)
 
 size_t canlog_format(char *out, uint64_t t_ns, const char *ifname, const sil_frame_t *f)
 {
-    const unsigned long long sec = (unsigned long long)(t_ns / 1000000000ull);
-    const unsigned long long usec = (unsigned long long)((t_ns / 1000ull) % 1000000ull);
-    int n = snprintf(out, CANLOG_LINE_MAX, "(%010llu.%06llu) %.16s ", sec, usec, ifname);
-    size_t k = (n > 0) ? (size_t)n : 0u;
+    /* Hand-formatted, byte for byte what "(%010llu.%06llu) %.16s " gives:
+     * snprintf was a fifth of the logging time (bench/README.md). */
+    unsigned long long sec = (unsigned long long)(t_ns / 1000000000ull);
+    unsigned long usec = (unsigned long)((t_ns / 1000ull) % 1000000ull);
+    char digits[20];
+    int nd = 0;
+    do {
+        digits[nd++] = (char)('0' + (int)(sec % 10u));
+        sec /= 10u;
+    } while (sec != 0u);
+    size_t k = 0;
+    out[k++] = '(';
+    for (int pad = nd; pad < 10; pad++) {
+        out[k++] = '0';
+    }
+    while (nd > 0) {
+        out[k++] = digits[--nd];
+    }
+    out[k++] = '.';
+    for (int i = 5; i >= 0; i--) {
+        out[k + (size_t)i] = (char)('0' + (int)(usec % 10u));
+        usec /= 10u;
+    }
+    k += 6;
+    out[k++] = ')';
+    out[k++] = ' ';
+    for (int i = 0; i < 16 && ifname[i] != '\0'; i++) {
+        out[k++] = ifname[i];
+    }
+    out[k++] = ' ';
     if ((f->flags & SIL_FRAME_EFF) != 0u) {
         for (int s = 28; s >= 0; s -= 4) {
             out[k++] = HEX[(f->id >> s) & 0xFu];
@@ -60,7 +86,8 @@ int canlog_write(canlog_t *log, uint64_t t_ns, const char *ifname, const sil_fra
     }
     char line[CANLOG_LINE_MAX];
     const size_t n = canlog_format(line, t_ns, ifname, f);
-    if (fwrite(line, 1, n, log->fp) != n) {
+    /* Single-threaded writer: the unlocked variant skips a lock per line. */
+    if (fwrite_unlocked(line, 1, n, log->fp) != n) {
         log->error = errno ? errno : EIO;
         return -1;
     }
