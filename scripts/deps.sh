@@ -11,6 +11,7 @@ DEB_PACKAGES=(
   clang clang-tidy llvm libclang-rt-14-dev cppcheck
   gcc-arm-none-eabi libnewlib-arm-none-eabi
   gcovr valgrind can-utils
+  qemu-system-x86 busybox-static cpio iproute2 kmod
   python3 python3-venv
 )
 

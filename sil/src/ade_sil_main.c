@@ -21,7 +21,8 @@ static void on_signal(int sig)
 static void usage(FILE *fp)
 {
     fputs("usage: ade-sil run <scenario.yaml> [--out DIR] [--seed N] [--no-report] [--quiet]\n"
-          "                   [--slow-us N]\n"
+          "                   [--slow-us N] [--bus sim|vcan [--flight IF] [--io IF]\n"
+          "                   [--external-ade] [--ade-fw PATH] [--realtime] [--motor-timeout-ms N]]\n"
           "       ade-sil suite <dir | scenario.yaml ...> [--out DIR] [--no-report]\n"
           "       ade-sil --help | --version\n"
           "\n"
@@ -37,6 +38,16 @@ static void usage(FILE *fp)
           "           --no-report   skip the plots and report.html (Python tools)\n"
           "           --quiet       no expectation table on stdout\n"
           "           --slow-us N   sleep N microseconds per 1 ms tick (results must not change)\n"
+          "           --bus vcan    run the two ADEs as ade-fw processes over SocketCAN (default\n"
+          "                         --bus sim: in-process). The harness mirrors both buses in\n"
+          "                         its bus model, so the logs equal the in-process run's.\n"
+          "           --flight IF   flight-bus interface (default vcan0)\n"
+          "           --io IF       SIL I/O-bus interface, CAN FD (default vcan1)\n"
+          "           --external-ade  use ade-fw --lockstep processes already running on IF\n"
+          "           --ade-fw PATH the ade-fw to spawn (default: next to ade-sil)\n"
+          "           --realtime    step the plant at wall-clock speed (1 tick per ms)\n"
+          "           --motor-timeout-ms N  wait this long for an ADE's MOTOR frame before\n"
+          "                         counting a deadline miss (default 2000)\n"
           "suite    every *.yaml of a folder, or the files given; one folder per run under\n"
           "         DIR (default out/suite), then a table of all runs.\n"
           "\n"
@@ -131,6 +142,9 @@ int main(int argc, char **argv)
     opt.stop = &g_stop;
     opt.progress = isatty(STDERR_FILENO);
     const char *out = NULL;
+    bool bus_vcan = false;
+    harness_vcan_options_t vopt;
+    memset(&vopt, 0, sizeof vopt);
     const char **inputs = calloc((size_t)argc, sizeof(char *));
     int n_in = 0;
     for (int i = 2; i < argc; i++) {
@@ -151,6 +165,29 @@ int main(int argc, char **argv)
                 return 2;
             }
             opt.slow_us_per_tick = (uint32_t)v;
+        } else if (!strcmp(a, "--bus") && i + 1 < argc) {
+            const char *b = argv[++i];
+            if (strcmp(b, "vcan") != 0 && strcmp(b, "sim") != 0) {
+                fprintf(stderr, "ade-sil: --bus is sim or vcan, not '%s'\n", b);
+                return 2;
+            }
+            bus_vcan = !strcmp(b, "vcan");
+        } else if (!strcmp(a, "--flight") && i + 1 < argc) {
+            vopt.flight_if = argv[++i];
+        } else if (!strcmp(a, "--io") && i + 1 < argc) {
+            vopt.io_if = argv[++i];
+        } else if (!strcmp(a, "--ade-fw") && i + 1 < argc) {
+            vopt.ade_fw_path = argv[++i];
+        } else if (!strcmp(a, "--motor-timeout-ms") && i + 1 < argc) {
+            if (parse_u64(argv[++i], &v) != 0 || v < 1 || v > 600000) {
+                fprintf(stderr, "ade-sil: --motor-timeout-ms needs 1..600000, got '%s'\n", argv[i]);
+                return 2;
+            }
+            vopt.motor_timeout_ms = (uint32_t)v;
+        } else if (!strcmp(a, "--external-ade")) {
+            vopt.external_ade = true;
+        } else if (!strcmp(a, "--realtime")) {
+            vopt.realtime = true;
         } else if (!strcmp(a, "--no-report")) {
             opt.report = false;
         } else if (!strcmp(a, "--quiet")) {
@@ -165,6 +202,13 @@ int main(int argc, char **argv)
             inputs[n_in++] = a;
         }
     }
+    if (!bus_vcan && (vopt.flight_if || vopt.io_if || vopt.ade_fw_path || vopt.external_ade || vopt.realtime ||
+                      vopt.motor_timeout_ms)) {
+        fprintf(stderr, "ade-sil: --flight, --io, --ade-fw, --external-ade, --realtime and --motor-timeout-ms "
+                        "need --bus vcan\n");
+        return 2;
+    }
+    opt.vcan = bus_vcan ? &vopt : NULL;
     signal(SIGINT, on_signal);
     signal(SIGTERM, on_signal);
     if (!strcmp(cmd, "run")) {

@@ -50,7 +50,14 @@ typedef struct {
     uint64_t deadline_misses;
     uint64_t ticks;
     char path[1024];
+    /* --bus vcan: the ADE processes, and the OBC frames on the model's wire not yet written to the interface. */
+    harness_vcan_t *vcan;
+    struct vcan_pending { sil_frame_t f; uint64_t t_end_ns; } *pend;
+    size_t pend_head, pend_n;
+    uint64_t pend_overflow;
 } run_t;
+
+#define VCAN_PENDING_MAX 4096u
 
 void harness_options_default(harness_options_t *o)
 {
@@ -139,6 +146,26 @@ static void log_io(void *ctx, int src, const sil_frame_t *f, uint64_t t_end_ns)
     const int prev = prof_switch(PROF_LOG);
     canlog_write(ctx, t_end_ns, "io", f);
     prof_switch(prev);
+}
+
+/* --bus vcan: the flight log, plus the OBC's frames queued for the gateway (harness_vcan.h). */
+static void log_flight_vcan(void *ctx, int src, const sil_frame_t *f, uint64_t t_end_ns)
+{
+    run_t *r = ctx;
+    if (r->logs_open) {
+        canlog_write(&r->flight_log, t_end_ns, "flight", f);
+    }
+    if (src != r->obc_sim.node) {
+        return;
+    }
+    if (r->pend_n == VCAN_PENDING_MAX) {
+        r->pend_overflow++;
+        return;
+    }
+    struct vcan_pending *p = &r->pend[(r->pend_head + r->pend_n) % VCAN_PENDING_MAX];
+    p->f = *f;
+    p->t_end_ns = t_end_ns;
+    r->pend_n++;
 }
 
 static int mkdir_p(const char *dir)
@@ -301,6 +328,115 @@ static void step_ade(run_t *r, ade_node_t *a, uint64_t horizon)
     (void)r;
 }
 
+/*
+ * --bus vcan, in place of step_ade for both ADEs: what the model delivers to
+ * the ADE nodes this tick goes out on the interfaces, what the ADE processes
+ * answer goes into the model from the ADE nodes, in the in-process order
+ * (ADE-L, then ADE-R; flight frames, then MOTOR), at the time of SIL_TICK.
+ */
+static int step_ades_vcan(run_t *r, uint32_t tick, uint64_t horizon, char *err, size_t errlen)
+{
+    sil_frame_t io[8];
+    uint64_t io_t[8];
+    size_t n_io = 0;
+    uint64_t t_tick[2] = { 0, 0 };
+    harness_vcan_side_t *sides = calloc(2, sizeof *sides);
+    if (!sides) {
+        snprintf(err, errlen, "out of memory");
+        return -1;
+    }
+    for (int s = 0; s < 2; s++) {
+        sil_frame_t f;
+        uint64_t t_rx;
+        while (can_port_recv(&r->ade[s].io, &f, horizon, &t_rx)) {
+            if (f.id == SIL_IO_SIL_TICK_FRAME_ID) {
+                sides[s].expected = true;
+                t_tick[s] = t_rx;
+                /* What in-process would hand the core: drop it from the model's queue, it goes on the wire. */
+                sil_frame_t g;
+                while (can_port_recv(&r->ade[s].flight, &g, t_rx, NULL)) {
+                }
+            }
+            /* Both ADEs see the one SIL_TICK: one copy per delivery time, in wire order. */
+            size_t i = 0;
+            while (i < n_io && io_t[i] < t_rx) {
+                i++;
+            }
+            if (i < n_io && io_t[i] == t_rx) {
+                continue;
+            }
+            if (n_io < 8) {
+                memmove(&io[i + 1], &io[i], (n_io - i) * sizeof io[0]);
+                memmove(&io_t[i + 1], &io_t[i], (n_io - i) * sizeof io_t[0]);
+                io[i] = f;
+                io_t[i] = t_rx;
+                n_io++;
+            }
+        }
+    }
+    const uint64_t t_gate = sides[0].expected ? t_tick[0] : t_tick[1];
+    sil_frame_t gw[64];
+    size_t n_gw = 0;
+    while ((sides[0].expected || sides[1].expected) && r->pend_n && n_gw < 64 &&
+           r->pend[r->pend_head].t_end_ns <= t_gate) {
+        gw[n_gw++] = r->pend[r->pend_head].f;
+        r->pend_head = (r->pend_head + 1) % VCAN_PENDING_MAX;
+        r->pend_n--;
+    }
+    int rc = harness_vcan_exchange(r->vcan, tick, gw, n_gw, io, n_io, sides, err, errlen);
+    for (int s = 0; rc == 0 && s < 2; s++) {
+        ade_node_t *a = &r->ade[s];
+        for (size_t k = 0; sides[s].expected && k < sides[s].n_flight; k++) {
+            const sil_frame_t *g = &sides[s].flight[k];
+            ade_can_frame_t af = { g->id, g->len > 8 ? 8 : g->len, { 0 } };
+            memcpy(af.data, g->data, af.len);
+            const sil_frame_t sf = to_sil(&af);
+            can_port_send(&a->flight, &sf, t_tick[s]);
+        }
+        if (sides[s].expected && sides[s].have_motor) {
+            const sil_frame_t m = fd_frame(sides[s].motor.id, sides[s].motor.data, sides[s].motor.len);
+            can_port_send(&a->io, &m, t_tick[s]);
+        }
+    }
+    free(sides);
+    return rc;
+}
+
+static int setup_vcan(run_t *r, char *err, size_t errlen)
+{
+    r->pend = calloc(VCAN_PENDING_MAX, sizeof *r->pend);
+    if (!r->pend) {
+        snprintf(err, errlen, "out of memory");
+        return -1;
+    }
+    sil_bus_set_observer(r->flight_bus, log_flight_vcan, r);
+    return harness_vcan_open(&r->vcan, r->opt->vcan, r->opt->out_dir, err, errlen);
+}
+
+/* End of a vcan run: the OBC frames the ADEs never stepped on still go out, so the wire has what the log has. */
+static void teardown_vcan(run_t *r)
+{
+    if (!r->vcan) {
+        free(r->pend);
+        return;
+    }
+    while (r->pend_n) {
+        harness_vcan_send_flight(r->vcan, &r->pend[r->pend_head].f, 1);
+        r->pend_head = (r->pend_head + 1) % VCAN_PENDING_MAX;
+        r->pend_n--;
+    }
+    FILE *fp = r->opt->out_dir ? fopen(out_path(r, "vcan.txt"), "w") : NULL;
+    if (fp) {
+        fprintf(fp, "gateway_overflow %llu\n", (unsigned long long)r->pend_overflow);
+    }
+    harness_vcan_close(r->vcan, fp ? fp : stderr);
+    if (fp) {
+        fclose(fp);
+    }
+    r->vcan = NULL;
+    free(r->pend);
+}
+
 static void record(run_t *r, double t_s)
 {
     plant_truth_t tr;
@@ -425,6 +561,9 @@ static int setup(run_t *r, char *err, size_t errlen)
         snprintf(err, errlen, "%s: OBC emulator: %s", sc->path, oerr);
         return -1;
     }
+    if (r->opt->vcan && setup_vcan(r, err, errlen) != 0) {
+        return -1;
+    }
     plant_truth_t tr;
     plant_truth(r->plant, &tr);
     r->last_yaw = tr.yaw_rad;
@@ -455,6 +594,15 @@ static void write_summary(run_t *r, harness_result_t *res, const expect_result_t
         json_key(&j, "error"); json_str(&j, error_text);
     }
     json_key(&j, "interrupted"); json_bool(&j, interrupted);
+    if (r->vcan) {
+        /* The ADE counters below are then those of the processes' logs (ade_fw_*.log), not of this one. */
+        json_key(&j, "transport"); json_str(&j, r->opt->vcan->realtime ? "vcan-realtime" : "vcan");
+        const harness_vcan_stats_t *vs = harness_vcan_stats(r->vcan);
+        json_key(&j, "vcan_motor_timeouts"); json_int(&j, (int64_t)vs->motor_timeouts);
+        json_key(&j, "vcan_foreign_frames"); json_int(&j, (int64_t)vs->foreign_frames);
+        json_key(&j, "vcan_late_ticks"); json_int(&j, (int64_t)vs->late_ticks);
+        json_key(&j, "vcan_worst_wait_us"); json_num(&j, vs->worst_wait_us);
+    }
     json_key(&j, "duration_s"); json_num(&j, sc->duration_s);
     json_key(&j, "simulated_s"); json_num(&j, res->sim_s);
     json_key(&j, "wall_s"); json_num(&j, res->wall_s);
@@ -615,6 +763,7 @@ static void run_report(run_t *r)
 
 static void teardown(run_t *r)
 {
+    teardown_vcan(r);
     if (r->logs_open) {
         canlog_close(&r->flight_log);
         canlog_close(&r->io_log);
@@ -667,8 +816,15 @@ harness_status_t harness_run(const scenario_t *sc, const harness_options_t *opt,
         prof_switch(PROF_BUS);
         send_sensors(r, (uint32_t)k, t);
         sil_bus_run_until(r->io_bus, horizon);
-        step_ade(r, &r->ade[0], horizon);
-        step_ade(r, &r->ade[1], horizon);
+        if (r->vcan) {
+            if (step_ades_vcan(r, (uint32_t)k, horizon, err, errlen) != 0) {
+                status = HARNESS_ERROR;
+                break;
+            }
+        } else {
+            step_ade(r, &r->ade[0], horizon);
+            step_ade(r, &r->ade[1], horizon);
+        }
         sil_bus_run_until(r->io_bus, horizon);
         unsigned got = 0;
         sil_frame_t f;

@@ -34,6 +34,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "harness_vcan.h"
 #include "scenario.h"
 
 typedef struct {
@@ -45,6 +46,10 @@ typedef struct {
     bool quiet;                          /* no expectation table on stdout */
     uint32_t slow_us_per_tick;           /* sleep this long each tick (determinism checks) */
     volatile sig_atomic_t *stop;         /* set asynchronously to end the run early */
+    /* NULL: the ADEs run in-process. Else they are ade-fw processes on SocketCAN
+     * (harness_vcan.h); the bus models stay as the mirror that orders and times
+     * the frames, so the logs are the same as in-process. */
+    const harness_vcan_options_t *vcan;
 } harness_options_t;
 
 typedef enum {

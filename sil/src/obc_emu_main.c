@@ -1,9 +1,13 @@
 /* obc_emu_main.c — the obc-emu command line: ik, check, sim (see usage()). */
+#include <errno.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
+#include "bus_socketcan.h"
 #include "ik.h"
 #include "obc_emu.h"
 #include "obc_script.h"
@@ -55,8 +59,12 @@ static const char USAGE[] =
     "      and DIR/obc_wheels.csv (targets and measurements per OBC period).\n"
     "      DIR defaults to out/obc-sim.\n"
     "\n"
-    "  --can IF <script.yaml>\n"
-    "      (reserved) play the script over a SocketCAN interface; not available yet.\n"
+    "  --can IF <script.yaml> [--events FILE]\n"
+    "      Plays the script in real time (1 ms grid) on the SocketCAN interface IF (the\n"
+    "      flight bus, e.g. vcan0) against whatever ADEs are on it (ade-fw --realtime).\n"
+    "      Prints the OBC counters and the ADEs' reported overruns and worst step time;\n"
+    "      --events writes the event log as CSV. Stops on SIGINT/SIGTERM (status 130).\n"
+    "      A missing, down or non-CAN interface is a usage error (status 2, one line).\n"
     "\n"
     "  -h, --help    this text\n"
     "\n"
@@ -354,12 +362,122 @@ static int cmd_sim(int argc, char **argv)
     return EXIT_OK;
 }
 
+/* --can: the script in real time over a SocketCAN interface, against whatever ADEs are on it. */
+static volatile sig_atomic_t g_can_stop;
+
+static void can_on_signal(int sig)
+{
+    (void)sig;
+    g_can_stop = 1;
+}
+
+static uint64_t can_mono_ns(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (uint64_t)ts.tv_sec * 1000000000ull + (uint64_t)ts.tv_nsec;
+}
+
 static int cmd_can(int argc, char **argv)
 {
-    (void)argc;
-    (void)argv;
-    fprintf(stderr, "obc-emu: --can (SocketCAN transport) is not available in this build yet\n");
-    return EXIT_USAGE;
+    const char *ifname = NULL, *script_path = NULL, *events_path = NULL;
+    for (int i = 0; i < argc; i++) {
+        if (strcmp(argv[i], "--events") == 0) {
+            if (i + 1 >= argc) {
+                return usage_error("--can: --events needs a file%s", "");
+            }
+            events_path = argv[++i];
+        } else if (strncmp(argv[i], "--", 2) == 0) {
+            return usage_error("--can: unknown option '%s'", argv[i]);
+        } else if (ifname == NULL) {
+            ifname = argv[i];
+        } else if (script_path == NULL) {
+            script_path = argv[i];
+        } else {
+            return usage_error("--can: unexpected argument '%s'", argv[i]);
+        }
+    }
+    if (ifname == NULL || script_path == NULL) {
+        return usage_error("--can: give an interface and a script file%s", "");
+    }
+    static rover_config_t rover;
+    obc_script_t script;
+    uint32_t warnings = 0;
+    int rc = load_checked(script_path, &script, &rover, &warnings);
+    if (rc != EXIT_OK) {
+        return rc;
+    }
+    print_warnings(warnings);
+    char err[ERR_MAX];
+    static can_socketcan_t sk;
+    can_port_t port;
+    /* No filter: the OBC takes every ADE's telemetry and counts the rest as unknown. */
+    if (can_socketcan_open(&port, &sk, ifname, false, NULL, 0, err, sizeof err) != 0) {
+        fprintf(stderr, "obc-emu: %s\n", err);
+        obc_script_free(&script);
+        return EXIT_USAGE;
+    }
+    obc_emu_config_t oc;
+    obc_emu_config_from_script(&oc, &script);
+    obc_emu_t *emu = NULL;
+    if (obc_emu_create(&emu, &rover, &oc, &port, err, sizeof err) != 0) {
+        fprintf(stderr, "obc-emu: %s\n", err);
+        can_socketcan_close(&sk);
+        obc_script_free(&script);
+        return EXIT_BAD_INPUT;
+    }
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = can_on_signal;
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    printf("obc-emu: playing %s on %s for %g s\n", script_path, ifname, script.duration_s);
+    fflush(stdout);
+    /* 1 ms grid on absolute deadlines: a late wake-up does not shift the later ones. */
+    const uint64_t t0 = can_mono_ns();
+    uint64_t late_steps = 0;
+    for (uint64_t k = 0; !g_can_stop; k++) {
+        const uint64_t t = k * 1000000ull;
+        if (obc_emu_finished(emu, t)) {
+            break;
+        }
+        const uint64_t due = t0 + t;
+        struct timespec ts = { (time_t)(due / 1000000000ull), (long)(due % 1000000000ull) };
+        while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL) == EINTR && !g_can_stop) {
+        }
+        if (can_mono_ns() > due + 1000000ull) {
+            late_steps++;
+        }
+        obc_emu_step(emu, t);
+    }
+    const obc_counters_t *c = obc_emu_counters(emu);
+    const obc_telemetry_t *tm = obc_emu_telemetry(emu);
+    printf("obc-emu: %s: frames_sent=%llu send_failures=%llu frames_received=%llu telemetry_received=%llu "
+           "unknown_frames=%llu malformed_frames=%llu stale_telemetry=%llu late_steps=%llu final_state=%s "
+           "ade_l_valid=%d ade_r_valid=%d ade_l_overruns=%u ade_r_overruns=%u ade_l_worst_step_us=%u "
+           "ade_r_worst_step_us=%u%s\n",
+           ifname, (unsigned long long)c->frames_sent, (unsigned long long)c->send_failures,
+           (unsigned long long)c->frames_received, (unsigned long long)c->telemetry_received,
+           (unsigned long long)c->unknown_frames, (unsigned long long)c->malformed_frames,
+           (unsigned long long)c->stale_telemetry, (unsigned long long)late_steps,
+           loco_seq_state_name(obc_emu_seq_state(emu)), tm->status[0].valid ? 1 : 0,
+           tm->status[1].valid ? 1 : 0, tm->status[0].overruns, tm->status[1].overruns,
+           tm->status[0].worst_step_us, tm->status[1].worst_step_us, g_can_stop ? " (interrupted)" : "");
+    can_socketcan_print_stats(&sk, "obc-emu", stdout);
+    fflush(stdout);
+    if (events_path) {
+        FILE *fp = fopen(events_path, "w");
+        if (fp) {
+            obc_emu_write_events_csv(emu, fp);
+            fclose(fp);
+        } else {
+            fprintf(stderr, "obc-emu: %s: %s\n", events_path, strerror(errno));
+        }
+    }
+    obc_emu_destroy(emu);
+    can_socketcan_close(&sk);
+    obc_script_free(&script);
+    return g_can_stop ? 130 : EXIT_OK;
 }
 
 /* ------------------------------------------------------------------ main */
