@@ -3,7 +3,7 @@
 #
 #   make ade-fw       build/bin/ade-fw (one ADE on two SocketCAN interfaces)
 #   make test-vcan-full  the same plus M4 and M2 byte-identical over vcan (~15 min)
-#   make test-vcan    host checks of the SocketCAN code (clear errors without CAN),
+#   make test-vcan    (in make test; VCAN_TESTS=ci for the quick subset) host checks of the SocketCAN code (clear errors without CAN),
 #                     then the microVM test (tests/vcan/run_vcan_tests.sh): builds an
 #                     initramfs with Debian's kernel, boots it under qemu (TCG),
 #                     creates vcan0/vcan1, runs the scenarios, copies the results out
@@ -41,9 +41,12 @@ VCAN_OUT := $(B)/vcan
 
 # The VM script writes one record per check itself (and a "skip" record when
 # the VM cannot be built here), so it is not wrapped in run_check.sh.
+# make test runs the full set (issue: M2 and M4 byte-identical over vcan inside the
+# VM, about 15 minutes under TCG); VCAN_TESTS=ci gives the few-minute subset.
+VCAN_TESTS ?= full
 test-vcan: $(ADE_FW_BIN) $(ADE_SIL_BIN) $(OBC_BIN) $(VCAN_TEST_BINS)
 	@scripts/run_tests.sh vcan-host $(VCAN_TEST_BINS)
-	@PY=$(PY) tests/vcan/run_vcan_tests.sh $(B) $(VCAN_OUT) ci
+	@PY=$(PY) VCAN_VM_TIMEOUT_S=2400 tests/vcan/run_vcan_tests.sh $(B) $(VCAN_OUT) $(VCAN_TESTS)
 
 # Not in make test (about 15 minutes under TCG): adds the M4 and M2 validation
 # runs, in-process and over vcan, byte-identical.
