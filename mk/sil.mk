@@ -4,7 +4,7 @@
 $(B)/obj/can_db/generated/%_meta.o: CFLAGS_X = $(HOST_CFLAGS)
 
 SIL_LIB_SRC := sil/src/sil_frame.c sil/src/can_timing.c sil/src/bus_sim.c sil/src/canlog.c \
-               sil/src/can_port_bus_sim.c sil/src/dbc_meta.c \
+               sil/src/can_port_bus_sim.c sil/src/dbc_meta.c sil/src/ade_filters.c \
                can_db/generated/flight_meta.c can_db/generated/sil_io_meta.c
 LIB_SIL := $(B)/lib/libsil.a
 $(LIB_SIL): $(call obj,$(SIL_LIB_SRC))

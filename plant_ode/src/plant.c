@@ -14,10 +14,7 @@
  * never depends on the plant seed (which only drives sensor noise). */
 #define PLANT_ODE_RAND_SEED 0x5eedUL
 
-static int fail(char *err, size_t errlen, int code, const char *fmt, ...)
-    __attribute__((format(printf, 4, 5)));
-
-static int fail(char *err, size_t errlen, int code, const char *fmt, ...)
+int plant_fail(char *err, size_t errlen, int code, const char *fmt, ...)
 {
     if (err != NULL && errlen > 0U) {
         va_list ap;
@@ -54,23 +51,23 @@ void plant_options_default(plant_options_t *o)
 static int check_options(const plant_options_t *o, char *err, size_t errlen)
 {
     if (!(o->step_s >= 1e-5 && o->step_s <= 0.05)) {
-        return fail(err, errlen, PLANT_EARG, "plant: step_s %g outside [1e-5, 0.05] s", o->step_s);
+        return plant_fail(err, errlen, PLANT_EARG, "plant: step_s %g outside [1e-5, 0.05] s", o->step_s);
     }
     if (o->quickstep_iterations < 1 || o->quickstep_iterations > 1000) {
-        return fail(err, errlen, PLANT_EARG, "plant: quickstep_iterations %d outside 1..1000",
+        return plant_fail(err, errlen, PLANT_EARG, "plant: quickstep_iterations %d outside 1..1000",
                     o->quickstep_iterations);
     }
     if (!(o->quickstep_sor_w > 0.0 && o->quickstep_sor_w < 2.0)) {
-        return fail(err, errlen, PLANT_EARG, "plant: quickstep_sor_w %g outside (0, 2)",
+        return plant_fail(err, errlen, PLANT_EARG, "plant: quickstep_sor_w %g outside (0, 2)",
                     o->quickstep_sor_w);
     }
     if (o->contacts_per_wheel < 1 || o->contacts_per_wheel > PLANT_MAX_CONTACTS_PER_WHEEL) {
-        return fail(err, errlen, PLANT_EARG, "plant: contacts_per_wheel %d outside 1..%d",
+        return plant_fail(err, errlen, PLANT_EARG, "plant: contacts_per_wheel %d outside 1..%d",
                     o->contacts_per_wheel, PLANT_MAX_CONTACTS_PER_WHEEL);
     }
     if (!(o->contact_stiffness_npm > 0.0 && o->contact_stiffness_npm < 1e12) ||
         !(o->contact_damping_nspm >= 0.0 && o->contact_damping_nspm < 1e12)) {
-        return fail(err, errlen, PLANT_EARG,
+        return plant_fail(err, errlen, PLANT_EARG,
                     "plant: contact stiffness must be in (0, 1e12) N/m, damping in [0, 1e12) N·s/m");
     }
     switch (o->stepper) {
@@ -78,26 +75,26 @@ static int check_options(const plant_options_t *o, char *err, size_t errlen)
     case PLANT_STEPPER_DIRECT:
         return PLANT_OK;
     default:
-        return fail(err, errlen, PLANT_EARG, "plant: unknown stepper %d", (int)o->stepper);
+        return plant_fail(err, errlen, PLANT_EARG, "plant: unknown stepper %d", (int)o->stepper);
     }
 }
 
 static int check_pose(const plant_pose_t *pose, char *err, size_t errlen)
 {
     if (!isfinite(pose->x_m) || !isfinite(pose->y_m) || !isfinite(pose->yaw_rad)) {
-        return fail(err, errlen, PLANT_EARG, "plant: initial pose must be finite");
+        return plant_fail(err, errlen, PLANT_EARG, "plant: initial pose must be finite");
     }
     switch (pose->placement) {
     case PLANT_PLACE_SETTLED:
         return PLANT_OK;
     case PLANT_PLACE_DROP:
         if (!(pose->drop_height_m >= 0.0 && pose->drop_height_m <= 10.0)) {
-            return fail(err, errlen, PLANT_EARG, "plant: drop_height_m %g outside [0, 10]",
+            return plant_fail(err, errlen, PLANT_EARG, "plant: drop_height_m %g outside [0, 10]",
                         pose->drop_height_m);
         }
         return PLANT_OK;
     default:
-        return fail(err, errlen, PLANT_EARG, "plant: unknown placement %d", (int)pose->placement);
+        return plant_fail(err, errlen, PLANT_EARG, "plant: unknown placement %d", (int)pose->placement);
     }
 }
 
@@ -118,11 +115,11 @@ int plant_create(const rover_config_t *cfg, const plant_terrain_t *terrain,
                  plant_t **out, char *err, size_t errlen)
 {
     if (out == NULL) {
-        return fail(err, errlen, PLANT_EARG, "plant: NULL output pointer");
+        return plant_fail(err, errlen, PLANT_EARG, "plant: NULL output pointer");
     }
     *out = NULL;
     if (cfg == NULL || terrain == NULL || pose == NULL) {
-        return fail(err, errlen, PLANT_EARG, "plant: NULL configuration, terrain or pose");
+        return plant_fail(err, errlen, PLANT_EARG, "plant: NULL configuration, terrain or pose");
     }
     plant_options_t o;
     if (opt != NULL) {
@@ -139,14 +136,14 @@ int plant_create(const rover_config_t *cfg, const plant_terrain_t *terrain,
     }
     plant_t *p = calloc(1U, sizeof *p);
     if (p == NULL) {
-        return fail(err, errlen, PLANT_ENOMEM, "plant: out of memory");
+        return plant_fail(err, errlen, PLANT_ENOMEM, "plant: out of memory");
     }
     p->cfg = *cfg;
     p->opt = o;
     /* ODE counts its initialisations, so each plant holds one reference. */
     if (dInitODE2(0) == 0) {
         free(p);
-        return fail(err, errlen, PLANT_EODE, "plant: dInitODE2 failed");
+        return plant_fail(err, errlen, PLANT_EODE, "plant: dInitODE2 failed");
     }
     p->ode_initialised = true;
     (void)dAllocateODEDataForThread(dAllocateMaskAll);
@@ -451,7 +448,7 @@ static bool state_finite(const plant_t *p)
 int plant_step(plant_t *p, const plant_command_t *cmd, double dt_s, char *err, size_t errlen)
 {
     if (p == NULL) {
-        return fail(err, errlen, PLANT_EARG, "plant: NULL plant");
+        return plant_fail(err, errlen, PLANT_EARG, "plant: NULL plant");
     }
     plant_command_t off;
     if (cmd == NULL) {
@@ -462,13 +459,13 @@ int plant_step(plant_t *p, const plant_command_t *cmd, double dt_s, char *err, s
     double n_round = round(n_real);
     if (!isfinite(dt_s) || n_round < 1.0 || n_round > 1e7 ||
         fabs(n_round * p->opt.step_s - dt_s) > 1e-9) {
-        return fail(err, errlen, PLANT_EARG, "plant: dt %g s is not a positive multiple of %g s",
+        return plant_fail(err, errlen, PLANT_EARG, "plant: dt %g s is not a positive multiple of %g s",
                     dt_s, p->opt.step_s);
     }
     for (int w = 0; w < PLANT_WHEELS; w++) {
         if (actuator_check_command(&cmd->drive[w]) != PLANT_OK ||
             actuator_check_command(&cmd->steer[w]) != PLANT_OK) {
-            return fail(err, errlen, PLANT_EARG,
+            return plant_fail(err, errlen, PLANT_EARG,
                         "plant: wheel %d command rejected (current must be finite and >= 0, "
                         "direction and enable 0 or 1)",
                         w);
@@ -483,7 +480,7 @@ int plant_step(plant_t *p, const plant_command_t *cmd, double dt_s, char *err, s
         p->time_s += p->opt.step_s;
     }
     if (!state_finite(p)) {
-        return fail(err, errlen, PLANT_EUNSTABLE, "plant: simulation became non-finite at t = %g s",
+        return plant_fail(err, errlen, PLANT_EUNSTABLE, "plant: simulation became non-finite at t = %g s",
                     p->time_s);
     }
     plant_update_truth(p);

@@ -10,6 +10,7 @@
 #include "actuators.h"
 #include "noise.h"
 #include "plant.h"
+#include "plant_error.h"
 #include "terrain.h"
 
 enum { BOGIE_LEFT = 0, BOGIE_RIGHT = 1, BOGIE_REAR = 2, N_BOGIES = 3 };

@@ -1,5 +1,6 @@
 /* terrain.c — see terrain.h. */
 #include "terrain.h"
+#include "plant_error.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -10,19 +11,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-static int fail(char *err, size_t errlen, int code, const char *fmt, ...)
-    __attribute__((format(printf, 4, 5)));
-
-static int fail(char *err, size_t errlen, int code, const char *fmt, ...)
-{
-    if (err != NULL && errlen > 0U) {
-        va_list ap;
-        va_start(ap, fmt);
-        (void)vsnprintf(err, errlen, fmt, ap);
-        va_end(ap);
-    }
-    return code;
-}
 
 /* ---------------------------------------------------------------- grid files */
 
@@ -82,19 +70,19 @@ static int load_pgm(FILE *f, const char *path, double scale, double **out, size_
     unsigned long h = 0UL;
     unsigned long maxval = 0UL;
     if (pgm_token(f, tok, sizeof tok) != 0 || (strcmp(tok, "P2") != 0 && strcmp(tok, "P5") != 0)) {
-        return fail(err, errlen, PLANT_ETERRAIN, "%s:1: not a PGM file (want P2 or P5)", path);
+        return plant_fail(err, errlen, PLANT_ETERRAIN, "%s:1: not a PGM file (want P2 or P5)", path);
     }
     bool binary = tok[1] == '5';
     if (pgm_token(f, tok, sizeof tok) != 0 || parse_size(tok, TERRAIN_MAX_SAMPLES, &w) != 0 ||
         pgm_token(f, tok, sizeof tok) != 0 || parse_size(tok, TERRAIN_MAX_SAMPLES, &h) != 0 ||
         pgm_token(f, tok, sizeof tok) != 0 || parse_size(tok, 65535UL, &maxval) != 0) {
-        return fail(err, errlen, PLANT_ETERRAIN,
+        return plant_fail(err, errlen, PLANT_ETERRAIN,
                     "%s:1: bad PGM header (width, height 1..%u, maxval 1..65535)", path,
                     TERRAIN_MAX_SAMPLES);
     }
     double *g = malloc(w * h * sizeof *g);
     if (g == NULL) {
-        return fail(err, errlen, PLANT_ENOMEM, "%s: out of memory", path);
+        return plant_fail(err, errlen, PLANT_ENOMEM, "%s: out of memory", path);
     }
     for (size_t i = 0; i < w * h; i++) {
         unsigned long v = 0UL;
@@ -103,17 +91,17 @@ static int load_pgm(FILE *f, const char *path, double scale, double **out, size_
             int lo = maxval > 255UL ? fgetc(f) : 0;
             if (hi == EOF || lo == EOF) {
                 free(g);
-                return fail(err, errlen, PLANT_ETERRAIN, "%s: PGM data ends after %zu of %lu samples",
+                return plant_fail(err, errlen, PLANT_ETERRAIN, "%s: PGM data ends after %zu of %lu samples",
                             path, i, w * h);
             }
             v = maxval > 255UL ? ((unsigned long)hi << 8) | (unsigned long)lo : (unsigned long)hi;
         } else if (pgm_token(f, tok, sizeof tok) != 0 || parse_ulong(tok, maxval, &v) != 0) {
             free(g);
-            return fail(err, errlen, PLANT_ETERRAIN, "%s: bad or missing PGM sample %zu", path, i);
+            return plant_fail(err, errlen, PLANT_ETERRAIN, "%s: bad or missing PGM sample %zu", path, i);
         }
         if (v > maxval) {
             free(g);
-            return fail(err, errlen, PLANT_ETERRAIN, "%s: PGM sample %zu above maxval", path, i);
+            return plant_fail(err, errlen, PLANT_ETERRAIN, "%s: PGM sample %zu above maxval", path, i);
         }
         g[i] = (double)v * scale;
     }
@@ -173,11 +161,11 @@ static int load_csv(FILE *f, const char *path, double scale, double **out, size_
         long c = csv_line(line, scale, &g, &n, &cap);
         if (c == -2) {
             free(g);
-            return fail(err, errlen, PLANT_ENOMEM, "%s:%u: out of memory", path, lineno);
+            return plant_fail(err, errlen, PLANT_ENOMEM, "%s:%u: out of memory", path, lineno);
         }
         if (c < 0) {
             free(g);
-            return fail(err, errlen, PLANT_ETERRAIN, "%s:%u: not a number", path, lineno);
+            return plant_fail(err, errlen, PLANT_ETERRAIN, "%s:%u: not a number", path, lineno);
         }
         if (c == 0) {
             continue;
@@ -186,13 +174,13 @@ static int load_csv(FILE *f, const char *path, double scale, double **out, size_
             w = (size_t)c;
         } else if ((size_t)c != w) {
             free(g);
-            return fail(err, errlen, PLANT_ETERRAIN, "%s:%u: row has %ld values, the first had %zu",
+            return plant_fail(err, errlen, PLANT_ETERRAIN, "%s:%u: row has %ld values, the first had %zu",
                         path, lineno, c, w);
         }
         h++;
         if (w > TERRAIN_MAX_SAMPLES || h > TERRAIN_MAX_SAMPLES) {
             free(g);
-            return fail(err, errlen, PLANT_ETERRAIN, "%s:%u: grid larger than %u samples", path,
+            return plant_fail(err, errlen, PLANT_ETERRAIN, "%s:%u: grid larger than %u samples", path,
                         lineno, TERRAIN_MAX_SAMPLES);
         }
     }
@@ -210,7 +198,7 @@ int terrain_load_grid(const char *path, double scale, double **out, size_t *cols
     *rows = 0U;
     FILE *f = fopen(path, "rb");
     if (f == NULL) {
-        return fail(err, errlen, PLANT_ETERRAIN, "%s:0: cannot open: %s", path, strerror(errno));
+        return plant_fail(err, errlen, PLANT_ETERRAIN, "%s:0: cannot open: %s", path, strerror(errno));
     }
     int rc = ends_with(path, ".pgm") || ends_with(path, ".PGM")
                  ? load_pgm(f, path, scale, out, cols, rows, err, errlen)
@@ -219,7 +207,7 @@ int terrain_load_grid(const char *path, double scale, double **out, size_t *cols
     if (rc == PLANT_OK && (*cols < 2U || *rows < 2U)) {
         free(*out);
         *out = NULL;
-        return fail(err, errlen, PLANT_ETERRAIN, "%s:0: grid is %zux%zu, needs at least 2x2", path,
+        return plant_fail(err, errlen, PLANT_ETERRAIN, "%s:0: grid is %zux%zu, needs at least 2x2", path,
                     *cols, *rows);
     }
     return rc;
@@ -306,28 +294,28 @@ double terrain_height_local(const terrain_t *t, double x, double y)
 static int check_desc(const plant_terrain_t *d, char *err, size_t errlen)
 {
     if (!(d->mu >= 0.0 && d->mu <= 10.0)) {
-        return fail(err, errlen, PLANT_ETERRAIN, "terrain: mu %g outside [0, 10]", d->mu);
+        return plant_fail(err, errlen, PLANT_ETERRAIN, "terrain: mu %g outside [0, 10]", d->mu);
     }
     if (d->ground == PLANT_GROUND_SLOPE &&
         !(fabs(d->slope_rise_x_rad) < 1.2 && fabs(d->slope_rise_y_rad) < 1.2)) {
-        return fail(err, errlen, PLANT_ETERRAIN, "terrain: slope angles must be within ±1.2 rad");
+        return plant_fail(err, errlen, PLANT_ETERRAIN, "terrain: slope angles must be within ±1.2 rad");
     }
     if (d->ground == PLANT_GROUND_HEIGHTFIELD &&
         (!(d->cell_m > 1e-4 && d->cell_m < 100.0) || !isfinite(d->height_scale_m) ||
          !isfinite(d->origin_x_m) || !isfinite(d->origin_y_m) || d->heightfield_path[0] == '\0')) {
-        return fail(err, errlen, PLANT_ETERRAIN,
+        return plant_fail(err, errlen, PLANT_ETERRAIN,
                     "terrain: height field needs a path, cell_m in (1e-4, 100) and finite "
                     "scale and origin");
     }
     if (d->n_boxes > PLANT_MAX_BOXES) {
-        return fail(err, errlen, PLANT_ETERRAIN, "terrain: %zu boxes, at most %d", d->n_boxes,
+        return plant_fail(err, errlen, PLANT_ETERRAIN, "terrain: %zu boxes, at most %d", d->n_boxes,
                     PLANT_MAX_BOXES);
     }
     for (size_t k = 0; k < d->n_boxes; k++) {
         const plant_box_t *b = &d->boxes[k];
         if (!(b->length_m > 0.0 && b->width_m > 0.0 && b->height_m > 0.0) ||
             !isfinite(b->x_m + b->y_m + b->yaw_rad + b->length_m + b->width_m + b->height_m)) {
-            return fail(err, errlen, PLANT_ETERRAIN, "terrain: box %zu needs finite, positive sizes",
+            return plant_fail(err, errlen, PLANT_ETERRAIN, "terrain: box %zu needs finite, positive sizes",
                         k);
         }
     }
@@ -338,7 +326,7 @@ static int check_desc(const plant_terrain_t *d, char *err, size_t errlen)
     case PLANT_GROUND_NONE:
         return PLANT_OK;
     default:
-        return fail(err, errlen, PLANT_ETERRAIN, "terrain: unknown ground kind %d", (int)d->ground);
+        return plant_fail(err, errlen, PLANT_ETERRAIN, "terrain: unknown ground kind %d", (int)d->ground);
     }
 }
 
@@ -370,7 +358,7 @@ static int build_heightfield(terrain_t *t, char *err, size_t errlen)
     size_t r = t->rows;
     double *ode_h = malloc(c * r * sizeof *ode_h);
     if (ode_h == NULL) {
-        return fail(err, errlen, PLANT_ENOMEM, "terrain: out of memory");
+        return plant_fail(err, errlen, PLANT_ENOMEM, "terrain: out of memory");
     }
     double lo = INFINITY;
     double hi = -INFINITY;

@@ -10,6 +10,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "ade_filters.h"
 #include "ade_port_sil.h"
 #include "bus_sim.h"
 #include "can_port.h"
@@ -481,17 +482,11 @@ static int open_ade(run_t *r, ade_node_t *a, ade_side_t side)
         can_port_bus_sim_open(&a->io, &a->io_sim, r->io_bus, nf) != 0) {
         return -1;
     }
-    cmd_filter_t cf;
-    cmd_filter(side, &cf);
-    sil_filter_t flt[CMD_FILTERS];
-    for (uint32_t i = 0; i < CMD_FILTERS; i++) {
-        flt[i].id = cf.code[i];
-        flt[i].mask = cf.mask[i];
-    }
+    sil_filter_t flt[CMD_FILTERS], io_flt[ADE_IO_FILTERS];
+    ade_flight_filters(side, flt);
+    ade_io_filters(side, io_flt);
     sil_bus_set_filters(r->flight_bus, a->flight_sim.node, flt, CMD_FILTERS);
-    const sil_filter_t io_flt[2] = { { SIL_IO_SIL_TICK_FRAME_ID, 0x7FF },
-                                     { side == ADE_SIDE_L ? SIL_IO_SENSORS_L_FRAME_ID : SIL_IO_SENSORS_R_FRAME_ID, 0x7FF } };
-    sil_bus_set_filters(r->io_bus, a->io_sim.node, io_flt, 2);
+    sil_bus_set_filters(r->io_bus, a->io_sim.node, io_flt, ADE_IO_FILTERS);
     return 0;
 }
 

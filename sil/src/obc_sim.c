@@ -1,5 +1,6 @@
 /* obc_sim.c — `obc-emu sim`: OBC emulator + two ADE firmware instances + a simple actuator model. */
 #include "obc_sim.h"
+#include "ade_filters.h"
 
 #include <errno.h>
 #include <math.h>
@@ -123,13 +124,8 @@ static int ade_node_open(sim_ade_t *n, ade_side_t side, sil_bus_t *bus, const ro
         return -1;
     }
     /* the port programs the ADE's acceptance filter, as a CAN controller would */
-    cmd_filter_t cf;
-    cmd_filter(side, &cf);
     sil_filter_t f[CMD_FILTERS];
-    for (uint32_t i = 0; i < CMD_FILTERS; i++) {
-        f[i].id = cf.code[i];
-        f[i].mask = cf.mask[i];
-    }
+    ade_flight_filters(side, f);
     if (sil_bus_set_filters(bus, n->sim.node, f, CMD_FILTERS) != 0) {
         return -1;
     }

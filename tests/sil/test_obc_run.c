@@ -22,6 +22,8 @@
 #include <string.h>
 #include <cmocka.h>
 
+#include "ade_filters.h"
+
 #include "ade.h"
 #include "bus_sim.h"
 #include "can_port.h"
@@ -111,13 +113,8 @@ static void node_init(node_t *n, ade_side_t side, sil_bus_t *bus)
 {
     ade_init(&n->ade, side);
     assert_int_equal(can_port_bus_sim_open(&n->port, &n->sim, bus, side ? "ADE_R" : "ADE_L"), 0);
-    cmd_filter_t cf;
-    cmd_filter(side, &cf);
     sil_filter_t f[CMD_FILTERS];
-    for (uint32_t i = 0; i < CMD_FILTERS; i++) {
-        f[i].id = cf.code[i];
-        f[i].mask = cf.mask[i];
-    }
+    ade_flight_filters(side, f);
     assert_int_equal(sil_bus_set_filters(bus, n->sim.node, f, CMD_FILTERS), 0);
     for (uint32_t i = 0; i < ADE_AXES; i++) {
         motor_model_params_t p;

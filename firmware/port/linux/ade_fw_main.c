@@ -38,6 +38,7 @@
 #include <unistd.h>
 
 #include "ade.h"
+#include "ade_filters.h"
 #include "ade_port_sil.h"
 #include "bus_socketcan.h"
 #include "cmd.h"
@@ -164,21 +165,16 @@ static uint64_t mono_ns(void)
 static int open_sockets(node_t *n)
 {
     char err[512];
-    cmd_filter_t cf;
-    cmd_filter(n->opt.side, &cf);
     sil_filter_t flt[CMD_FILTERS];
-    for (uint32_t i = 0U; i < CMD_FILTERS; i++) {
-        flt[i].id = cf.code[i];
-        flt[i].mask = cf.mask[i];
-    }
+    ade_flight_filters(n->opt.side, flt);
     if (can_socketcan_open(&n->flight, &n->flight_sk, n->opt.flight_if, false, flt, CMD_FILTERS, err,
                            sizeof err) != 0) {
         fprintf(stderr, "ade-fw: %s\n", err);
         return -1;
     }
-    const uint32_t sensors_id = (n->opt.side == ADE_SIDE_L) ? SIL_IO_SENSORS_L_FRAME_ID : SIL_IO_SENSORS_R_FRAME_ID;
-    const sil_filter_t io_flt[2] = { { SIL_IO_SIL_TICK_FRAME_ID, 0x7FFU }, { sensors_id, 0x7FFU } };
-    if (can_socketcan_open(&n->io, &n->io_sk, n->opt.io_if, true, io_flt, 2U, err, sizeof err) != 0) {
+    sil_filter_t io_flt[ADE_IO_FILTERS];
+    ade_io_filters(n->opt.side, io_flt);
+    if (can_socketcan_open(&n->io, &n->io_sk, n->opt.io_if, true, io_flt, ADE_IO_FILTERS, err, sizeof err) != 0) {
         fprintf(stderr, "ade-fw: %s\n", err);
         can_socketcan_close(&n->flight_sk);
         return -1;
