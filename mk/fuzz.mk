@@ -65,12 +65,13 @@ fuzz: fuzz-build
 	    -artifact_prefix=$(FUZZ_B)/artifacts/$$t- $(FUZZ_B)/corpus/$$t tests/fuzz/corpus/$$t || rc=1; \
 	done; exit $$rc
 
-# The smoke run writes new inputs to a scratch folder, never into the seeds.
+# The smoke run writes new inputs to a scratch folder, never into the seeds; a
+# fixed -seed makes it the same run every time (the long `make fuzz` is random).
 fuzz-smoke: fuzz-build
 	@rc=0; for t in $(FUZZ_ALL); do $(FUZZ_OPTS_SH); \
 	  d=$(FUZZ_B)/smoke/$$t; rm -rf $$d; mkdir -p $$d; \
 	  scripts/run_check.sh fuzz-$$t tests/fuzz/run_fuzz.sh $(FUZZ_B)/smoke/$$t.log \
-	    $(FUZZ_B)/bin/fuzz_$$t $$opts -runs=$$sr \
+	    $(FUZZ_B)/bin/fuzz_$$t $$opts -runs=$$sr -seed=1 \
 	    -artifact_prefix=$$d/ $$d tests/fuzz/corpus/$$t || rc=1; \
 	done; exit $$rc
 
