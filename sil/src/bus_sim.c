@@ -1,6 +1,7 @@
 /* bus_sim.c — see bus_sim.h for the semantics. */
 #include "bus_sim.h"
 
+#include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -21,6 +22,10 @@ typedef struct {
     sil_filter_t filters[SIL_BUS_MAX_FILTERS];
     size_t nfilters;
     ring_t tx, rx;
+    uint64_t off_from, off_until;   /* bus-off window; empty when equal */
+    bool gen_on;                    /* generator (babbling node) */
+    sil_frame_t gen_frame;
+    uint64_t gen_next, gen_until, gen_period;
 } node_t;
 
 struct sil_bus {
@@ -149,10 +154,48 @@ void sil_bus_set_observer(sil_bus_t *bus, sil_bus_observer_fn fn, void *ctx)
     bus->observer_ctx = ctx;
 }
 
+int sil_bus_set_bus_off(sil_bus_t *bus, int node, uint64_t from_ns, uint64_t until_ns)
+{
+    if (node < 0 || node >= bus->nnodes) {
+        return -1;
+    }
+    bus->nodes[node].off_from = from_ns;
+    bus->nodes[node].off_until = until_ns;
+    return 0;
+}
+
+int sil_bus_node_off(const sil_bus_t *bus, int node, uint64_t t_ns)
+{
+    if (node < 0 || node >= bus->nnodes) {
+        return 0;
+    }
+    const node_t *n = &bus->nodes[node];
+    return t_ns >= n->off_from && t_ns < n->off_until;
+}
+
+int sil_bus_set_generator(sil_bus_t *bus, int node, const sil_frame_t *frame, uint64_t from_ns,
+                          uint64_t until_ns, uint64_t period_ns)
+{
+    if (node < 0 || node >= bus->nnodes || !frame || !sil_frame_len_valid(frame)) {
+        return -1;
+    }
+    node_t *n = &bus->nodes[node];
+    n->gen_on = true;
+    n->gen_frame = *frame;
+    n->gen_next = from_ns;
+    n->gen_until = until_ns;
+    n->gen_period = period_ns;
+    return 0;
+}
+
 int sil_bus_send(sil_bus_t *bus, int node, const sil_frame_t *frame, uint64_t t_ns)
 {
     if (node < 0 || node >= bus->nnodes || !sil_frame_len_valid(frame)) {
         return -1;
+    }
+    if (sil_bus_node_off(bus, node, t_ns)) {
+        bus->stats.busoff_lost++;
+        return 0; /* the application's write succeeds; the controller loses it */
     }
     if (ring_push(&bus->nodes[node].tx, frame, t_ns) != 0) {
         bus->stats.tx_dropped++;
@@ -174,14 +217,30 @@ static int accepts(const node_t *n, uint32_t id)
     return 0;
 }
 
+/* The frame a node contends with: its generator's next frame, else the head
+ * of its FIFO; NULL if none. */
+static const sil_frame_t *head_of(const node_t *n, uint64_t *t_ns)
+{
+    if (n->gen_on && n->gen_next < n->gen_until) {
+        *t_ns = n->gen_next;
+        return &n->gen_frame;
+    }
+    const slot_t *s = ring_peek(&n->tx);
+    if (s) {
+        *t_ns = s->t_ns;
+        return &s->frame;
+    }
+    return NULL;
+}
+
 /* The node whose head frame goes next, or -1; *start gets its start time. */
 static int arbitrate(const sil_bus_t *bus, uint64_t *start)
 {
     uint64_t earliest = UINT64_MAX;
     for (int i = 0; i < bus->nnodes; i++) {
-        const slot_t *s = ring_peek(&bus->nodes[i].tx);
-        if (s && s->t_ns < earliest) {
-            earliest = s->t_ns;
+        uint64_t t = 0;
+        if (head_of(&bus->nodes[i], &t) && t < earliest) {
+            earliest = t;
         }
     }
     if (earliest == UINT64_MAX) {
@@ -191,9 +250,10 @@ static int arbitrate(const sil_bus_t *bus, uint64_t *start)
     int winner = -1;
     uint32_t best = UINT32_MAX;
     for (int i = 0; i < bus->nnodes; i++) {
-        const slot_t *s = ring_peek(&bus->nodes[i].tx);
-        if (s && s->t_ns <= t0 && s->frame.id < best) {
-            best = s->frame.id;
+        uint64_t t = 0;
+        const sil_frame_t *f = head_of(&bus->nodes[i], &t);
+        if (f && t <= t0 && f->id < best) {
+            best = f->id;
             winner = i;
         }
     }
@@ -209,10 +269,29 @@ void sil_bus_run_until(sil_bus_t *bus, uint64_t t_ns)
         if (src < 0 || t0 >= t_ns) {
             return;
         }
-        const slot_t *s = ring_peek(&bus->nodes[src].tx);
-        sil_frame_t f = s->frame;
-        const uint64_t queued_at = s->t_ns;
-        ring_pop(&bus->nodes[src].tx);
+        node_t *sn = &bus->nodes[src];
+        sil_frame_t f;
+        uint64_t queued_at = 0;
+        if (sn->gen_on && sn->gen_next < sn->gen_until && t0 >= sn->gen_until) {
+            sn->gen_on = false; /* the bus was busy until the end of the window: done */
+            continue;
+        }
+        if (sn->gen_on && sn->gen_next < sn->gen_until) {
+            f = sn->gen_frame;
+            queued_at = sn->gen_next;
+            const uint64_t again = sn->gen_period ? queued_at + sn->gen_period : t0;
+            sn->gen_next = again > t0 ? again : t0 + 1; /* never twice at one instant */
+            bus->stats.generated++;
+        } else {
+            const slot_t *s = ring_peek(&sn->tx);
+            f = s->frame;
+            queued_at = s->t_ns;
+            ring_pop(&sn->tx);
+            if (sil_bus_node_off(bus, src, t0)) {
+                bus->stats.busoff_lost++; /* queued before bus-off: aborted by the controller */
+                continue;
+            }
+        }
         if (bus->hook && bus->hook(bus->hook_ctx, src, &f, t0) == SIL_HOOK_DROP) {
             bus->stats.hook_dropped++;
             continue;
@@ -240,6 +319,10 @@ void sil_bus_run_until(sil_bus_t *bus, uint64_t t_ns)
         }
         for (int i = 0; i < bus->nnodes; i++) {
             if (i != src && accepts(&bus->nodes[i], f.id)) {
+                if (sil_bus_node_off(bus, i, t_end)) {
+                    bus->stats.busoff_missed++;
+                    continue;
+                }
                 if (ring_push(&bus->nodes[i].rx, &f, t_end) != 0) {
                     bus->stats.rx_dropped++;
                 }

@@ -17,8 +17,18 @@
  *
  * Hooks: an observer sees every frame once, when its transmission ends (for
  * logs); a fault hook sees every frame when it wins arbitration and may pass,
- * drop, alter (bit errors), or delay it — the fault injector of a later issue
+ * drop, alter (bit errors), or delay it — the fault injector (fault_inject.h)
  * plugs in there.
+ *
+ * Node faults (also set up by the fault injector):
+ *   - bus-off window [from, until): the node's controller is off the bus: a
+ *     frame it queues in the window, or that would start its transmission in
+ *     the window, is lost and counted (busoff_lost); frames that end their
+ *     transmission in the window are not delivered to it (busoff_missed);
+ *   - generator (a babbling node): the node sends one fixed frame every
+ *     period from `from` until `until` (period 0: back to back, whenever it
+ *     wins arbitration), without using its transmit FIFO. A low identifier
+ *     wins every arbitration and so blocks every lower-priority frame.
  */
 #ifndef BUS_SIM_H
 #define BUS_SIM_H
@@ -64,6 +74,9 @@ typedef struct {
     uint64_t tx_dropped;    /* sends refused: transmit FIFO full */
     uint64_t rx_dropped;    /* deliveries refused: a receive queue full */
     uint64_t hook_dropped;  /* frames the fault hook dropped */
+    uint64_t busoff_lost;   /* frames a bus-off node could not send */
+    uint64_t busoff_missed; /* deliveries a bus-off node missed */
+    uint64_t generated;     /* frames a generator (babbling node) sent */
     uint64_t latency_max_ns;
     uint64_t latency_sum_ns;
 } sil_bus_stats_t;
@@ -99,6 +112,18 @@ void sil_bus_run_until(sil_bus_t *bus, uint64_t t_ns);
 /* Pops the node's next frame delivered at or before t_ns: 1 and the frame
  * (and its delivery time if t_end_ns is not NULL), or 0 if none. */
 int sil_bus_recv(sil_bus_t *bus, int node, uint64_t t_ns, sil_frame_t *out, uint64_t *t_end_ns);
+
+/* Puts the node's controller off the bus for [from_ns, until_ns) (one
+ * window per node; a new call replaces it). 0 or -1 (unknown node). */
+int sil_bus_set_bus_off(sil_bus_t *bus, int node, uint64_t from_ns, uint64_t until_ns);
+
+/* True when the node is bus-off at t_ns. */
+int sil_bus_node_off(const sil_bus_t *bus, int node, uint64_t t_ns);
+
+/* Makes the node a generator of `frame` every period_ns over [from_ns,
+ * until_ns) (one per node). 0 or -1 (unknown node, invalid frame). */
+int sil_bus_set_generator(sil_bus_t *bus, int node, const sil_frame_t *frame, uint64_t from_ns,
+                          uint64_t until_ns, uint64_t period_ns);
 
 /* Frames still queued for transmission, all nodes. */
 size_t sil_bus_pending(const sil_bus_t *bus);

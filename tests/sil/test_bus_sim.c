@@ -260,6 +260,88 @@ static void test_log_file_is_complete_after_close(void **state)
     assert_int_equal(canlog_open(&log, "/nonexistent/dir/x.log"), -1);
 }
 
+static void test_a_bus_off_node_neither_sends_nor_receives_until_it_recovers(void **state)
+{
+    (void)state;
+    sil_bus_config_t cfg = { "flight", 1000000, 0 };
+    sil_bus_t *bus = sil_bus_create(&cfg);
+    int a = sil_bus_attach(bus, "obc"), b = sil_bus_attach(bus, "ade_l");
+    assert_int_equal(sil_bus_set_bus_off(bus, b, 1000000, 2000000), 0);
+    assert_int_equal(sil_bus_set_bus_off(bus, 7, 0, 1), -1);
+    assert_false(sil_bus_node_off(bus, b, 999999));
+    assert_true(sil_bus_node_off(bus, b, 1000000));
+    assert_false(sil_bus_node_off(bus, b, 2000000));
+    /* queued before the window, but a's 0x080 holds the bus until 1.035 ms: aborted */
+    sil_frame_t hb = frame(0x080, 8), late = frame(0x300, 8), cmd = frame(0x100, 8);
+    sil_bus_send(bus, a, &hb, 900000);
+    sil_bus_send(bus, b, &late, 950000);
+    /* sent inside the window: the write succeeds, the frame is lost */
+    assert_int_equal(sil_bus_send(bus, b, &late, 1500000), 0);
+    /* a's frame ends inside the window (missed by b), the next one after it (received) */
+    sil_bus_send(bus, a, &cmd, 1500000);
+    sil_bus_send(bus, a, &cmd, 2000000);
+    sil_bus_run_until(bus, 3000000);
+    sil_frame_t got;
+    uint64_t t;
+    /* 0x080 ended at 0.9 + 0.135 = 1.035 ms and the first 0x100 at 1.635 ms: both missed */
+    assert_int_equal(sil_bus_recv(bus, b, 3000000, &got, &t), 1);
+    assert_int_equal(got.id, 0x100);
+    assert_int_equal(t, 2135000);
+    assert_int_equal(sil_bus_recv(bus, b, 3000000, &got, &t), 0);
+    sil_bus_stats_t st;
+    sil_bus_stats(bus, &st);
+    assert_int_equal(st.busoff_lost, 2);
+    assert_int_equal(st.frames, 3);
+    assert_int_equal(sil_bus_recv(bus, a, 3000000, &got, &t), 0); /* nothing of b reached the wire */
+    sil_bus_destroy(bus);
+}
+
+static void test_a_babbling_node_at_id_0_blocks_lower_priority_frames(void **state)
+{
+    (void)state;
+    sil_bus_config_t cfg = { "flight", 1000000, 0 };
+    sil_bus_t *bus = sil_bus_create(&cfg);
+    int a = sil_bus_attach(bus, "obc"), b = sil_bus_attach(bus, "ade_l"), g = sil_bus_attach(bus, "babble");
+    sil_frame_t babble = frame(0x000, 8), cmd = frame(0x100, 8);
+    assert_int_equal(sil_bus_set_generator(bus, g, &babble, 0, 1000000, 0), 0);
+    assert_int_equal(sil_bus_set_generator(bus, 9, &babble, 0, 1, 0), -1);
+    sil_bus_send(bus, a, &cmd, 100000);
+    sil_bus_run_until(bus, 3000000);
+    sil_frame_t got;
+    uint64_t t = 0;
+    int n0 = 0;
+    while (sil_bus_recv(bus, b, 3000000, &got, &t) && got.id == 0x000) {
+        n0++;
+    }
+    /* back to back from 0 while a frame can still start before 1 ms; then the command */
+    const uint64_t d0 = can_frame_ns(&babble, 1000000, 1000000), d1 = can_frame_ns(&cmd, 1000000, 1000000);
+    const int expect_n = (int)((1000000 + d0 - 1) / d0);
+    assert_int_equal(n0, expect_n);
+    assert_int_equal(got.id, 0x100);
+    assert_int_equal(t, (uint64_t)expect_n * d0 + d1);
+    sil_bus_stats_t st;
+    sil_bus_stats(bus, &st);
+    assert_int_equal(st.generated, (uint64_t)expect_n);
+    sil_bus_destroy(bus);
+
+    /* with a period, lower-priority traffic gets the gaps */
+    bus = sil_bus_create(&cfg);
+    a = sil_bus_attach(bus, "obc");
+    b = sil_bus_attach(bus, "ade_l");
+    g = sil_bus_attach(bus, "babble");
+    sil_bus_set_generator(bus, g, &babble, 0, 1000000, 500000);
+    sil_bus_send(bus, a, &cmd, 100000);
+    sil_bus_run_until(bus, 3000000);
+    assert_int_equal(sil_bus_recv(bus, b, 3000000, &got, &t), 1);
+    assert_int_equal(got.id, 0x000);
+    assert_int_equal(sil_bus_recv(bus, b, 3000000, &got, &t), 1);
+    assert_int_equal(got.id, 0x100);
+    assert_int_equal(t, d0 + d1);
+    sil_bus_stats(bus, &st);
+    assert_int_equal(st.generated, 2);
+    sil_bus_destroy(bus);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -273,6 +355,8 @@ int main(void)
         cmocka_unit_test(test_full_queues_drop_and_count_and_bad_lengths_are_refused),
         cmocka_unit_test(test_candump_lines_have_the_can_utils_format),
         cmocka_unit_test(test_log_file_is_complete_after_close),
+        cmocka_unit_test(test_a_bus_off_node_neither_sends_nor_receives_until_it_recovers),
+        cmocka_unit_test(test_a_babbling_node_at_id_0_blocks_lower_priority_frames),
     };
     return cmocka_run_group_tests_name("bus_sim", tests, NULL, NULL);
 }
