@@ -240,6 +240,38 @@ double plant_time_s(const plant_t *p);
  * height field or for PLANT_GROUND_NONE. For tests and scenario checks. */
 double plant_ground_height_m(const plant_t *p, double x_m, double y_m);
 
+/* ---------------------------------------------------------------- faults */
+
+/* Plant-side faults (plant_ode/src/plant_faults.c), for fault injection:
+ *   ENCODER_STUCK  the wheel's drive encoder reading freezes at its value
+ *                  when the fault is switched on;
+ *   POT_OPEN       the steering potentiometer reads 0 counts (open circuit);
+ *   POT_SHORT      it reads full scale, 2^bits − 1 (short to supply);
+ *   DRIVE_LOCKED   the drive joint is locked at its angle at switch-on (a
+ *                  seized motor or gear): it cannot turn whatever the current,
+ *                  and the commanded current still flows;
+ *   STEER_LOCKED   the same for the steering joint (a jammed steering or a
+ *                  seized steering motor).
+ * Faults of different kinds on one wheel combine; switching a fault off
+ * (active false) restores the healthy sensor or joint at once. */
+typedef enum {
+    PLANT_FAULT_ENCODER_STUCK = 0,
+    PLANT_FAULT_POT_OPEN,
+    PLANT_FAULT_POT_SHORT,
+    PLANT_FAULT_DRIVE_LOCKED,
+    PLANT_FAULT_STEER_LOCKED,
+    PLANT_FAULT_KIND_COUNT
+} plant_fault_kind_t;
+
+typedef struct plant_fault {
+    plant_fault_kind_t kind;
+    int wheel;     /* 0..5, FL FR ML MR RL RR */
+    bool active;   /* true: switch on (again: re-captures the frozen value / lock angle) */
+} plant_fault_t;
+
+/* Switches a fault on or off. PLANT_EARG (NULL, bad kind or wheel). */
+int plant_set_fault(plant_t *p, const plant_fault_t *f, char *err, size_t errlen);
+
 /* Frees everything. NULL is accepted. */
 void plant_destroy(plant_t *p);
 

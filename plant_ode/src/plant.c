@@ -389,6 +389,7 @@ static void apply_actuators(plant_t *p, const plant_command_t *cmd)
         dJointSetHinge2Param(j, dParamVel2, vd);
         dJointSetHinge2Param(j, dParamFMax2, dr->friction_limit_nm);
         dJointAddHinge2Torques(j, so->torque_nm, dr->torque_nm);
+        plant_faults_joint(p, w);
     }
 }
 
@@ -485,6 +486,7 @@ int plant_step(plant_t *p, const plant_command_t *cmd, double dt_s, char *err, s
     }
     plant_update_truth(p);
     sensors_sample(&p->cfg, &p->truth, p->wheel_angle_rad, &p->rng, &p->sensors);
+    plant_faults_sensors(p);
     return PLANT_OK;
 }
 

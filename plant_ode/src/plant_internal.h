@@ -11,6 +11,7 @@
 #include "noise.h"
 #include "plant.h"
 #include "plant_error.h"
+#include "plant_faults.h"
 #include "terrain.h"
 
 enum { BOGIE_LEFT = 0, BOGIE_RIGHT = 1, BOGIE_REAR = 2, N_BOGIES = 3 };
@@ -46,6 +47,7 @@ struct plant {
     actuator_out_t steer_out[PLANT_WHEELS];
     plant_truth_t truth;
     plant_sensors_t sensors;
+    plant_faults_t faults;            /* injected faults (plant_faults.c) */
 };
 
 /* Which bogie carries wheel w. */
