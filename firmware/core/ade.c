@@ -48,6 +48,8 @@ void ade_init(ade_t *self, ade_side_t side)
     self->hb_seen = false;
     self->hb_ok = false;
     self->last_hb_tick = 0U;
+    self->last_hb_uptime_ms = 0U;
+    self->stale_heartbeats = 0U;
     self->rx_overflow = 0U;
     self->status_alive = 0U;
     self->rsp_count = 0U;
@@ -245,6 +247,34 @@ static void supervise_timeouts(ade_t *self)
     }
 }
 
+/*
+ * Heartbeat freshness (ade.h): after a heartbeat timeout the next heartbeat
+ * must show the OBC's uptime advanced by about as much as this ADE's own time
+ * since the last one taken (within hb_timeout_s). Frames that waited in a
+ * transmit queue through a bus outage (bus-off, a babbling node) arrive in
+ * E2E order but old; taking them would replay stale axis commands.
+ */
+static void take_heartbeat(ade_t *self, const cmd_heartbeat_t *hb)
+{
+    bool fresh = true;
+    if (self->hb_seen && !self->hb_ok) {
+        /* Differences only (both counters wrap alike): float is precise enough. */
+        const uint32_t local_steps = self->tick - self->last_hb_tick;
+        const uint32_t obc_ms = hb->uptime_ms - self->last_hb_uptime_ms;
+        const float local_s = (float)local_steps * ADE_STEP_S;
+        const float obc_s = (float)obc_ms * 0.001f;
+        fresh = (obc_s + self->node.hb_timeout_s) >= local_s;
+    }
+    if (fresh) {
+        self->hb_seen = true;
+        self->last_hb_tick = self->tick;
+        self->last_hb_uptime_ms = hb->uptime_ms;
+        self->hb_ok = (hb->obc_mode == CMD_OBC_ACTIVE);
+    } else {
+        self->stale_heartbeats = (self->stale_heartbeats < UINT32_MAX) ? (self->stale_heartbeats + 1U) : UINT32_MAX;
+    }
+}
+
 static void receive(ade_t *self, const ade_inputs_t *in)
 {
     uint32_t n = in->rx_count;
@@ -262,9 +292,7 @@ static void receive(ade_t *self, const ade_inputs_t *in)
             handle_node_command(self, &msg.node);
             break;
         case CMD_KIND_HEARTBEAT:
-            self->hb_seen = true;
-            self->last_hb_tick = self->tick;
-            self->hb_ok = (msg.heartbeat.obc_mode == CMD_OBC_ACTIVE);
+            take_heartbeat(self, &msg.heartbeat);
             break;
         case CMD_KIND_NONE:
         default:

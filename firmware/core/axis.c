@@ -72,6 +72,7 @@ static void apply_params(axis_t *ax)
 static void reset_monitors(axis_t *ax)
 {
     fault_persist_reset(&ax->pers_settle);
+    fault_persist_reset(&ax->pers_stop_hold);
     fault_persist_reset(&ax->pers_fe);
     fault_persist_reset(&ax->pers_stall);
     fault_persist_reset(&ax->pers_oc);
@@ -171,6 +172,7 @@ static void start_stop(axis_t *ax)
     (void)planner_stop(&ax->pl, decel);
     ax->state = AXIS_STATE_STOPPING;
     fault_persist_reset(&ax->pers_settle);
+    fault_persist_reset(&ax->pers_stop_hold);
     ax->stops++;
 }
 
@@ -384,7 +386,11 @@ static void check_arrival(axis_t *ax)
     bool on_target = is_str(ax) ? (stopping || (fabsf(ax->pos_err_rad) <= ax->p.in_pos_window_rad))
                                 : !(fabsf(planner_rate_radps(&ax->pl)) > 0.0f);
     bool arrived = planner_done(&ax->pl) && on_target && at_rest;
-    if (fault_persist(&ax->pers_settle, arrived, ax->lim.settle)) {
+    bool settled = fault_persist(&ax->pers_settle, arrived, ax->lim.settle);
+    /* See axis.h, STOPPING: the hold after a stop's ramp is bounded. */
+    bool hold_over = fault_persist(&ax->pers_stop_hold, stopping && planner_done(&ax->pl),
+                                   AXIS_STOP_HOLD_SETTLES * ax->lim.settle);
+    if (settled || hold_over) {
         ax->state = AXIS_STATE_IDLE;
         ax->hold_pending = false; /* keep holding the target just reached */
         if (ax->p.idle_bridge_off != 0u) {

@@ -29,7 +29,11 @@
  *             max(stop_decel, the move's acceleration) and holds where it
  *             stops. -> IDLE once the planner is done and the axis has been
  *             at rest for settle_s (no position window: a stop commands no
- *             position). A new command leaves it.
+ *             position), or at the latest AXIS_STOP_HOLD_SETTLES x settle_s
+ *             after the planner is done: a loaded axis that keeps creeping
+ *             a count or two per step would otherwise be held by motor
+ *             current for ever; at rest it is the detent brake's job (DRV
+ *             bridges go off in IDLE). A new command leaves it.
  *   FAULT     any fault bit latched: zero current, bridge off (detent brake
  *             holds). Only axis_fault_reset() leaves it (-> IDLE or DISABLED).
  * axis_enable(ax, false) in IDLE/MOVING/STOPPING goes to DISABLED at once.
@@ -147,6 +151,9 @@ typedef struct {
     uint32_t stops;          /* controlled stops started */
 } axis_tm_t;
 
+/* A controlled stop ends at the latest this many settle times after its ramp. */
+#define AXIS_STOP_HOLD_SETTLES 2u
+
 /* Persistence step counts derived from the parameter times. */
 typedef struct {
     uint32_t settle;
@@ -178,6 +185,7 @@ typedef struct {
     axis_param_id_t config_error;
     fault_mask_t faults;
     fault_persist_t pers_settle;
+    fault_persist_t pers_stop_hold; /* STOPPING: steps since the planner finished */
     fault_persist_t pers_fe;
     fault_persist_t pers_stall;
     fault_persist_t pers_oc;

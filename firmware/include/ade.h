@@ -22,7 +22,12 @@
  *   - axis commands pass the receive path of cmd.h (E2E, ranges); a rejected
  *     frame is counted in ADE_ERRORS and never reaches an axis;
  *   - axis commands take effect only while the OBC heartbeat is fresh and
- *     says ACTIVE;
+ *     says ACTIVE; after a heartbeat timeout a heartbeat is taken again only
+ *     if its UptimeMs advanced by the ADE's own elapsed time since the last
+ *     one taken, within hb_timeout_s (older ones, e.g. frames that waited in
+ *     a queue through a bus-off or a babbling node, are counted in
+ *     stale_heartbeats and ignored, and so are the commands they would
+ *     re-enable);
  *   - a cyclic axis command repeated with the same content only refreshes the
  *     command timeout; a changed content is a new command (hard or soft
  *     reset, axis.h);
@@ -102,6 +107,8 @@ typedef struct {
     bool hb_seen;
     bool hb_ok;
     uint32_t last_hb_tick;
+    uint32_t last_hb_uptime_ms;         /**< UptimeMs of the last heartbeat taken */
+    uint32_t stale_heartbeats;          /**< heartbeats refused as old after a timeout */
     uint32_t rx_overflow;
     uint8_t status_alive;
     ade_can_frame_t rsp[ADE_PARAM_RSP_QUEUE];

@@ -116,16 +116,21 @@ static void send_node(rig_t *r, uint8_t command, uint8_t axis, uint8_t pid, floa
     rig_push(r, &f);
 }
 
-static void send_heartbeat(rig_t *r, uint8_t mode)
+static void send_heartbeat_at(rig_t *r, uint8_t mode, uint32_t uptime_ms)
 {
     struct flight_obc_heartbeat_t m;
     flight_obc_heartbeat_init(&m);
     m.obc_mode = mode;
-    m.uptime_ms = r->tick;
+    m.uptime_ms = uptime_ms;
     ade_can_frame_t f = { 0x80, 8, { 0 } };
     flight_obc_heartbeat_pack(f.data, &m, 8);
     e2e_protect(&r->tx[0x80], 0x80, f.data);
     rig_push(r, &f);
+}
+
+static void send_heartbeat(rig_t *r, uint8_t mode)
+{
+    send_heartbeat_at(r, mode, r->tick);
 }
 
 /* Runs n ms as an OBC would: heartbeat every 100 ms, and (if cyclic) the axis command every 50 ms. */
@@ -565,6 +570,38 @@ static void test_frames_beyond_the_per_step_budget_are_dropped_and_counted(void 
     free(r);
 }
 
+/* A bus outage (bus-off, babbling node) delivers the OBC's queued frames late
+ * but in E2E order: the old heartbeat must not re-enable the old command. */
+static void test_an_old_heartbeat_after_a_timeout_is_refused_and_its_commands_with_it(void **s)
+{
+    (void)s;
+    rig_t *r = enabled_rig(ADE_SIDE_L);
+    obc_t drive = { 0, CMD_MODE_RATE, 0.24, true };
+    run(r, &drive, 1000);
+    assert_int_equal(tm_of(r, 0).state, AXIS_STATE_MOVING);
+    const uint32_t t_last = r->tick - (r->tick % 100u); /* the last heartbeat taken */
+    obc_t silent = { -1, 0, 0, false };
+    run(r, &silent, 2000); /* outage: timeout stop */
+    assert_false(r->ade.hb_ok);
+    assert_int_not_equal(tm_of(r, 0).state, AXIS_STATE_MOVING);
+    /* the queue flushes: a heartbeat 100 ms after the last one, 2 s late, and the old command */
+    send_heartbeat_at(r, CMD_OBC_ACTIVE, t_last + 100u);
+    send_axis(r, 0, CMD_MODE_RATE, 0.24);
+    rig_step(r);
+    assert_false(r->ade.hb_ok);
+    assert_int_equal(r->ade.stale_heartbeats, 1u);
+    run(r, &silent, 5);
+    assert_int_not_equal(tm_of(r, 0).state, AXIS_STATE_MOVING);
+    /* a live heartbeat (uptime advanced like the ADE's clock) is taken again */
+    send_heartbeat(r, CMD_OBC_ACTIVE);
+    rig_step(r);
+    assert_true(r->ade.hb_ok);
+    run(r, &drive, 200);
+    assert_int_equal(tm_of(r, 0).state, AXIS_STATE_MOVING);
+    assert_int_equal(r->ade.stale_heartbeats, 1u);
+    free(r);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -580,6 +617,7 @@ int main(void)
         cmocka_unit_test(test_unknown_id_is_rejected_counted_and_moves_nothing),
         cmocka_unit_test(test_command_timeout_gives_a_controlled_stop_at_the_configured_deceleration),
         cmocka_unit_test(test_heartbeat_timeout_gives_a_controlled_stop_at_the_configured_deceleration),
+        cmocka_unit_test(test_an_old_heartbeat_after_a_timeout_is_refused_and_its_commands_with_it),
         cmocka_unit_test(test_obc_safe_mode_in_the_heartbeat_stops_the_axes),
         cmocka_unit_test(test_parameter_writes_are_validated_and_answered),
         cmocka_unit_test(test_fault_latch_holds_until_fault_reset),

@@ -806,6 +806,36 @@ static void test_axis_controlled_stop_ramps_drv_rate_at_configured_decel(void **
     assert_int_equal(r.ax.faults, AXIS_FAULT_NONE);
 }
 
+static void test_axis_controlled_stop_of_a_creeping_axis_ends_after_its_hold_time(void **s)
+{
+    (void)s;
+    rig_t r;
+    rig_init(&r, AXIS_KIND_DRV);
+    rig_run(&r, 2);
+    axis_cmd_t c = rate_cmd(0.24f);
+    assert_int_equal(axis_command(&r.ax, &c), AXIS_CMD_ACCEPTED);
+    rig_run(&r, 2000);
+    axis_request_stop(&r.ax);
+    while (!planner_done(&r.ax.pl)) {
+        rig_run(&r, 1);
+    }
+    /* a loaded wheel creeping 2 counts per step (0.006 rad/s > rest_rate):
+     * never "at rest", yet the stop ends, the bridge goes off */
+    axis_raw_t raw = rig_raw(&r);
+    const uint32_t hold = AXIS_STOP_HOLD_SETTLES * r.ax.lim.settle;
+    uint32_t n = 0u;
+    while (r.ax.state == AXIS_STATE_STOPPING && n < 10u * hold) {
+        raw.enc_counts = (uint16_t)(raw.enc_counts + 2u);
+        rig_step_raw(&r, &raw);
+        n++;
+    }
+    assert_int_equal(r.ax.state, AXIS_STATE_IDLE);
+    assert_in_range(n, hold - 2u, hold);
+    assert_false(r.out.enable);
+    assert_int_equal(r.out.current_ma, 0u);
+    assert_int_equal(r.ax.faults, AXIS_FAULT_NONE);
+}
+
 static void test_axis_controlled_stop_holds_str_where_it_can_stop(void **s)
 {
     (void)s;
@@ -939,6 +969,7 @@ int main(void)
         cmocka_unit_test(test_axis_encoder_jumps_and_overspeed_latch_when_persistent),
         cmocka_unit_test(test_axis_corrupted_state_goes_to_internal_fault),
         cmocka_unit_test(test_axis_controlled_stop_ramps_drv_rate_at_configured_decel),
+        cmocka_unit_test(test_axis_controlled_stop_of_a_creeping_axis_ends_after_its_hold_time),
         cmocka_unit_test(test_axis_controlled_stop_holds_str_where_it_can_stop),
         cmocka_unit_test(test_axis_str_stop_brakes_at_least_as_hard_as_the_move_did),
         cmocka_unit_test(test_axis_stop_at_rest_or_disabled_changes_nothing),
