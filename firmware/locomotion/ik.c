@@ -538,6 +538,7 @@ const char *loco_status_name(loco_status_t status)
     case LOCO_ERR_BAD_TELEMETRY: name = "bad_telemetry"; break;
     case LOCO_ERR_BAD_CONFIG: name = "bad_config"; break;
     case LOCO_ERR_INTERNAL: name = "internal"; break;
+    case LOCO_ERR_FDIR_LATCHED: name = "fdir_latched"; break;
     default: break;
     }
     return name;

@@ -53,7 +53,8 @@ typedef enum {
     LOCO_ERR_BAD_DT,            /**< sequencer: time step not finite, not positive or too long */
     LOCO_ERR_BAD_TELEMETRY,     /**< sequencer: a measured angle or rate is not plausible */
     LOCO_ERR_BAD_CONFIG,        /**< sequencer: configuration value out of range */
-    LOCO_ERR_INTERNAL           /**< an internal invariant was found broken (state corrupted) */
+    LOCO_ERR_INTERNAL,          /**< an internal invariant was found broken (state corrupted) */
+    LOCO_ERR_FDIR_LATCHED       /**< sequencer: request refused while the FDIR stop is latched */
 } loco_status_t;
 
 /**

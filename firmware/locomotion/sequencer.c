@@ -114,6 +114,16 @@ static void command_rest(loco_seq_t *seq)
     }
 }
 
+/* FDIR stop: no wheel is driven, every steering target stays where it was. */
+static void command_fdir(loco_seq_t *seq)
+{
+    seq->active.kind = LOCO_MAN_STOP;
+    seq->applied_scale = 0.0f;
+    for (uint32_t i = 0U; i < LOCO_WHEEL_COUNT; i++) {
+        seq->cmd.rate_radps[i] = 0.0f;
+    }
+}
+
 /* The active manoeuvre at the currently applied speed and heading. STRAIGHT
  * is Ackermann at heading 0, which lets the two blend into each other. */
 static loco_manoeuvre_t applied_manoeuvre(const loco_seq_t *seq)
@@ -282,6 +292,7 @@ static void handle_stop(loco_seq_t *seq, step_ctx_t *ctx)
         seq->has_pending = false;
         seq_note_event(ctx, LOCO_REASON_STOP_REQUESTED);
         break;
+    case LOCO_SEQ_FDIR: /* handled by handle_fdir_request */
     default:
         internal_fault(seq, ctx);
         break;
@@ -318,9 +329,23 @@ static void handle_manoeuvre(loco_seq_t *seq, step_ctx_t *ctx, const loco_manoeu
             seq_note_event(ctx, LOCO_REASON_INCOMPATIBLE);
         }
         break;
+    case LOCO_SEQ_FDIR: /* handled by handle_fdir_request */
     default:
         internal_fault(seq, ctx);
         break;
+    }
+}
+
+/* In FDIR only a STOP with every wheel healthy is taken: it clears the latch. */
+static void handle_fdir_request(loco_seq_t *seq, step_ctx_t *ctx, bool is_stop)
+{
+    if (is_stop && (seq->fault_mask == 0U)) {
+        seq->fdir_mask = 0U;
+        seq_set_state(seq, ctx, LOCO_SEQ_REALIGN, LOCO_REASON_FDIR_CLEARED);
+    } else {
+        seq->request_status = LOCO_ERR_FDIR_LATCHED;
+        seq->rejected_requests++;
+        seq_note_event(ctx, LOCO_REASON_REJECTED);
     }
 }
 
@@ -335,7 +360,9 @@ static void handle_request(loco_seq_t *seq, step_ctx_t *ctx, const loco_manoeuvr
         return;
     }
     seq->warnings = r.warnings;
-    if (r.effective.kind == LOCO_MAN_STOP) {
+    if (seq->state == LOCO_SEQ_FDIR) {
+        handle_fdir_request(seq, ctx, r.effective.kind == LOCO_MAN_STOP);
+    } else if (r.effective.kind == LOCO_MAN_STOP) {
         handle_stop(seq, ctx);
     } else {
         handle_manoeuvre(seq, ctx, &r.effective);
@@ -410,10 +437,26 @@ static void update_state(loco_seq_t *seq, step_ctx_t *ctx, const loco_wheels_t *
     case LOCO_SEQ_BRAKE:
         update_brake(seq, ctx, dt_s);
         break;
+    case LOCO_SEQ_FDIR:
+        command_fdir(seq);
+        break;
     default:
         internal_fault(seq, ctx);
         update_brake(seq, ctx, dt_s);
         break;
+    }
+}
+
+/* A faulty wheel latches FDIR from any other state (sequencer.h, FDIR rule). */
+static void check_faults(loco_seq_t *seq, step_ctx_t *ctx)
+{
+    if ((seq->fault_mask != 0U) && (seq->state != LOCO_SEQ_FDIR)) {
+        seq->fdir_mask = seq->fault_mask;
+        if (seq->fdir_entries < UINT32_MAX) {
+            seq->fdir_entries++;
+        }
+        seq->has_pending = false;
+        seq_set_state(seq, ctx, LOCO_SEQ_FDIR, LOCO_REASON_AXIS_FAULT);
     }
 }
 
@@ -474,6 +517,8 @@ static void seq_fill_output(const loco_seq_t *seq, const step_ctx_t *ctx, const 
     out->telemetry_ok = ctx->tm_ok;
     out->rejected_requests = seq->rejected_requests;
     out->bad_telemetry_steps = seq->bad_telemetry_steps;
+    out->fdir_mask = (seq->state == LOCO_SEQ_FDIR) ? seq->fdir_mask : 0U;
+    out->fdir_entries = seq->fdir_entries;
 }
 
 loco_status_t loco_seq_step(loco_seq_t *seq, float dt_s, const loco_request_t *request,
@@ -509,6 +554,7 @@ loco_status_t loco_seq_step(loco_seq_t *seq, float dt_s, const loco_request_t *r
         }
     }
 
+    check_faults(seq, &ctx);
     if ((request != NULL) && (request->id != 0U) && (request->id != seq->last_request_id)) {
         seq->last_request_id = request->id;
         handle_request(seq, &ctx, &request->manoeuvre);
@@ -516,6 +562,18 @@ loco_status_t loco_seq_step(loco_seq_t *seq, float dt_s, const loco_request_t *r
     update_state(seq, &ctx, tm, dt_s);
     seq_fill_output(seq, &ctx, &meas, out);
     return ctx.fault ? LOCO_ERR_INTERNAL : LOCO_OK;
+}
+
+loco_status_t loco_seq_report_faults(loco_seq_t *seq, uint32_t faulty_wheels)
+{
+    if (seq == NULL) {
+        return LOCO_ERR_NULL;
+    }
+    if ((faulty_wheels & ~(uint32_t)LOCO_ALL_WHEELS_MASK) != 0U) {
+        return LOCO_ERR_BAD_PARAM;
+    }
+    seq->fault_mask = faulty_wheels;
+    return LOCO_OK;
 }
 
 const char *loco_seq_state_name(loco_seq_state_t state)
@@ -528,6 +586,7 @@ const char *loco_seq_state_name(loco_seq_state_t state)
     case LOCO_SEQ_MOVE: name = "move"; break;
     case LOCO_SEQ_BRAKE: name = "brake"; break;
     case LOCO_SEQ_REALIGN: name = "realign"; break;
+    case LOCO_SEQ_FDIR: name = "fdir"; break;
     default: break;
     }
     return name;
@@ -551,6 +610,8 @@ const char *loco_seq_reason_name(loco_seq_reason_t reason)
     case LOCO_REASON_REJECTED: name = "rejected"; break;
     case LOCO_REASON_TELEMETRY_LOST: name = "telemetry_lost"; break;
     case LOCO_REASON_INTERNAL_FAULT: name = "internal_fault"; break;
+    case LOCO_REASON_AXIS_FAULT: name = "axis_fault"; break;
+    case LOCO_REASON_FDIR_CLEARED: name = "fdir_cleared"; break;
     default: break;
     }
     return name;

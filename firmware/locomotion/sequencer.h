@@ -27,6 +27,20 @@
  *   BRAKE   the speed ramps to 0 at the same rate, wheels keep following the
  *           manoeuvre; at 0 -> STEER if a new manoeuvre waits, else REALIGN.
  *   REALIGN rates 0, wheels steered back to 0; -> STOP when within tolerance.
+ *   FDIR    fault stop (FDIR = fault detection, isolation and recovery): rates
+ *           0 at once, steering targets held where they were; the host then
+ *           commands a controlled stop of every axis (the ADE ramps each drive
+ *           down at its stop deceleration and holds its steering).
+ *
+ * FDIR rule. The host reports the health of the wheels before each step
+ * (loco_seq_report_faults): a wheel is faulty when one of its axes reports a
+ * latched fault, or its ADE dropped out (telemetry lost) or came back from a
+ * reset (its axes disabled although they had been enabled). Any faulty wheel,
+ * in any state but FDIR, latches FDIR (reason AXIS_FAULT): driving on with
+ * one wheel or one side dead is never safe. FDIR is left only by an explicit
+ * STOP request while every wheel is healthy again (reason FDIR_CLEARED, ->
+ * REALIGN); a manoeuvre request in FDIR, or a STOP while a wheel is still
+ * faulty, is rejected (request_status LOCO_ERR_FDIR_LATCHED) and counted.
  *
  * Blending rule. A new request while in MOVE (or BRAKE) is *compatible*, and
  * is taken over without stopping (speed and heading re-targeted, the ramps
@@ -74,7 +88,8 @@ typedef enum {
     LOCO_SEQ_STEER,
     LOCO_SEQ_MOVE,
     LOCO_SEQ_BRAKE,
-    LOCO_SEQ_REALIGN
+    LOCO_SEQ_REALIGN,
+    LOCO_SEQ_FDIR
 } loco_seq_state_t;
 
 /** Why the state changed (or, with no state change, what event happened). */
@@ -92,7 +107,9 @@ typedef enum {
     LOCO_REASON_BLENDED,          /**< compatible manoeuvre taken over while moving (BRAKE -> MOVE, or no change) */
     LOCO_REASON_REJECTED,         /**< a request failed validation; nothing changed */
     LOCO_REASON_TELEMETRY_LOST,   /**< MOVE -> BRAKE: bad telemetry for bad_telemetry_limit steps */
-    LOCO_REASON_INTERNAL_FAULT    /**< state found corrupted -> BRAKE */
+    LOCO_REASON_INTERNAL_FAULT,   /**< state found corrupted -> BRAKE */
+    LOCO_REASON_AXIS_FAULT,       /**< any state -> FDIR: a wheel was reported faulty */
+    LOCO_REASON_FDIR_CLEARED      /**< FDIR -> REALIGN: STOP request with every wheel healthy */
 } loco_seq_reason_t;
 
 /** Sequencer tuning (part of the rover configuration). */
@@ -129,6 +146,9 @@ typedef struct {
     uint32_t rejected_requests;
     uint32_t bad_telemetry_steps;
     uint16_t bad_telemetry_run;
+    uint32_t fault_mask;            /**< faulty wheels as last reported (bit = wheel) */
+    uint32_t fdir_mask;             /**< faulty wheels that latched the present FDIR */
+    uint32_t fdir_entries;          /**< times FDIR was latched */
 } loco_seq_t;
 
 /** Result of one step. */
@@ -147,6 +167,8 @@ typedef struct {
     bool telemetry_ok;              /**< this step's telemetry passed the checks */
     uint32_t rejected_requests;     /**< total requests rejected */
     uint32_t bad_telemetry_steps;   /**< total steps with bad telemetry */
+    uint32_t fdir_mask;             /**< in FDIR: the faulty wheels that latched it (else 0) */
+    uint32_t fdir_entries;          /**< times FDIR was latched */
 } loco_seq_output_t;
 
 /**
@@ -172,6 +194,15 @@ loco_status_t loco_seq_init(loco_seq_t *seq, const loco_rover_t *rover, const lo
  */
 loco_status_t loco_seq_step(loco_seq_t *seq, float dt_s, const loco_request_t *request,
                             const loco_wheels_t *tm, loco_seq_output_t *out);
+
+/**
+ * Reports which wheels are faulty (bit i = wheel i, LOCO_ALL_WHEELS_MASK for
+ * all); the next loco_seq_step acts on it (FDIR rule above). A level, not an
+ * event: report it before every step.
+ * @return LOCO_OK; LOCO_ERR_NULL; LOCO_ERR_BAD_PARAM (bits beyond the wheels;
+ *         nothing changes)
+ */
+loco_status_t loco_seq_report_faults(loco_seq_t *seq, uint32_t faulty_wheels);
 
 /** Name of a state for logs ("unknown" if out of range). */
 const char *loco_seq_state_name(loco_seq_state_t state);

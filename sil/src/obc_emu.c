@@ -43,6 +43,8 @@ struct obc_emu {
     bool tm_complete_seen;  /* every wheel has been fresh at least once */
     bool tm_stale;          /* state of the last sequencer step, for events */
     obc_telemetry_t tm;
+    bool seen_enabled[OBC_SIDES][OBC_AXES]; /* TM has shown the axis enabled since the last DISABLE */
+    uint32_t wheel_faults;                  /* as reported to the sequencer at the last step */
     obc_counters_t count;
     obc_event_t *events;
     size_t n_events, cap_events;
@@ -163,6 +165,9 @@ static void decode_axis_tm(obc_emu_t *e, const dbc_message_t *m, uint8_t side, u
     a->reset_kind = (uint8_t)get_signal(m, "ResetKind", f->data);
     a->timeout_stop = get_signal(m, "TimeoutStop", f->data) > 0.5;
     a->faults = (uint8_t)get_signal(m, "Faults", f->data);
+    if (a->state != 0U) {
+        e->seen_enabled[side][axis] = true;
+    }
     if (a->faults != old_faults && (was_valid || a->faults != 0U)) {
         add_event(e, t_ns, side_source(side), "axis_faults", "%s faults 0x%02X -> 0x%02X",
                   m->name, old_faults, a->faults);
@@ -363,6 +368,19 @@ static void describe_manoeuvre(const loco_manoeuvre_t *m, char *buf, size_t len)
     }
 }
 
+/* After a DISABLE the axes are meant to be disabled: no longer a dropout. */
+static void forget_enabled(obc_emu_t *e, const obc_node_cmd_t *n, uint8_t side)
+{
+    if (n->command != (uint8_t)CMD_NODE_DISABLE) {
+        return;
+    }
+    for (uint8_t a = 0; a < OBC_AXES; a++) {
+        if (n->axis == ADE_AXIS_ALL || n->axis == a) {
+            e->seen_enabled[side][a] = false;
+        }
+    }
+}
+
 static void apply_entry(obc_emu_t *e, const obc_cmd_t *c, uint64_t t_ns)
 {
     char what[96];
@@ -379,6 +397,7 @@ static void apply_entry(obc_emu_t *e, const obc_cmd_t *c, uint64_t t_ns)
         for (uint8_t side = 0; side < OBC_SIDES; side++) {
             if ((c->node.sides & (1U << side)) != 0U) {
                 send_node_cmd(e, &c->node, side, t_ns);
+                forget_enabled(e, &c->node, side);
             }
         }
         add_event(e, t_ns, "script", obc_node_command_name(c->node.command),
@@ -475,11 +494,64 @@ static void log_seq_output(obc_emu_t *e, const loco_seq_output_t *o, uint64_t t_
     }
 }
 
+/* An axis is unhealthy when it reports a latched fault, when its ADE has
+ * dropped out (telemetry older than the timeout, once every wheel has been
+ * seen), or when it reads DISABLED after having been enabled (the ADE was
+ * reset: power-on state) — the sequencer's FDIR rule (sequencer.h). */
+static bool axis_unhealthy(const obc_emu_t *e, uint8_t side, uint8_t axis, uint64_t t_ns)
+{
+    const obc_axis_tm_t *a = &e->tm.axis[side][axis];
+    if (!a->valid) {
+        return e->tm_complete_seen;
+    }
+    const bool stale = e->tm_complete_seen && t_ns - a->t_rx_ns > e->tm_timeout_ns;
+    const bool reset = e->seen_enabled[side][axis] && a->state == 0U;
+    return a->faults != 0U || a->state == 4U || stale || reset;
+}
+
+static uint32_t wheel_faults(const obc_emu_t *e, uint64_t t_ns)
+{
+    uint32_t mask = 0U;
+    for (uint32_t w = 0; w < LOCO_WHEEL_COUNT; w++) {
+        const uint8_t side = obc_wheel_side(w), pos = obc_wheel_position(w);
+        if (axis_unhealthy(e, side, pos, t_ns) || axis_unhealthy(e, side, (uint8_t)(3U + pos), t_ns)) {
+            mask |= 1U << w;
+        }
+    }
+    return mask;
+}
+
+/* FDIR stop: a controlled stop of all twelve axes (each ADE ramps its drives
+ * down at its stop deceleration and holds its steering). */
+static void send_stop_commands(obc_emu_t *e, uint64_t t_ns)
+{
+    for (uint8_t side = 0; side < OBC_SIDES; side++) {
+        for (uint8_t axis = 0; axis < OBC_AXES; axis++) {
+            const bool drv = axis < 3U;
+            send_axis_cmd(e, side, axis, CMD_MODE_STOP, 0.0f,
+                          drv ? e->loco.wheel_rate_radps : e->loco.steer_rate_radps,
+                          drv ? e->loco.wheel_accel_radps2 : e->loco.steer_accel_radps2, t_ns);
+        }
+    }
+}
+
+static void report_faults(obc_emu_t *e, uint64_t t_ns)
+{
+    const uint32_t mask = wheel_faults(e, t_ns);
+    if (mask != e->wheel_faults) {
+        add_event(e, t_ns, "obc", "wheel_faults", "faulty wheels 0x%02X -> 0x%02X",
+                  (unsigned)e->wheel_faults, (unsigned)mask);
+        e->wheel_faults = mask;
+    }
+    (void)loco_seq_report_faults(&e->seq, mask);
+}
+
 static void run_locomotion(obc_emu_t *e, uint64_t t_ns)
 {
     loco_wheels_t meas;
     const bool fresh = gather_measured(e, t_ns, &meas);
     note_telemetry(e, fresh, t_ns);
+    report_faults(e, t_ns);
     e->tm.measured = meas;
     float dt_s = (float)e->period_ns * 1e-9f;
     if (e->seq_stepped) {
@@ -501,7 +573,15 @@ static void run_locomotion(obc_emu_t *e, uint64_t t_ns)
     }
     e->last_seq_t_ns = t_ns;
     e->seq_stepped = true;
-    send_axis_commands(e, &e->out.cmd, t_ns);
+    if (e->out.state == LOCO_SEQ_FDIR) {
+        if (o.state_changed) {
+            add_event(e, t_ns, "obc", "fdir_stop", "controlled stop of every axis: faulty wheels 0x%02X",
+                      (unsigned)o.fdir_mask);
+        }
+        send_stop_commands(e, t_ns);
+    } else {
+        send_axis_commands(e, &e->out.cmd, t_ns);
+    }
 }
 
 /* Next slot of a k * period grid strictly after t_ns. */

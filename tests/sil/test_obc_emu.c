@@ -113,6 +113,33 @@ static void inject_wheels(const loco_wheels_t *w, uint64_t t_ns)
     }
 }
 
+/* TM of all twelve axes at rest, steering 0, each axis in `state` with `faults`
+ * (only on the axes of `side_mask`, bit 0 L, bit 1 R; the others healthy and moving). */
+static void inject_axes(uint8_t state, uint8_t faults, unsigned side_mask, uint64_t t_ns)
+{
+    for (uint8_t side = 0; side < 2; side++) {
+        for (uint8_t axis = 0; axis < 6; axis++) {
+            const bool hit = (side_mask & (1u << side)) != 0u;
+            tm_axis_t a = { 0.0f, 0.0f, 0.0f, hit ? state : 2U, 0U, hit ? faults : 0U, false };
+            ade_can_frame_t f;
+            tm_pack_axis((ade_side_t)side, axis, &a, &f);
+            inject(&f, t_ns);
+        }
+    }
+}
+
+static bool event_seen(obc_emu_t *e, const char *source, const char *name)
+{
+    size_t n;
+    const obc_event_t *ev = obc_emu_events(e, &n);
+    for (size_t i = 0; i < n; i++) {
+        if (strcmp(ev[i].source, source) == 0 && strcmp(ev[i].name, name) == 0) {
+            return true;
+        }
+    }
+    return false;
+}
+
 static double sig(const sil_frame_t *f, const char *name)
 {
     const dbc_message_t *m = dbc_find_message_id(&flight_dbc, f->id);
@@ -572,6 +599,47 @@ static void test_create_rejects_bad_configuration(void **state)
     obc_emu_destroy(NULL);
 }
 
+static void test_a_faulty_or_reset_ade_makes_the_obc_stop_every_axis(void **state)
+{
+    (void)state;
+    const char *script = "rover: ivbb\nduration_s: 10\ncommands:\n  - {at: 0.1, manoeuvre: straight, speed_mps: 0.03}\n";
+    for (int variant = 0; variant < 2; variant++) {
+        memset(&fake, 0, sizeof fake);
+        obc_emu_t *e = make_emu(script);
+        assert_non_null(e);
+        uint64_t t = 0;
+        for (; t < 1000 * MS; t += 10 * MS) {
+            inject_axes(2U, 0U, 0u, t);
+            assert_int_equal(obc_emu_step(e, t), 0);
+        }
+        assert_int_equal(obc_emu_seq_state(e), LOCO_SEQ_MOVE);
+        /* variant 0: STR MR reports STALL (ADE-R); variant 1: ADE-L reads DISABLED (reset) */
+        for (; t < 1100 * MS; t += 10 * MS) {
+            if (variant == 0) {
+                inject_axes(4U, 0x02U, 2u, t);
+            } else {
+                inject_axes(0U, 0U, 1u, t);
+            }
+            assert_int_equal(obc_emu_step(e, t), 0);
+        }
+        assert_int_equal(obc_emu_seq_state(e), LOCO_SEQ_FDIR);
+        assert_int_equal(obc_emu_seq_output(e)->fdir_mask, variant == 0 ? 0x2Au : 0x15u);
+        assert_true(event_seen(e, "obc", "fdir_stop"));
+        assert_true(event_seen(e, "obc", "wheel_faults"));
+        /* the last OBC period: a STOP to each of the twelve axes */
+        int stops = 0;
+        for (size_t i = 0; i < fake.n_sent; i++) {
+            const sil_frame_t *f = &fake.sent[i].f;
+            if (fake.sent[i].t_ns == 1050 * MS && f->id >= 0x100 && f->id <= 0x115 && (f->id & 0xFu) < 6u) {
+                assert_int_equal((int)sig(f, "Mode"), 0);
+                stops++;
+            }
+        }
+        assert_int_equal(stops, 12);
+        obc_emu_destroy(e);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -585,6 +653,7 @@ int main(void)
         cmocka_unit_test_setup(test_status_errors_and_parameter_responses_are_decoded, setup),
         cmocka_unit_test_setup(test_unknown_and_malformed_frames_are_counted_not_used, setup),
         cmocka_unit_test_setup(test_stale_telemetry_is_counted_logged_and_passed_as_nan, setup),
+        cmocka_unit_test_setup(test_a_faulty_or_reset_ade_makes_the_obc_stop_every_axis, setup),
         cmocka_unit_test_setup(test_refused_sends_are_counted_and_logged, setup),
         cmocka_unit_test_setup(test_a_manoeuvre_the_ik_rejects_is_logged_and_changes_nothing, setup),
         cmocka_unit_test_setup(test_events_csv_has_a_header_and_one_line_per_event, setup),

@@ -896,7 +896,7 @@ static void test_crab_reverse_refused_when_forward_only(void **state)
 static void test_status_names_cover_every_code(void **state)
 {
     (void)state;
-    for (int s = LOCO_OK; s <= LOCO_ERR_INTERNAL; s++) {
+    for (int s = LOCO_OK; s <= LOCO_ERR_FDIR_LATCHED; s++) {
         const char *n = loco_status_name((loco_status_t)s);
         assert_non_null(n);
         assert_string_not_equal(n, "unknown");

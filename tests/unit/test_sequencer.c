@@ -157,8 +157,9 @@ static void rig_step(rig_t *r)
     if (o->state != LOCO_SEQ_MOVE && o->state != LOCO_SEQ_BRAKE) {
         assert_false(any_rate(&o->cmd));
     }
-    /* rate limits on speed and heading */
-    if (r->steps > 0) {
+    /* rate limits on speed and heading (except the FDIR stop: rates 0 at
+     * once, the ADEs ramp each drive down at their stop deceleration) */
+    if (r->steps > 0 && o->state != LOCO_SEQ_FDIR) {
         /* on the step that ends a manoeuvre the active kind is already STOP */
         const double a = fmax(accel_of(r, o->active_kind), accel_of(r, p->active_kind));
         assert_true(fabs((double)o->applied_scale - p->applied_scale) <= a * DT_S * (1.0 + 1e-4) + 1e-9);
@@ -850,16 +851,124 @@ static void test_corrupted_active_manoeuvre_stops_the_wheels(void **state)
 static void test_state_and_reason_names_cover_every_value(void **state)
 {
     (void)state;
-    for (int s = LOCO_SEQ_INIT; s <= LOCO_SEQ_REALIGN; s++) {
+    for (int s = LOCO_SEQ_INIT; s <= LOCO_SEQ_FDIR; s++) {
         assert_string_not_equal(loco_seq_state_name((loco_seq_state_t)s), "unknown");
     }
-    for (int s = LOCO_REASON_NONE; s <= LOCO_REASON_INTERNAL_FAULT; s++) {
+    for (int s = LOCO_REASON_NONE; s <= LOCO_REASON_FDIR_CLEARED; s++) {
         assert_string_not_equal(loco_seq_reason_name((loco_seq_reason_t)s), "unknown");
     }
     assert_string_equal(loco_seq_state_name(LOCO_SEQ_MOVE), "move");
     assert_string_equal(loco_seq_reason_name(LOCO_REASON_STEER_REACHED), "steer_reached");
     assert_string_equal(loco_seq_state_name((loco_seq_state_t)-1), "unknown");
     assert_string_equal(loco_seq_reason_name((loco_seq_reason_t)100), "unknown");
+}
+
+/* ------------------------------------------------------------------- FDIR */
+
+static void test_a_faulty_wheel_latches_fdir_stop_with_steering_held(void **state)
+{
+    (void)state;
+    rig_t r;
+    rig_init(&r);
+    rig_to_stop(&r);
+    const loco_manoeuvre_t crab = {.kind = LOCO_MAN_CRAB, .speed_mps = 0.02f, .crab_angle_rad = (float)(20.0 * DEG)};
+    send(&r, crab);
+    run_until(&r, LOCO_SEQ_MOVE, 1000);
+    run_steps(&r, 50);
+    const loco_wheels_t before = r.out.cmd;
+    assert_true(any_rate(&before));
+    assert_int_equal(loco_seq_report_faults(&r.seq, 1U << LOCO_WHEEL_MR), LOCO_OK);
+    rig_step(&r);
+    assert_int_equal(r.out.state, LOCO_SEQ_FDIR);
+    assert_int_equal(r.out.reason, LOCO_REASON_AXIS_FAULT);
+    assert_true(r.out.state_changed);
+    assert_int_equal(r.out.fdir_mask, 1U << LOCO_WHEEL_MR);
+    assert_int_equal(r.out.fdir_entries, 1);
+    /* rates 0 at once, every steering target where it was */
+    assert_false(any_rate(&r.out.cmd));
+    assert_near(r.out.applied_scale, 0.0, 0.0);
+    for (unsigned i = 0; i < LOCO_WHEEL_COUNT; i++) {
+        assert_near(r.out.cmd.steer_rad[i], before.steer_rad[i], 0.0);
+    }
+    /* latched: the fault going away does not release it, a manoeuvre is refused */
+    loco_seq_report_faults(&r.seq, 0U);
+    run_steps(&r, 20);
+    assert_int_equal(r.out.state, LOCO_SEQ_FDIR);
+    send(&r, crab);
+    const uint32_t rejected = r.out.rejected_requests;
+    rig_step(&r);
+    assert_int_equal(r.out.state, LOCO_SEQ_FDIR);
+    assert_int_equal(r.out.reason, LOCO_REASON_REJECTED);
+    assert_int_equal(r.out.request_status, LOCO_ERR_FDIR_LATCHED);
+    assert_int_equal(r.out.rejected_requests, rejected + 1U);
+    /* a STOP while a wheel is still faulty is refused too */
+    loco_seq_report_faults(&r.seq, 1U << LOCO_WHEEL_FL);
+    const loco_manoeuvre_t stop = {.kind = LOCO_MAN_STOP};
+    send(&r, stop);
+    rig_step(&r);
+    assert_int_equal(r.out.state, LOCO_SEQ_FDIR);
+    assert_int_equal(r.out.request_status, LOCO_ERR_FDIR_LATCHED);
+    assert_int_equal(r.out.fdir_entries, 1); /* still the same latch */
+    /* healthy again, an explicit STOP clears it: realign, then stop */
+    loco_seq_report_faults(&r.seq, 0U);
+    send(&r, stop);
+    rig_step(&r);
+    assert_int_equal(r.out.state, LOCO_SEQ_REALIGN);
+    assert_int_equal(r.out.reason, LOCO_REASON_FDIR_CLEARED);
+    assert_int_equal(r.out.fdir_mask, 0U);
+    run_until(&r, LOCO_SEQ_STOP, 1000);
+    /* and the rover can be driven again */
+    send(&r, crab);
+    run_until(&r, LOCO_SEQ_MOVE, 1000);
+}
+
+static void test_fdir_latches_from_every_state_and_drops_a_waiting_manoeuvre(void **state)
+{
+    (void)state;
+    const loco_seq_state_t from[] = { LOCO_SEQ_INIT, LOCO_SEQ_STOP, LOCO_SEQ_STEER, LOCO_SEQ_BRAKE, LOCO_SEQ_REALIGN };
+    for (size_t k = 0; k < sizeof from / sizeof from[0]; k++) {
+        rig_t r;
+        rig_init(&r);
+        if (from[k] != LOCO_SEQ_INIT) {
+            rig_to_stop(&r);
+        }
+        const loco_manoeuvre_t straight = {.kind = LOCO_MAN_STRAIGHT, .speed_mps = 0.02f};
+        const loco_manoeuvre_t turn = {.kind = LOCO_MAN_POINT_TURN, .yaw_rate_radps = (float)(2.0 * DEG)};
+        if (from[k] == LOCO_SEQ_STEER) {
+            send(&r, straight);
+            rig_step(&r);
+        } else if (from[k] == LOCO_SEQ_BRAKE) {
+            send(&r, straight);
+            run_until(&r, LOCO_SEQ_MOVE, 1000);
+            run_steps(&r, 100);
+            send(&r, turn); /* incompatible: waits for the brake */
+            rig_step(&r);
+        } else if (from[k] == LOCO_SEQ_REALIGN) {
+            send(&r, turn);
+            run_until(&r, LOCO_SEQ_MOVE, 1000);
+            const loco_manoeuvre_t stop = {.kind = LOCO_MAN_STOP};
+            send(&r, stop);
+            run_until(&r, LOCO_SEQ_REALIGN, 3000);
+        }
+        assert_int_equal(r.out.state, from[k]);
+        loco_seq_report_faults(&r.seq, LOCO_ALL_WHEELS_MASK);
+        rig_step(&r);
+        assert_int_equal(r.out.state, LOCO_SEQ_FDIR);
+        assert_false(any_rate(&r.out.cmd));
+        assert_false(r.seq.has_pending);
+    }
+}
+
+static void test_fault_report_rejects_bits_beyond_the_wheels(void **state)
+{
+    (void)state;
+    rig_t r;
+    rig_init(&r);
+    assert_int_equal(loco_seq_report_faults(NULL, 0U), LOCO_ERR_NULL);
+    assert_int_equal(loco_seq_report_faults(&r.seq, 0x40U), LOCO_ERR_BAD_PARAM);
+    assert_int_equal(r.seq.fault_mask, 0U);
+    rig_step(&r);
+    assert_int_not_equal(r.out.state, LOCO_SEQ_FDIR);
 }
 
 int main(void)
@@ -886,6 +995,9 @@ int main(void)
         cmocka_unit_test(test_corrupted_state_brakes_and_reports_an_internal_fault),
         cmocka_unit_test(test_corrupted_active_manoeuvre_stops_the_wheels),
         cmocka_unit_test(test_state_and_reason_names_cover_every_value),
+        cmocka_unit_test(test_a_faulty_wheel_latches_fdir_stop_with_steering_held),
+        cmocka_unit_test(test_fdir_latches_from_every_state_and_drops_a_waiting_manoeuvre),
+        cmocka_unit_test(test_fault_report_rejects_bits_beyond_the_wheels),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
