@@ -66,8 +66,11 @@ validation: $(ADE_SIL_BIN)
 	  echo; $(PY) sil/tools/validation_table.py $(VALIDATION_OUT)/*/; t=$$?; \
 	  [ $$rc -eq 0 ] && [ $$t -eq 0 ]
 
+# tests/sil/test_harness*.c: CMocka suites of the harness library (fault injector).
 .PHONY: test-harness
-test-harness: $(ADE_SIL_BIN)
+all: $(HARNESS_TEST_BINS)
+test-harness: $(ADE_SIL_BIN) $(HARNESS_TEST_BINS)
+	@scripts/run_tests.sh harness $(HARNESS_TEST_BINS)
 	@ADE_SIL_ROOT=$(CURDIR) tests/sil/harness/run_harness_tests.sh $(ADE_SIL_BIN) $(B)/harness-tests
 
 TEST_TARGETS += test-harness

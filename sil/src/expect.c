@@ -11,9 +11,14 @@
 static const char *const KIND_NAMES[EXP_KIND_COUNT] = {
     "x", "y", "heading", "distance", "lateral_drift", "heading_change", "radius", "direction",
     "steer", "rate", "no_drive_before_steer", "flight_bus_load", "steer_peak", "rate_peak",
+    "drive_current_peak", "seq_state", "ade_counter",
 };
+static const char *const SEQ_STATE_NAMES[] = { "init", "stop", "steer", "move", "brake", "realign", "fdir" };
+static const char *const COUNTER_NAMES[EXP_ADE_COUNTERS] = { "crc", "counter_repeats", "counter_jumps", "length",
+                                                             "range", "mode", "unknown_ids", "timeouts" };
 static const char *const KIND_UNITS[EXP_KIND_COUNT] = {
     "m", "m", "deg", "m", "m", "deg", "m", "deg", "deg", "rad/s", "deg", "%", "deg", "rad/s",
+    "A", "state", "count",
 };
 
 const char *expect_kind_name(exp_kind_t k)
@@ -29,12 +34,46 @@ const char *expect_unit(exp_kind_t k)
 static bool is_bound(exp_kind_t k)
 {
     return k == EXP_LATERAL_DRIFT || k == EXP_NO_DRIVE_BEFORE_STEER || k == EXP_FLIGHT_BUS_LOAD ||
-           k == EXP_STEER_PEAK || k == EXP_RATE_PEAK;
+           k == EXP_STEER_PEAK || k == EXP_RATE_PEAK || k == EXP_DRIVE_CURRENT_PEAK;
 }
 
 static bool per_wheel(exp_kind_t k)
 {
-    return k == EXP_STEER || k == EXP_RATE || k == EXP_STEER_PEAK || k == EXP_RATE_PEAK;
+    return k == EXP_STEER || k == EXP_RATE || k == EXP_STEER_PEAK || k == EXP_RATE_PEAK ||
+           k == EXP_DRIVE_CURRENT_PEAK;
+}
+
+/* seq_state: `state:` names the expected state (matched exactly). */
+static int parse_seq_state(const ydoc_t *doc, const ydoc_node_t *m, expect_t *e, char *err, size_t errlen)
+{
+    size_t st = 0;
+    const int rc = ydoc_get_enum(doc, m, "state", SEQ_STATE_NAMES, sizeof SEQ_STATE_NAMES / sizeof SEQ_STATE_NAMES[0],
+                                 &st, err, errlen);
+    e->expected = (double)st;
+    e->tolerance = 0.25;
+    return rc;
+}
+
+/* ade_counter: `counter:`, `side:` and either `min:` or expected/tolerance. */
+static int parse_counter(const ydoc_t *doc, const ydoc_node_t *m, expect_t *e, char *err, size_t errlen)
+{
+    static const char *const sides[] = { "l", "r", "both" };
+    size_t c = 0, sd = 2;
+    int rc = ydoc_get_enum(doc, m, "counter", COUNTER_NAMES, EXP_ADE_COUNTERS, &c, err, errlen);
+    if (rc == 0 && ydoc_find(m, "side")) {
+        rc = ydoc_get_enum(doc, m, "side", sides, 3, &sd, err, errlen);
+    }
+    e->counter = (int)c;
+    e->side = (int)sd;
+    if (rc == 0 && ydoc_find(m, "min")) {
+        if (ydoc_find(m, "expected")) {
+            return ydoc_error(doc, ydoc_find(m, "expected"), true, YDOC_EKEY, err, errlen,
+                              "give either 'min' or 'expected', not both");
+        }
+        e->lower_bound = true;
+        rc = ydoc_get_double(doc, m, "min", 0.0, 1e12, &e->expected, err, errlen);
+    }
+    return rc;
 }
 
 /* `wheels: [FL, RR, ...]` as a bit mask; absent: all six. */
@@ -93,7 +132,8 @@ static int parse_one(const ydoc_t *doc, const ydoc_node_t *m, double duration_s,
 {
     static const char *const keys[] = { "kind", "name", "window_s", "expected", "tolerance",
                                         "tolerance_percent", "max", "values", "against",
-                                        "rate_threshold_radps", "reference", "wheels" };
+                                        "rate_threshold_radps", "reference", "wheels", "state", "counter",
+                                        "side", "min" };
     expect_t e;
     memset(&e, 0, sizeof e);
     e.line = ydoc_line(m);
@@ -109,6 +149,14 @@ static int parse_one(const ydoc_t *doc, const ydoc_node_t *m, double duration_s,
     }
     e.kind = (exp_kind_t)kind;
     e.upper_bound = is_bound(e.kind);
+    const bool state_keys = ydoc_find(m, "state") != NULL;
+    const bool counter_keys = ydoc_find(m, "counter") || ydoc_find(m, "side") || ydoc_find(m, "min");
+    if ((state_keys && e.kind != EXP_SEQ_STATE) || (counter_keys && e.kind != EXP_ADE_COUNTER)) {
+        const char *key = state_keys && e.kind != EXP_SEQ_STATE ? "state"
+                          : ydoc_find(m, "counter") ? "counter" : ydoc_find(m, "side") ? "side" : "min";
+        return ydoc_error(doc, ydoc_find(m, key), true, YDOC_EKEY, err, errlen, "'%s' does not apply to '%s'", key,
+                          KIND_NAMES[kind]);
+    }
     rc = ydoc_opt_string(doc, m, "name", KIND_NAMES[kind], e.name, sizeof e.name, err, errlen);
     const ydoc_node_t *w = ydoc_find(m, "window_s");
     if (rc == 0 && w) {
@@ -182,10 +230,21 @@ static int parse_one(const ydoc_t *doc, const ydoc_node_t *m, double duration_s,
             rc = push(out, &ew);
         }
         return rc;
+    } else if (rc == 0 && e.kind == EXP_SEQ_STATE) {
+        if (ydoc_find(m, "expected") || ydoc_find(m, "tolerance")) {
+            return ydoc_error(doc, ydoc_find(m, "expected") ? ydoc_find(m, "expected") : ydoc_find(m, "tolerance"),
+                              true, YDOC_EKEY, err, errlen, "'seq_state' takes 'state', not expected/tolerance");
+        }
+        rc = parse_seq_state(doc, m, &e, err, errlen);
+    } else if (rc == 0 && e.kind == EXP_ADE_COUNTER) {
+        rc = parse_counter(doc, m, &e, err, errlen);
+        if (rc == 0 && !e.lower_bound) {
+            rc = ydoc_get_double(doc, m, "expected", -1e12, 1e12, &e.expected, err, errlen);
+        }
     } else if (rc == 0) {
         rc = ydoc_get_double(doc, m, "expected", -1e12, 1e12, &e.expected, err, errlen);
     }
-    if (rc == 0 && !e.upper_bound) {
+    if (rc == 0 && !e.upper_bound && !e.lower_bound && e.kind != EXP_SEQ_STATE) {
         rc = ydoc_opt_double(doc, m, "tolerance", 0.0, 1e12, 0.0, &e.tolerance, err, errlen);
         if (rc == 0) {
             rc = ydoc_opt_double(doc, m, "tolerance_percent", 0.0, 100.0, 0.0, &e.tolerance_percent, err, errlen);
@@ -434,6 +493,25 @@ void expect_eval(const expect_t *e, const sig_table_t *t, const expect_context_t
     case EXP_FLIGHT_BUS_LOAD:
         r->value = ctx ? ctx->flight_bus_load_percent : NAN;
         break;
+    case EXP_DRIVE_CURRENT_PEAK:
+        if (have) {
+            double peak = 0;
+            for (size_t i = i0; i <= i1; i++) {
+                const double v = fabs(t->rows[i].drv_current_a[e->wheel]);
+                peak = v > peak ? v : peak;
+            }
+            r->value = peak;
+        }
+        break;
+    case EXP_SEQ_STATE:
+        if (have) r->value = (double)b->seq_state;
+        break;
+    case EXP_ADE_COUNTER:
+        if (ctx) {
+            const double *l = ctx->ade_counters[0], *rr = ctx->ade_counters[1];
+            r->value = e->side == 0 ? l[e->counter] : e->side == 1 ? rr[e->counter] : l[e->counter] + rr[e->counter];
+        }
+        break;
     case EXP_STEER_PEAK:
     case EXP_RATE_PEAK:
         if (have) {
@@ -453,6 +531,9 @@ void expect_eval(const expect_t *e, const sig_table_t *t, const expect_context_t
     if (e->upper_bound) {
         r->tolerance = 0;
         r->pass = !isnan(r->value) && r->value <= e->expected;
+    } else if (e->lower_bound) {
+        r->tolerance = 0;
+        r->pass = !isnan(r->value) && r->value >= e->expected;
     } else {
         const double pct = e->tolerance_percent * fabs(r->expected) / 100.0;
         r->tolerance = e->tolerance > pct ? e->tolerance : pct;

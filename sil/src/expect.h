@@ -10,6 +10,7 @@
  *     tolerance_percent: p  ... and/or relative to |expected|; the larger applies
  *     max: <number>         kinds that are an upper bound (drift, bus load,
  *                           no_drive_before_steer) use max instead of expected
+ *     min: <number>         ade_counter may be a lower bound instead
  *     reference: {seed_rover: ..., seed_simulation: ..., truth: ...}   optional,
  *                           reported only (the validation table of `make run`)
  *
@@ -35,8 +36,20 @@
  *   flight_bus_load         measured flight-bus load over the run (%; max)
  *   steer_peak, rate_peak   largest |steering angle| (deg) / |wheel rate| (rad/s)
  *                           of each wheel over the window (max), for overshoot
- * steer, rate, steer_peak and rate_peak expand into one expectation per wheel;
- * `wheels: [FL, ...]` restricts them to some wheels.
+ *   drive_current_peak      largest |drive motor current| of each wheel over the
+ *                           window, plant truth (A; max): e.g. 0 once a timeout
+ *                           or a fault has stopped the drives
+ *   seq_state               the OBC sequencer's state at the end of the window,
+ *                           `state: init | stop | steer | move | brake | realign | fdir`
+ *                           (no expected/tolerance: it matches or not)
+ *   ade_counter             a receive-error counter of the ADEs at the end of the
+ *                           run (what ADE_ERRORS reports; a reset ADE restarts
+ *                           from 0): `counter: crc | counter_repeats |
+ *                           counter_jumps | length | range | mode | unknown_ids |
+ *                           timeouts`, `side: l | r | both` (default both: the
+ *                           sum); `min: n` (at least n) or expected/tolerance
+ * steer, rate, steer_peak, rate_peak and drive_current_peak expand into one
+ * expectation per wheel; `wheels: [FL, ...]` restricts them to some wheels.
  */
 #ifndef EXPECT_H
 #define EXPECT_H
@@ -62,6 +75,9 @@ typedef enum {
     EXP_FLIGHT_BUS_LOAD,
     EXP_STEER_PEAK,
     EXP_RATE_PEAK,
+    EXP_DRIVE_CURRENT_PEAK,
+    EXP_SEQ_STATE,
+    EXP_ADE_COUNTER,
     EXP_KIND_COUNT
 } exp_kind_t;
 
@@ -73,6 +89,9 @@ typedef struct {
     unsigned line, column;
     double t0_s, t1_s;         /* t1 < 0: end of run */
     bool upper_bound;          /* value <= max */
+    bool lower_bound;          /* value >= min (ade_counter with min) */
+    int counter;               /* ade_counter: index into expect_context_t.ade_counters */
+    int side;                  /* ade_counter: 0 L, 1 R, 2 both */
     double expected;           /* or the max */
     double tolerance;          /* absolute */
     double tolerance_percent;
@@ -90,8 +109,11 @@ typedef struct {
 } expect_list_t;
 
 /* Extra numbers a run provides that are not in the signals. */
+#define EXP_ADE_COUNTERS 8     /* crc, counter_repeats, counter_jumps, length, range, mode, unknown_ids, timeouts */
+
 typedef struct {
     double flight_bus_load_percent;
+    double ade_counters[2][EXP_ADE_COUNTERS]; /* [side L/R][counter] at the end of the run */
 } expect_context_t;
 
 typedef struct {

@@ -1,60 +1,168 @@
 /* fault_inject.c — scenario bus faults; see fault_inject.h. */
 #include "fault_inject.h"
 
+#include "ade_can.h"
+
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-static const char *const KINDS[FI_KIND_COUNT] = { "drop", "delay", "duplicate", "corrupt", "masquerade" };
+static const char *const KINDS[FI_KIND_COUNT] = { "drop", "delay", "duplicate", "corrupt", "masquerade",
+                                                   "reorder", "babble", "bus_off", "heartbeat_loss",
+                                                   "node_reset", "encoder_stuck", "pot_open", "pot_short",
+                                                   "motor_stalled", "steer_jammed" };
+static const char *const WHEELS[6] = { "FL", "FR", "ML", "MR", "RL", "RR" };
 
 const char *fi_kind_name(fi_kind_t k)
 {
     return (k >= 0 && k < FI_KIND_COUNT) ? KINDS[k] : "?";
 }
 
+bool fi_is_plant_kind(fi_kind_t k)
+{
+    return k >= FI_ENCODER_STUCK && k <= FI_STEER_JAMMED;
+}
+
+/* The keys a kind takes besides the common ones (kind, start_s, duration_s, seed). */
+static const char *const *kind_keys(fi_kind_t k, size_t *n)
+{
+    static const char *const frame_keys[] = { "bus", "source", "id", "id_mask", "probability", "bits", "delay_ms",
+                                              "new_id" };
+    static const char *const babble_keys[] = { "bus", "id", "dlc", "period_us" };
+    static const char *const bus_off_keys[] = { "bus", "target" };
+    static const char *const target_keys[] = { "target" };
+    static const char *const wheel_keys[] = { "wheel", "axis" }; /* axis: motor_stalled only */
+    const char *const *keys = frame_keys;
+    *n = sizeof frame_keys / sizeof frame_keys[0];
+    if (k == FI_BABBLE) {
+        keys = babble_keys;
+        *n = 4;
+    } else if (k == FI_BUS_OFF) {
+        keys = bus_off_keys;
+        *n = 2;
+    } else if (k == FI_NODE_RESET) {
+        keys = target_keys;
+        *n = 1;
+    } else if (k == FI_HEARTBEAT_LOSS) {
+        *n = 0; /* only the common keys: the frame is fixed */
+    } else if (fi_is_plant_kind(k)) {
+        keys = wheel_keys;
+        *n = k == FI_MOTOR_STALLED ? 2 : 1;
+    }
+    return keys;
+}
+
+/* Every key of m must be common or one of the kind's keys. */
+static int check_kind_keys(const ydoc_t *doc, const ydoc_node_t *m, fi_kind_t kind, char *err, size_t errlen)
+{
+    static const char *const common[] = { "kind", "start_s", "duration_s", "seed" };
+    size_t nk = 0;
+    const char *const *own = kind_keys(kind, &nk);
+    const char *all[16];
+    size_t n = 0;
+    for (size_t i = 0; i < 4; i++) all[n++] = common[i];
+    for (size_t i = 0; i < nk; i++) all[n++] = own[i];
+    return ydoc_check_keys(doc, m, all, n, err, errlen);
+}
+
+static int parse_target(const ydoc_t *doc, const ydoc_node_t *m, fi_kind_t kind, int bus, fi_fault_t *f,
+                        char *err, size_t errlen)
+{
+    static const char *const nodes[] = { "obc", "ade_l", "ade_r" };
+    if (!ydoc_find(m, "target")) {
+        return ydoc_error(doc, m, false, YDOC_EMISSING, err, errlen, "a %s fault needs 'target'", KINDS[kind]);
+    }
+    size_t t = 0;
+    const bool ade_only = kind == FI_NODE_RESET;
+    int rc = ade_only ? ydoc_get_enum(doc, m, "target", nodes + 1, 2, &t, err, errlen)
+                      : ydoc_get_enum(doc, m, "target", nodes, 3, &t, err, errlen);
+    if (rc == 0 && kind == FI_BUS_OFF && bus == 1 && t == 0) {
+        rc = ydoc_error(doc, ydoc_find(m, "target"), false, YDOC_ERANGE, err, errlen,
+                        "the OBC is not on the io bus");
+    }
+    if (rc == 0) {
+        snprintf(f->target, sizeof f->target, "%s", ade_only ? nodes[t + 1] : nodes[t]);
+    }
+    return rc;
+}
+
+static int parse_wheel(const ydoc_t *doc, const ydoc_node_t *m, fi_kind_t kind, fi_fault_t *f, char *err,
+                       size_t errlen)
+{
+    static const char *const axes[] = { "drive", "steer" };
+    if (!ydoc_find(m, "wheel")) {
+        return ydoc_error(doc, m, false, YDOC_EMISSING, err, errlen, "a %s fault needs 'wheel'", KINDS[kind]);
+    }
+    size_t w = 0, a = 0;
+    int rc = ydoc_get_enum(doc, m, "wheel", WHEELS, 6, &w, err, errlen);
+    if (rc == 0 && ydoc_find(m, "axis")) {
+        rc = ydoc_get_enum(doc, m, "axis", axes, 2, &a, err, errlen);
+    }
+    f->wheel = (int)w;
+    f->axis = (int)a;
+    return rc;
+}
+
 static int parse_one(const ydoc_t *doc, const ydoc_node_t *m, double duration_s, fi_fault_t *f, char *err,
                      size_t errlen)
 {
-    static const char *const keys[] = { "kind", "bus", "source", "id", "id_mask", "start_s", "duration_s",
-                                        "probability", "bits", "delay_ms", "new_id", "seed" };
     static const char *const buses[] = { "flight", "io" };
     static const char *const sources[] = { "any", "obc", "ade_l", "ade_r", "plant" };
     size_t kind = 0, bus = 0, src = 0;
-    long id = 0, mask = 0, bits = 1, new_id = 0, seed = 0;
-    double start = 0, dur = -1, delay_ms = 1;
+    long id = 0, mask = 0, bits = 1, new_id = 0, seed = 0, dlc = 8;
+    double start = 0, dur = -1, delay_ms = 1, period_us = 0;
     memset(f, 0, sizeof(*f));
     f->line = ydoc_line(m);
-    int rc = ydoc_check_keys(doc, m, keys, sizeof keys / sizeof keys[0], err, errlen);
-    if (rc == 0) rc = ydoc_get_enum(doc, m, "kind", KINDS, FI_KIND_COUNT, &kind, err, errlen);
+    int rc = ydoc_get_enum(doc, m, "kind", KINDS, FI_KIND_COUNT, &kind, err, errlen);
+    const fi_kind_t k = (fi_kind_t)kind;
+    const double dur_default = k == FI_NODE_RESET ? FI_NODE_RESET_DEFAULT_S : 1e9;
+    if (rc == 0) rc = check_kind_keys(doc, m, k, err, errlen);
     if (rc == 0 && ydoc_find(m, "bus")) rc = ydoc_get_enum(doc, m, "bus", buses, 2, &bus, err, errlen);
     if (rc == 0 && ydoc_find(m, "source")) rc = ydoc_get_enum(doc, m, "source", sources, 5, &src, err, errlen);
     if (rc == 0) rc = ydoc_opt_long(doc, m, "id", 0, 0x1FFFFFFF, 0, &id, err, errlen);
+    if (rc == 0 && k == FI_BABBLE && id > 0x7FF) {
+        rc = ydoc_error(doc, ydoc_find(m, "id"), false, YDOC_ERANGE, err, errlen,
+                        "a babbling node sends an 11-bit identifier (0..0x7FF), got 0x%lX", id);
+    }
     if (rc == 0) rc = ydoc_opt_long(doc, m, "id_mask", 0, 0x1FFFFFFF, ydoc_find(m, "id") ? 0x7FF : 0, &mask, err, errlen);
     if (rc == 0) rc = ydoc_opt_double(doc, m, "start_s", 0, duration_s, 0, &start, err, errlen);
-    if (rc == 0) rc = ydoc_opt_double(doc, m, "duration_s", 1e-6, 1e9, 1e9, &dur, err, errlen);
+    if (rc == 0) rc = ydoc_opt_double(doc, m, "duration_s", 1e-6, 1e9, dur_default, &dur, err, errlen);
     if (rc == 0) rc = ydoc_opt_double(doc, m, "probability", 0.0, 1.0, 1.0, &f->probability, err, errlen);
     if (rc == 0) rc = ydoc_opt_long(doc, m, "bits", 1, 64, 1, &bits, err, errlen);
     if (rc == 0) rc = ydoc_opt_double(doc, m, "delay_ms", 0.001, 10000, 1, &delay_ms, err, errlen);
     if (rc == 0) rc = ydoc_opt_long(doc, m, "new_id", 0, 0x7FF, 0, &new_id, err, errlen);
     if (rc == 0) rc = ydoc_opt_long(doc, m, "seed", 0, 0x7fffffffL, 0, &seed, err, errlen);
-    if (rc == 0 && kind == FI_MASQUERADE && !ydoc_find(m, "new_id")) {
+    if (rc == 0) rc = ydoc_opt_long(doc, m, "dlc", 0, 8, 8, &dlc, err, errlen);
+    if (rc == 0) rc = ydoc_opt_double(doc, m, "period_us", 0, 1e9, 0, &period_us, err, errlen);
+    if (rc == 0 && k == FI_MASQUERADE && !ydoc_find(m, "new_id")) {
         rc = ydoc_error(doc, m, false, YDOC_EMISSING, err, errlen, "a masquerade fault needs 'new_id'");
     }
+    if (rc == 0 && (k == FI_BUS_OFF || k == FI_NODE_RESET)) rc = parse_target(doc, m, k, (int)bus, f, err, errlen);
+    if (rc == 0 && fi_is_plant_kind(k)) rc = parse_wheel(doc, m, k, f, err, errlen);
     if (rc != 0) {
         /* The defaults (dur = -1) are not valid values: converting them is undefined (found by fuzz_scenario). */
         return rc;
     }
-    f->kind = (fi_kind_t)kind;
+    f->kind = k;
     f->bus = (int)bus;
     snprintf(f->source, sizeof f->source, "%s", sources[src]);
     f->id = (uint32_t)id;
     f->id_mask = (uint32_t)mask;
+    if (k == FI_HEARTBEAT_LOSS) {
+        /* The OBC's heartbeat, whatever else is on the bus. */
+        f->bus = 0;
+        snprintf(f->source, sizeof f->source, "obc");
+        f->id = ADE_ID_OBC_HEARTBEAT;
+        f->id_mask = 0x7FF;
+    }
     f->start_ns = (uint64_t)(start * 1e9 + 0.5);
     f->end_ns = dur >= 1e9 ? UINT64_MAX : (uint64_t)((start + dur) * 1e9 + 0.5);
     f->bits = (unsigned)bits;
     f->delay_ns = (uint64_t)(delay_ms * 1e6 + 0.5);
     f->new_id = (uint32_t)new_id;
     f->seed = (uint64_t)seed;
+    f->dlc = (uint8_t)dlc;
+    f->period_ns = (uint64_t)(period_us * 1e3 + 0.5);
     return rc;
 }
 
@@ -110,30 +218,79 @@ static double uniform(uint64_t *s)
     return (double)(next(s) >> 11) * (1.0 / 9007199254740992.0);
 }
 
-int fi_injector_init(fi_injector_t *inj, const fi_list_t *faults, int bus_index, sil_bus_t *bus, uint64_t run_seed)
+/* Index of the node called name on bus, or -1. */
+static int node_index(const sil_bus_t *bus, const char *name)
+{
+    for (int i = 0; i < SIL_BUS_MAX_NODES; i++) {
+        if (strcmp(sil_bus_node_name(bus, i), name) == 0) {
+            return i;
+        }
+    }
+    return -1;
+}
+
+static uint64_t add_sat(uint64_t a, uint64_t b)
+{
+    return a > UINT64_MAX - b ? UINT64_MAX : a + b;
+}
+
+/* Node faults are set up once: bus-off windows and babbling generators. */
+static int setup_node_fault(fi_injector_t *inj, size_t i, const fi_fault_t *f, uint32_t nominal_bps)
+{
+    if (f->kind == FI_BUS_OFF) {
+        const int n = node_index(inj->bus, f->target);
+        /* Recovery: 128 x 11 recessive bits after the cause has gone. */
+        const uint64_t rec_ns = ((uint64_t)FI_BUS_OFF_RECOVERY_BITS * 1000000000ull + nominal_bps - 1u) / nominal_bps;
+        return n < 0 ? -1 : sil_bus_set_bus_off(inj->bus, n, f->start_ns, add_sat(f->end_ns, rec_ns));
+    }
+    if (f->kind == FI_BABBLE) {
+        const int n = sil_bus_attach(inj->bus, "babble");
+        if (n < 0) {
+            return -1;
+        }
+        sil_frame_t fr;
+        memset(&fr, 0, sizeof fr);
+        fr.id = f->id;
+        fr.len = f->dlc;
+        memset(fr.data, 0xFF, fr.len);
+        inj->babble_node[i] = n;
+        return sil_bus_set_generator(inj->bus, n, &fr, f->start_ns, f->end_ns, f->period_ns);
+    }
+    return 0;
+}
+
+int fi_injector_init(fi_injector_t *inj, const fi_list_t *faults, int bus_index, sil_bus_t *bus, uint64_t run_seed,
+                     uint32_t nominal_bps)
 {
     memset(inj, 0, sizeof(*inj));
     inj->faults = faults;
     inj->bus_index = bus_index;
     inj->bus = bus;
     inj->fault_node = -1;
-    size_t mine = 0;
+    for (size_t i = 0; i < FI_MAX_PER_BUS; i++) {
+        inj->babble_node[i] = -1;
+    }
+    if (faults->count > FI_MAX_PER_BUS) {
+        return -1;
+    }
     bool need_node = false;
     for (size_t i = 0; i < faults->count; i++) {
         const fi_fault_t *f = &faults->items[i];
         if (f->bus != bus_index) {
             continue;
         }
-        if (mine >= 16) {
-            return -1;
-        }
         inj->rng[i] = (run_seed * 0x9E3779B97F4A7C15ull) ^ (f->seed + 0xD1B54A32D192ED03ull * (i + 1)) ^ 1ull;
-        need_node = need_node || f->kind == FI_DELAY || f->kind == FI_DUPLICATE;
-        mine++;
+        need_node = need_node || f->kind == FI_DELAY || f->kind == FI_DUPLICATE || f->kind == FI_REORDER;
     }
     if (need_node) {
         inj->fault_node = sil_bus_attach(bus, "fault");
         if (inj->fault_node < 0) {
+            return -1;
+        }
+    }
+    for (size_t i = 0; i < faults->count; i++) {
+        const fi_fault_t *f = &faults->items[i];
+        if (f->bus == bus_index && setup_node_fault(inj, i, f, nominal_bps) != 0) {
             return -1;
         }
     }
@@ -159,16 +316,64 @@ static void flip_bits(sil_frame_t *f, unsigned bits, uint64_t *rng)
     }
 }
 
+static bool frame_kind(fi_kind_t k)
+{
+    return k <= FI_REORDER || k == FI_HEARTBEAT_LOSS;
+}
+
+static bool is_babbler(const fi_injector_t *inj, int node)
+{
+    for (size_t i = 0; i < FI_MAX_PER_BUS; i++) {
+        if (inj->babble_node[i] >= 0 && inj->babble_node[i] == node) {
+            return true;
+        }
+    }
+    return false;
+}
+
+/* A reorder fault whose window has ended sends the frame it still holds. */
+static void flush_reorders(fi_injector_t *inj, uint64_t t_ns)
+{
+    for (size_t i = 0; i < inj->faults->count; i++) {
+        if (inj->held[i] && t_ns >= inj->faults->items[i].end_ns) {
+            sil_bus_send(inj->bus, inj->fault_node, &inj->held_frame[i], t_ns);
+            inj->held[i] = false;
+        }
+    }
+}
+
+/* reorder: hold one frame, release it behind the next one of the same source. */
+static sil_hook_action_t reorder(fi_injector_t *inj, size_t i, int src_node, const sil_frame_t *frame,
+                                 uint64_t t_ns, bool chosen)
+{
+    if (inj->held[i]) {
+        if (inj->held_src[i] == src_node) {
+            sil_bus_send(inj->bus, inj->fault_node, &inj->held_frame[i], t_ns);
+            inj->held[i] = false;
+        }
+        return SIL_HOOK_PASS;
+    }
+    if (!chosen) {
+        return SIL_HOOK_PASS;
+    }
+    inj->stats[i].applied++;
+    inj->held[i] = true;
+    inj->held_src[i] = src_node;
+    inj->held_frame[i] = *frame;
+    return SIL_HOOK_DROP;
+}
+
 sil_hook_action_t fi_hook(void *ctx, int src_node, sil_frame_t *frame, uint64_t t_start_ns)
 {
     fi_injector_t *inj = ctx;
     const char *src = sil_bus_node_name(inj->bus, src_node);
-    if (src_node == inj->fault_node) {
-        return SIL_HOOK_PASS; /* copies the injector made are not faulted again */
+    if (src_node == inj->fault_node || is_babbler(inj, src_node)) {
+        return SIL_HOOK_PASS; /* copies the injector made, and babble, are not faulted again */
     }
-    for (size_t i = 0; i < inj->faults->count && i < 16; i++) {
+    flush_reorders(inj, t_start_ns);
+    for (size_t i = 0; i < inj->faults->count && i < FI_MAX_PER_BUS; i++) {
         const fi_fault_t *f = &inj->faults->items[i];
-        if (f->bus != inj->bus_index || t_start_ns < f->start_ns || t_start_ns >= f->end_ns) {
+        if (f->bus != inj->bus_index || !frame_kind(f->kind) || t_start_ns < f->start_ns || t_start_ns >= f->end_ns) {
             continue;
         }
         if (strcmp(f->source, "any") != 0 && strcmp(f->source, src) != 0) {
@@ -178,12 +383,20 @@ sil_hook_action_t fi_hook(void *ctx, int src_node, sil_frame_t *frame, uint64_t 
             continue;
         }
         inj->stats[i].matched++;
-        if (f->probability < 1.0 && uniform(&inj->rng[i]) >= f->probability) {
+        const bool chosen = !(f->probability < 1.0 && uniform(&inj->rng[i]) >= f->probability);
+        if (f->kind == FI_REORDER) {
+            if (reorder(inj, i, src_node, frame, t_start_ns, chosen) == SIL_HOOK_DROP) {
+                return SIL_HOOK_DROP;
+            }
+            continue;
+        }
+        if (!chosen) {
             continue;
         }
         inj->stats[i].applied++;
         switch (f->kind) {
         case FI_DROP:
+        case FI_HEARTBEAT_LOSS:
             return SIL_HOOK_DROP;
         case FI_DELAY:
             sil_bus_send(inj->bus, inj->fault_node, frame, t_start_ns + f->delay_ns);
@@ -197,10 +410,68 @@ sil_hook_action_t fi_hook(void *ctx, int src_node, sil_frame_t *frame, uint64_t 
         case FI_MASQUERADE:
             frame->id = f->new_id;
             break;
-        case FI_KIND_COUNT:
         default:
             break;
         }
     }
     return SIL_HOOK_PASS;
+}
+
+fi_node_phase_t fi_node_reset_phase(const fi_list_t *faults, const char *node, uint64_t t_ns, uint64_t tick_ns)
+{
+    fi_node_phase_t ph = FI_NODE_RUN;
+    for (size_t i = 0; i < faults->count; i++) {
+        const fi_fault_t *f = &faults->items[i];
+        if (f->kind != FI_NODE_RESET || strcmp(f->target, node) != 0) {
+            continue;
+        }
+        /* Windows are rounded up to whole ticks: the ADE steps once per tick. */
+        const uint64_t a = (f->start_ns + tick_ns - 1u) / tick_ns * tick_ns;
+        uint64_t b = f->end_ns == UINT64_MAX ? UINT64_MAX : (f->end_ns + tick_ns - 1u) / tick_ns * tick_ns;
+        if (b <= a) {
+            b = a + tick_ns; /* at least one tick in reset */
+        }
+        if (t_ns >= a && t_ns < b) {
+            return FI_NODE_HELD;
+        }
+        if (t_ns == b) {
+            ph = FI_NODE_RELEASE;
+        }
+    }
+    return ph;
+}
+
+static bool plant_kind_of(const fi_fault_t *f, plant_fault_kind_t *k)
+{
+    switch (f->kind) {
+    case FI_ENCODER_STUCK: *k = PLANT_FAULT_ENCODER_STUCK; return true;
+    case FI_POT_OPEN: *k = PLANT_FAULT_POT_OPEN; return true;
+    case FI_POT_SHORT: *k = PLANT_FAULT_POT_SHORT; return true;
+    case FI_MOTOR_STALLED: *k = f->axis == 1 ? PLANT_FAULT_STEER_LOCKED : PLANT_FAULT_DRIVE_LOCKED; return true;
+    case FI_STEER_JAMMED: *k = PLANT_FAULT_STEER_LOCKED; return true;
+    default: return false;
+    }
+}
+
+int fi_plant_tick(fi_injector_t *inj, plant_t *plant, uint64_t t_ns, char *err, size_t errlen)
+{
+    for (size_t i = 0; i < inj->faults->count && i < FI_MAX_PER_BUS; i++) {
+        const fi_fault_t *f = &inj->faults->items[i];
+        plant_fault_kind_t k;
+        if (!plant_kind_of(f, &k)) {
+            continue;
+        }
+        const bool on = t_ns >= f->start_ns && t_ns < f->end_ns;
+        if (on == inj->plant_active[i]) {
+            continue;
+        }
+        const plant_fault_t pf = { k, f->wheel, on };
+        const int rc = plant_set_fault(plant, &pf, err, errlen);
+        if (rc != PLANT_OK) {
+            return rc;
+        }
+        inj->plant_active[i] = on;
+        inj->stats[i].applied += on ? 1u : 0u;
+    }
+    return 0;
 }

@@ -298,11 +298,26 @@ static void bridges_off(plant_command_t *c, unsigned side_bit)
     }
 }
 
-/* One ADE: flight frames that arrived by the tick's step, then the I/O frames. */
+/* One ADE: flight frames that arrived by the tick's step, then the I/O frames.
+ * A node_reset fault (fault_inject.h) holds it in reset or re-initialises it. */
 static void step_ade(run_t *r, ade_node_t *a, uint64_t horizon)
 {
     sil_frame_t f;
     uint64_t t_rx;
+    const ade_side_t side = a->port.ade.side;
+    const fi_node_phase_t ph = fi_node_reset_phase(&r->sc->faults, side == ADE_SIDE_L ? "ade_l" : "ade_r",
+                                                   horizon - TICK_NS, TICK_NS);
+    if (ph == FI_NODE_HELD) {
+        /* In reset: what reaches the node is lost, it sends nothing (no MOTOR: bridges off). */
+        while (can_port_recv(&a->io, &f, horizon, NULL)) {
+        }
+        while (can_port_recv(&a->flight, &f, horizon, NULL)) {
+        }
+        return;
+    }
+    if (ph == FI_NODE_RELEASE) {
+        ade_port_sil_init(&a->port, side); /* power-on: ade_init, STANDBY, axes disabled */
+    }
     while (can_port_recv(&a->io, &f, horizon, &t_rx)) {
         if (f.id == SIL_IO_SIL_TICK_FRAME_ID) {
             sil_frame_t g;
@@ -532,7 +547,7 @@ static int setup(run_t *r, char *err, size_t errlen)
     const uint64_t run_seed = r->opt->seed_given ? r->opt->seed : sc->seed;
     sil_bus_t *buses[2] = { r->flight_bus, r->io_bus };
     for (int b = 0; b < 2 && sc->faults.count > 0; b++) {
-        if (fi_injector_init(&r->fi[b], &sc->faults, b, buses[b], run_seed) != 0) {
+        if (fi_injector_init(&r->fi[b], &sc->faults, b, buses[b], run_seed, b == 0 ? FLIGHT_BPS : IO_NOMINAL_BPS) != 0) {
             snprintf(err, errlen, "%s: cannot set up the bus faults", sc->path);
             return -1;
         }
@@ -621,8 +636,8 @@ static void write_summary(run_t *r, harness_result_t *res, const expect_result_t
         json_key(&j, "name"); json_str(&j, e->name);
         json_key(&j, "kind"); json_str(&j, expect_kind_name(e->kind));
         json_key(&j, "value"); json_num(&j, er[i].value);
-        json_key(&j, e->upper_bound ? "max" : "expected"); json_num(&j, er[i].expected);
-        if (!e->upper_bound) {
+        json_key(&j, e->upper_bound ? "max" : e->lower_bound ? "min" : "expected"); json_num(&j, er[i].expected);
+        if (!e->upper_bound && !e->lower_bound) {
             json_key(&j, "tolerance"); json_num(&j, er[i].tolerance);
         }
         json_key(&j, "unit"); json_str(&j, expect_unit(e->kind));
@@ -658,6 +673,10 @@ static void write_summary(run_t *r, harness_result_t *res, const expect_result_t
     json_key(&j, "flight_latency_mean_us"); json_num(&j, fs.frames ? (double)fs.latency_sum_ns * 1e-3 / (double)fs.frames : 0.0);
     json_key(&j, "io_latency_max_us"); json_num(&j, (double)is.latency_max_ns * 1e-3);
     json_key(&j, "flight_rx_dropped"); json_int(&j, (int64_t)fs.rx_dropped);
+    json_key(&j, "flight_busoff_lost"); json_int(&j, (int64_t)fs.busoff_lost);
+    json_key(&j, "flight_busoff_missed"); json_int(&j, (int64_t)fs.busoff_missed);
+    json_key(&j, "flight_babble_frames"); json_int(&j, (int64_t)fs.generated);
+    json_key(&j, "flight_tx_dropped"); json_int(&j, (int64_t)fs.tx_dropped);
     json_key(&j, "deadline_misses"); json_int(&j, (int64_t)r->deadline_misses);
     if (r->sig.n) {
         const sig_row_t *a = &r->sig.rows[0], *b = &r->sig.rows[r->sig.n - 1];
@@ -724,7 +743,9 @@ static void write_summary(run_t *r, harness_result_t *res, const expect_result_t
     size_t nev = 0;
     const obc_event_t *ev = r->obc ? obc_emu_events(r->obc, &nev) : NULL;
     for (size_t i = 0; i < nev && i < 2000; i++) {
-        if (strcmp(ev[i].source, "seq") != 0 && strcmp(ev[i].source, "script") != 0) {
+        const bool fdir = strcmp(ev[i].source, "obc") == 0 &&
+                          (strcmp(ev[i].name, "fdir_stop") == 0 || strcmp(ev[i].name, "wheel_faults") == 0);
+        if (strcmp(ev[i].source, "seq") != 0 && strcmp(ev[i].source, "script") != 0 && !fdir) {
             continue;
         }
         json_obj_open(&j);
@@ -775,6 +796,21 @@ static void teardown(run_t *r)
     plant_destroy(r->plant);
     sil_bus_destroy(r->flight_bus);
     sil_bus_destroy(r->io_bus);
+}
+
+/* What the expectations need beyond the signals: bus load, ADE counters. */
+static void expect_context_fill(expect_context_t *ctx, double load, const cmd_counters_t *l, const cmd_counters_t *rr)
+{
+    memset(ctx, 0, sizeof *ctx);
+    ctx->flight_bus_load_percent = load;
+    const cmd_counters_t *c[2] = { l, rr };
+    for (int s = 0; s < 2; s++) {
+        const uint32_t v[EXP_ADE_COUNTERS] = { c[s]->crc, c[s]->counter_repeat, c[s]->counter_jump, c[s]->length,
+                                               c[s]->range, c[s]->mode, c[s]->unknown_id, c[s]->timeout };
+        for (int k = 0; k < EXP_ADE_COUNTERS; k++) {
+            ctx->ade_counters[s][k] = (double)v[k];
+        }
+    }
 }
 
 harness_status_t harness_run(const scenario_t *sc, const harness_options_t *opt, harness_result_t *res,
@@ -836,6 +872,11 @@ harness_status_t harness_run(const scenario_t *sc, const harness_options_t *opt,
         sil_bus_run_until(r->flight_bus, horizon);
         char perr[256];
         prof_switch(PROF_PLANT);
+        if (sc->faults.count > 0 && fi_plant_tick(&r->fi[0], r->plant, t, perr, sizeof perr) != 0) {
+            snprintf(err, errlen, "%s: plant fault at t = %.3f s: %s", sc->path, (double)k * 1e-3, perr);
+            status = HARNESS_ERROR;
+            break;
+        }
         if (plant_step(r->plant, &r->cmd, 1e-3, perr, sizeof perr) != 0) {
             snprintf(err, errlen, "%s: plant step failed at t = %.3f s: %s", sc->path, (double)k * 1e-3, perr);
             status = HARNESS_ERROR;
@@ -872,7 +913,9 @@ harness_status_t harness_run(const scenario_t *sc, const harness_options_t *opt,
     expect_result_t *er = NULL;
     if (r->sig.n || status != HARNESS_ERROR) {
         er = calloc(sc->expect.count + 1, sizeof(*er));
-        const expect_context_t ctx = { res->flight_load_percent };
+        expect_context_t ctx;
+        expect_context_fill(&ctx, res->flight_load_percent, ade_counters(&r->ade[0].port.ade),
+                            ade_counters(&r->ade[1].port.ade));
         for (size_t i = 0; er && i < sc->expect.count; i++) {
             expect_eval(&sc->expect.items[i], &r->sig, &ctx, &er[i]);
             res->expectations++;
@@ -897,9 +940,9 @@ harness_status_t harness_run(const scenario_t *sc, const harness_options_t *opt,
     }
     for (size_t i = 0; er && !opt->quiet && i < sc->expect.count; i++) {
         const expect_t *e = &sc->expect.items[i];
-        if (e->upper_bound) {
-            printf("  %-4s %-44s %12.5g %-5s (max %.5g)\n", er[i].pass ? "ok" : "FAIL", e->name, er[i].value,
-                   expect_unit(e->kind), er[i].expected);
+        if (e->upper_bound || e->lower_bound) {
+            printf("  %-4s %-44s %12.5g %-5s (%s %.5g)\n", er[i].pass ? "ok" : "FAIL", e->name, er[i].value,
+                   expect_unit(e->kind), e->upper_bound ? "max" : "min", er[i].expected);
         } else {
             printf("  %-4s %-44s %12.5g %-5s (expected %.5g +- %.3g)\n", er[i].pass ? "ok" : "FAIL", e->name,
                    er[i].value, expect_unit(e->kind), er[i].expected, er[i].tolerance);

@@ -9,7 +9,7 @@
  *   then per wheel W in FL FR ML MR RL RR:
  *   steer_W_rad, steer_ref_W_rad, rate_W_radps, rate_ref_W_radps,
  *   drv_current_W_a, str_current_W_a,
- *   then seq_state (0 INIT 1 STOP 2 STEER 3 MOVE 4 BRAKE 5 REALIGN).
+ *   then seq_state (0 INIT 1 STOP 2 STEER 3 MOVE 4 BRAKE 5 REALIGN 6 FDIR).
  * x..pitch are plant truth of the rover-frame origin (centre of the middle
  * axle); heading_rad is unwrapped (continuous through ±pi); *_ref are the
  * targets the OBC commanded. No wall-clock column: the file is a pure

@@ -24,7 +24,7 @@ import numpy as np
 WHEELS = ("FL", "FR", "ML", "MR", "RL", "RR")
 
 # Integer values of the seq_state column (locomotion sequencer states).
-SEQ_STATES = {0: "INIT", 1: "STOP", 2: "STEER", 3: "MOVE", 4: "BRAKE", 5: "REALIGN"}
+SEQ_STATES = {0: "INIT", 1: "STOP", 2: "STEER", 3: "MOVE", 4: "BRAKE", 5: "REALIGN", 6: "FDIR"}
 
 SIGNALS_FILE = "signals.csv"
 SUMMARY_FILE = "summary.json"
