@@ -2,7 +2,6 @@
 
 import subprocess
 import sys
-import time
 
 import numpy as np
 import pytest
@@ -120,15 +119,16 @@ def test_steering_plot_has_six_wheels_and_six_dashed_references(tmp_path):
     assert len(fig.axes) == 2  # seq_state panel
 
 
-def test_plots_of_a_300_s_run_at_100_hz_take_a_few_seconds(tmp_path):
+def test_plots_of_a_300_s_run_at_100_hz_are_all_written(tmp_path):
+    # A long, densely sampled run: every plot is still made (no time bound here:
+    # wall-clock limits in tests fail on a loaded machine; speed is for make bench).
     cols = synth.signal_columns(duration_s=300.0, rate_hz=100.0)
     names = synth.column_names()
     np.savetxt(tmp_path / "signals.csv", np.column_stack([cols[n] for n in names]),
                delimiter=",", header=",".join(names), comments="", fmt="%.6f")
     synth.write_summary(tmp_path)
-    start = time.perf_counter()
-    plots.make_plots(tmp_path)
-    elapsed = time.perf_counter() - start
+    written = plots.make_plots(tmp_path)
     assert len(load_signals(tmp_path)) == 30_000
-    # About 1.5 s here; the bound leaves room for a loaded 2-core machine.
-    assert elapsed < 10.0
+    assert [p.name for p in written] == ["steering.png", "wheel_rates.png", "cm_xy_time.png",
+                                         "trajectory.png", "heading.png", "currents.png"]
+    assert all(p.stat().st_size > 10_000 for p in written)
