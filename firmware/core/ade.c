@@ -26,6 +26,14 @@ static uint32_t seconds_to_steps(float s)
     return (steps < 1.0f) ? 1U : (uint32_t)steps;
 }
 
+/* The timeouts in steps, derived once from the node parameters (at init and
+ * on every node parameter write), not on every tick. */
+static void derive_timeouts(ade_t *self)
+{
+    self->cmd_timeout_steps = seconds_to_steps(self->node.cmd_timeout_s);
+    self->hb_timeout_steps = seconds_to_steps(self->node.hb_timeout_s);
+}
+
 static axis_kind_t kind_of(uint32_t axis)
 {
     return (axis < (uint32_t)ADE_DRV_AXES) ? AXIS_KIND_DRV : AXIS_KIND_STR;
@@ -44,11 +52,14 @@ void ade_init(ade_t *self, ade_side_t side)
         self->timeout_stop[i] = false;
     }
     node_params_default(&self->node);
+    derive_timeouts(self);
     cmd_init(&self->rx, side, self->node.e2e_max_delta);
     self->hb_seen = false;
     self->hb_ok = false;
     self->last_hb_tick = 0U;
     self->rx_overflow = 0U;
+    self->rxq_head = 0U;
+    self->rxq_count = 0U;
     self->status_alive = 0U;
     self->rsp_count = 0U;
 }
@@ -81,10 +92,13 @@ static axis_mode_t axis_mode_of(cmd_mode_t m)
     return mode;
 }
 
-static void handle_axis_command(ade_t *self, const cmd_axis_t *c)
+/* Returns true when the command was handed to the axis (a new command: the
+ * expensive case, which ends the step's receive work, see rx_process). */
+static bool handle_axis_command(ade_t *self, const cmd_axis_t *c, uint32_t rx_tick)
 {
     const uint32_t i = c->axis;
-    self->last_cmd_tick[i] = self->tick;
+    bool applied = false;
+    self->last_cmd_tick[i] = rx_tick;
     if (!self->hb_ok) {
         /* Without a live, ACTIVE OBC nothing may start moving; the command is
          * taken again (as new) once heartbeats are back. */
@@ -94,6 +108,7 @@ static void handle_axis_command(ade_t *self, const cmd_axis_t *c)
     } else {
         const axis_cmd_t ac = { axis_mode_of(c->mode), c->target, c->rate_limit_radps, c->accel_limit_radps2 };
         const axis_result_t r = axis_command(&self->axis[i], &ac);
+        applied = true;
         switch (r) {
         case AXIS_CMD_ACCEPTED:
             self->last_cmd[i] = *c;
@@ -114,6 +129,7 @@ static void handle_axis_command(ade_t *self, const cmd_axis_t *c)
             break;
         }
     }
+    return applied;
 }
 
 static void queue_rsp(ade_t *self, uint8_t pid, tm_param_status_t st, uint8_t axis, float value)
@@ -134,6 +150,7 @@ static void param_request(ade_t *self, const cmd_node_t *n)
             if ((st == TM_PARAM_OK) && (n->param_id == PARAM_ID_E2E_MAX_DELTA)) {
                 cmd_init_max_delta(&self->rx, self->node.e2e_max_delta);
             }
+            derive_timeouts(self);
         } else {
             st = TM_PARAM_OK;
         }
@@ -224,8 +241,8 @@ static bool axis_moving(const ade_t *self, uint32_t i)
 
 static void supervise_timeouts(ade_t *self)
 {
-    const uint32_t cmd_to = seconds_to_steps(self->node.cmd_timeout_s);
-    const uint32_t hb_to = seconds_to_steps(self->node.hb_timeout_s);
+    const uint32_t cmd_to = self->cmd_timeout_steps;
+    const uint32_t hb_to = self->hb_timeout_steps;
     const bool hb_fresh = self->hb_seen && ((self->tick - self->last_hb_tick) <= hb_to);
     bool counted = false;
     if (self->hb_ok && !hb_fresh) {
@@ -245,7 +262,9 @@ static void supervise_timeouts(ade_t *self)
     }
 }
 
-static void receive(ade_t *self, const ade_inputs_t *in)
+/* Receive queue (ade.h): every frame handed over is queued with the tick it
+ * arrived in; what does not fit is dropped and counted. */
+static void rx_enqueue(ade_t *self, const ade_inputs_t *in)
 {
     uint32_t n = in->rx_count;
     if (n > ADE_RX_MAX) {
@@ -253,44 +272,103 @@ static void receive(ade_t *self, const ade_inputs_t *in)
         n = ADE_RX_MAX;
     }
     for (uint32_t k = 0U; k < n; k++) {
-        cmd_msg_t msg;
-        switch (cmd_receive(&self->rx, &in->rx[k], &msg)) {
-        case CMD_KIND_AXIS:
-            handle_axis_command(self, &msg.axis);
-            break;
-        case CMD_KIND_NODE:
-            handle_node_command(self, &msg.node);
-            break;
-        case CMD_KIND_HEARTBEAT:
-            self->hb_seen = true;
-            self->last_hb_tick = self->tick;
-            self->hb_ok = (msg.heartbeat.obc_mode == CMD_OBC_ACTIVE);
-            break;
-        case CMD_KIND_NONE:
-        default:
-            /* rejected and counted by cmd_receive */
-            break;
+        if (self->rxq_count < ADE_RX_QUEUE) {
+            const uint32_t slot = (self->rxq_head + self->rxq_count) % ADE_RX_QUEUE;
+            self->rxq[slot] = in->rx[k];
+            self->rxq_tick[slot] = self->tick;
+            self->rxq_count++;
+        } else {
+            self->rx_overflow++;
         }
     }
 }
 
+/* Checks and applies one queued frame; rx_tick is the tick it arrived in.
+ * Returns true when it changed an axis or the node (a new axis command or a
+ * node command), false for a heartbeat, a cyclic repeat or a rejected frame. */
+static bool dispatch(ade_t *self, const ade_can_frame_t *frame, uint32_t rx_tick)
+{
+    cmd_msg_t msg;
+    bool changed = false;
+    switch (cmd_receive(&self->rx, frame, &msg)) {
+    case CMD_KIND_AXIS:
+        changed = handle_axis_command(self, &msg.axis, rx_tick);
+        break;
+    case CMD_KIND_NODE:
+        handle_node_command(self, &msg.node);
+        changed = true;
+        break;
+    case CMD_KIND_HEARTBEAT:
+        self->hb_seen = true;
+        self->last_hb_tick = rx_tick;
+        self->hb_ok = (msg.heartbeat.obc_mode == CMD_OBC_ACTIVE);
+        break;
+    case CMD_KIND_NONE:
+    default:
+        /* rejected and counted by cmd_receive */
+        break;
+    }
+    return changed;
+}
+
+/* Budget units a queued frame costs before it is checked: a node command
+ * (enable, fault reset, parameter write: the expensive ones) takes a whole
+ * step's budget, so it only starts a step's receive work; every other frame
+ * one unit. Judged by the ID alone. */
+static uint32_t rx_cost(const ade_t *self, const ade_can_frame_t *frame)
+{
+    uint32_t node_id = ADE_ID_NODE_CMD_BASE;
+    if (self->side == ADE_SIDE_R) {
+        node_id += ADE_ID_SIDE_STRIDE;
+    }
+    return (frame->id == node_id) ? ADE_RX_PER_STEP : 1U;
+}
+
+/* Applies queued frames in arrival order while the step's budget lasts
+ * (ade.h): at most ADE_RX_PER_STEP frames, and a frame that changed an axis
+ * or the node is the last one of the step. */
+static void rx_process(ade_t *self)
+{
+    uint32_t budget = ADE_RX_PER_STEP;
+    for (uint32_t k = 0U; k < ADE_RX_PER_STEP; k++) {
+        if ((self->rxq_count > 0U) && (budget > 0U)) {
+            const uint32_t head = self->rxq_head;
+            const uint32_t cost = rx_cost(self, &self->rxq[head]);
+            if (cost <= budget) {
+                budget -= cost;
+                self->rxq_head = (head + 1U) % ADE_RX_QUEUE;
+                self->rxq_count--;
+                if (dispatch(self, &self->rxq[head], self->rxq_tick[head])) {
+                    budget = 0U;
+                }
+            } else {
+                budget = 0U;
+            }
+        }
+    }
+}
+
+static void motor_out(ade_outputs_t *out, uint32_t i, const axis_out_t *ao)
+{
+    out->motor[i].current_ma = ao->current_ma;
+    out->motor[i].dir_positive = ao->dir_positive;
+    out->motor[i].enable = ao->enable;
+}
+
+/* DRV axes first, then STR, in axis order; wheel w is axis w of each kind. */
 static void step_axes(ade_t *self, const ade_sensors_t *s, ade_outputs_t *out)
 {
-    for (uint32_t i = 0U; i < ADE_AXES; i++) {
-        const uint32_t wheel = i % 3U;
-        axis_raw_t raw = { 0U, 0U, 0, 0 };
-        raw.current_ma = s->current_ma[i];
-        if (i < (uint32_t)ADE_DRV_AXES) {
-            raw.enc_counts = s->drv_encoder_counts[wheel];
-        } else {
-            raw.pot_counts = s->str_pot_counts[wheel];
-            raw.rate_counts = s->str_motor_rate_counts[wheel];
-        }
-        axis_out_t ao;
-        axis_step(&self->axis[i], &raw, sensors_temp_c(s->temp_0p1c[wheel]), &ao);
-        out->motor[i].current_ma = ao.current_ma;
-        out->motor[i].dir_positive = ao.dir_positive;
-        out->motor[i].enable = ao.enable;
+    axis_out_t ao;
+    for (uint32_t w = 0U; w < (uint32_t)ADE_DRV_AXES; w++) {
+        const axis_raw_t raw = { s->drv_encoder_counts[w], 0U, 0, s->current_ma[w] };
+        axis_step(&self->axis[w], &raw, sensors_temp_c(s->temp_0p1c[w]), &ao);
+        motor_out(out, w, &ao);
+    }
+    for (uint32_t w = 0U; w < (uint32_t)ADE_STR_AXES; w++) {
+        const uint32_t i = (uint32_t)ADE_DRV_AXES + w;
+        const axis_raw_t raw = { 0U, s->str_pot_counts[w], s->str_motor_rate_counts[w], s->current_ma[i] };
+        axis_step(&self->axis[i], &raw, sensors_temp_c(s->temp_0p1c[w]), &ao);
+        motor_out(out, i, &ao);
     }
 }
 
@@ -395,7 +473,8 @@ void ade_step(ade_t *self, uint32_t tick, const ade_inputs_t *in, ade_outputs_t 
     self->tick = tick;
     self->started = true;
     out->tx_count = 0U;
-    receive(self, in);
+    rx_enqueue(self, in);
+    rx_process(self);
     supervise_timeouts(self);
     step_axes(self, &in->sensors, out);
     send_telemetry(self, in, out);

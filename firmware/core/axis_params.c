@@ -381,24 +381,50 @@ axis_param_id_t axis_params_validate(axis_kind_t kind, const axis_params_t *p)
     return id;
 }
 
-static float interp(const float *x, const float *y, float t)
+/* Where t falls in the break points x: the segment i (1..AXIS_TEMP_POINTS-1)
+ * and the fraction f in it, with i = 0 below the table and i = AXIS_TEMP_POINTS
+ * above it (both clamped to the end value). */
+typedef struct {
+    uint32_t i;
+    float f;
+} temp_seg_t;
+
+static temp_seg_t temp_segment(const float *x, float t)
 {
+    temp_seg_t seg = { (uint32_t)AXIS_TEMP_POINTS, 0.0f };
     if (!(t > x[0])) {
-        return y[0];
-    }
-    for (uint32_t i = 1u; i < (uint32_t)AXIS_TEMP_POINTS; i++) {
-        if (t <= x[i]) {
-            float f = (t - x[i - 1u]) / (x[i] - x[i - 1u]);
-            return y[i - 1u] + (f * (y[i] - y[i - 1u]));
+        seg.i = 0u;
+    } else {
+        for (uint32_t i = 1u; i < (uint32_t)AXIS_TEMP_POINTS; i++) {
+            if (t <= x[i]) {
+                seg.i = i;
+                seg.f = (t - x[i - 1u]) / (x[i] - x[i - 1u]);
+                break;
+            }
         }
     }
-    return y[AXIS_TEMP_POINTS - 1];
+    return seg;
+}
+
+static float temp_value(const float *y, temp_seg_t seg)
+{
+    float v;
+    if (seg.i == 0u) {
+        v = y[0];
+    } else if (seg.i >= (uint32_t)AXIS_TEMP_POINTS) {
+        v = y[AXIS_TEMP_POINTS - 1];
+    } else {
+        v = y[seg.i - 1u] + (seg.f * (y[seg.i] - y[seg.i - 1u]));
+    }
+    return v;
 }
 
 void axis_params_temp_lookup(const axis_params_t *p, float temp_c, float *keepgoing_a,
                              float *kick_a)
 {
     float t = in_range(temp_c, -FLT_MAX, FLT_MAX) ? temp_c : p->temp_c[1];
-    *keepgoing_a = interp(p->temp_c, p->keepgoing_a, t);
-    *kick_a = interp(p->temp_c, p->kick_a, t);
+    /* Both currents share the break points: one search serves both. */
+    const temp_seg_t seg = temp_segment(p->temp_c, t);
+    *keepgoing_a = temp_value(p->keepgoing_a, seg);
+    *kick_a = temp_value(p->kick_a, seg);
 }

@@ -18,6 +18,10 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+/* The helpers are static inline: every axis runs seven persistence checks
+ * per tick, and a call into another translation unit (the firmware is built
+ * without link-time optimisation) cost more than each body. */
+
 typedef uint16_t fault_mask_t;
 
 #define AXIS_FAULT_NONE           ((fault_mask_t)0x0000u)
@@ -44,13 +48,22 @@ typedef struct {
 } fault_persist_t;
 
 /* Sets `bits` in *mask. Bits already set stay set. */
-void fault_latch(fault_mask_t *mask, fault_mask_t bits);
+static inline void fault_latch(fault_mask_t *mask, fault_mask_t bits)
+{
+    *mask = (fault_mask_t)(*mask | bits);
+}
 
 /* True when any of `bits` is set in `mask`. */
-bool fault_any(fault_mask_t mask, fault_mask_t bits);
+static inline bool fault_any(fault_mask_t mask, fault_mask_t bits)
+{
+    return (mask & bits) != 0u;
+}
 
 /* Clears every bit: only the explicit fault-reset path calls this. */
-void fault_clear_all(fault_mask_t *mask);
+static inline void fault_clear_all(fault_mask_t *mask)
+{
+    *mask = AXIS_FAULT_NONE;
+}
 
 /*
  * Feeds one step's `condition` into the persistence counter. Returns true on
@@ -59,9 +72,25 @@ void fault_clear_all(fault_mask_t *mask);
  * restarts the count. limit_steps = 0 is treated as 1 (latch at once). The
  * counter saturates, so it never wraps however long the condition lasts.
  */
-bool fault_persist(fault_persist_t *p, bool condition, uint32_t limit_steps);
+static inline bool fault_persist(fault_persist_t *p, bool condition, uint32_t limit_steps)
+{
+    const uint32_t limit = (limit_steps == 0u) ? 1u : limit_steps;
+    bool reached = false;
+    if (!condition) {
+        p->count = 0u;
+    } else {
+        if (p->count < UINT32_MAX) {
+            p->count++;
+        }
+        reached = p->count >= limit;
+    }
+    return reached;
+}
 
 /* Restarts the persistence counter. */
-void fault_persist_reset(fault_persist_t *p);
+static inline void fault_persist_reset(fault_persist_t *p)
+{
+    p->count = 0u;
+}
 
 #endif /* ADE_FAULT_H */

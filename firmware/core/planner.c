@@ -266,26 +266,6 @@ void planner_step(planner_t *pl)
     }
 }
 
-float planner_pos_rad(const planner_t *pl)
-{
-    return (pl->mode == PLANNER_MODE_POSITION) ? (pl->target - pl->remaining_rad) : 0.0f;
-}
-
-float planner_rate_radps(const planner_t *pl)
-{
-    return pl->rate_radps;
-}
-
-float planner_step_travel_rad(const planner_t *pl)
-{
-    return pl->rate_radps * pl->dt_s;
-}
-
-bool planner_done(const planner_t *pl)
-{
-    return pl->done;
-}
-
 bool planner_rest_to_rest(float h_rad, float rate_max_radps, float accel_max_radps2,
                           float lambda, planner_rtr_t *out)
 {

@@ -110,19 +110,34 @@ bool planner_stop(planner_t *pl, float decel_radps2);
 /* Advances the reference by one step dt. */
 void planner_step(planner_t *pl);
 
+/* The four accessors below are static inline: the axis reads them several
+ * times per tick, and a call into planner.c cost more than each body. */
+
 /* Reference position. Position mode: target - remaining. Rate mode: 0 (the
  * DRV reference position is tracked as an error by the axis, see axis.h). */
-float planner_pos_rad(const planner_t *pl);
+static inline float planner_pos_rad(const planner_t *pl)
+{
+    return (pl->mode == PLANNER_MODE_POSITION) ? (pl->target - pl->remaining_rad) : 0.0f;
+}
 
 /* Reference rate after the last step. */
-float planner_rate_radps(const planner_t *pl);
+static inline float planner_rate_radps(const planner_t *pl)
+{
+    return pl->rate_radps;
+}
 
 /* Position the reference travels this step: rate * dt. */
-float planner_step_travel_rad(const planner_t *pl);
+static inline float planner_step_travel_rad(const planner_t *pl)
+{
+    return pl->rate_radps * pl->dt_s;
+}
 
 /* True once the target is reached (position mode: on target at rate 0; rate
  * mode: rate equals the target rate). */
-bool planner_done(const planner_t *pl);
+static inline bool planner_done(const planner_t *pl)
+{
+    return pl->done;
+}
 
 /*
  * Minimum distance (>= 0) the discrete planner needs to stop from |rate_radps|

@@ -113,13 +113,3 @@ void sensors_str_update(sensors_pot_t *s, const sensors_cal_t *cal, uint16_t pot
     }
     out->flags = flags;
 }
-
-float sensors_current_a(int16_t current_ma)
-{
-    return (float)current_ma * 1.0e-3f;
-}
-
-float sensors_temp_c(int16_t temp_0p1c)
-{
-    return (float)temp_0p1c * 0.1f;
-}

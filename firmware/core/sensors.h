@@ -119,10 +119,17 @@ void sensors_pot_reset(sensors_pot_t *s);
 void sensors_str_update(sensors_pot_t *s, const sensors_cal_t *cal, uint16_t pot_counts,
                         int16_t rate_counts, sensors_meas_t *out);
 
-/* Measured motor current, int16 mA to A (signed, + = positive torque). */
-float sensors_current_a(int16_t current_ma);
+/* Measured motor current, int16 mA to A (signed, + = positive torque).
+ * Inline, as the next one: one multiplication, called for every axis every tick. */
+static inline float sensors_current_a(int16_t current_ma)
+{
+    return (float)current_ma * 1.0e-3f;
+}
 
 /* Temperature, int16 in 0.1 degC to degC. */
-float sensors_temp_c(int16_t temp_0p1c);
+static inline float sensors_temp_c(int16_t temp_0p1c)
+{
+    return (float)temp_0p1c * 0.1f;
+}
 
 #endif /* ADE_SENSORS_H */

@@ -19,6 +19,20 @@
  *
  * Behaviour on the bus (can_db/flight.dbc):
  *   - boots in STANDBY with every axis disabled; NODE_CMD ENABLE enables axes;
+ *   - every frame handed to ade_step goes into a receive queue (ADE_RX_QUEUE
+ *     frames; what does not fit is dropped and counted in rx_overflow) and is
+ *     checked and applied from there in arrival order, a bounded amount per
+ *     step so that a burst costs the same per tick as a single frame:
+ *     at most ADE_RX_PER_STEP frames per step; a frame that changes an axis
+ *     or the node (an axis command with new content, a node command) is the
+ *     last of its step, and a node command is only started at the beginning
+ *     of a step. Every step applies at least the oldest queued frame, so a
+ *     frame takes effect at most ADE_RX_LATENCY_MAX_TICKS steps after the
+ *     step it was handed over in (31 ms at 1 kHz, a queue full of state
+ *     changes), heartbeats, cyclic repeats and rejected frames alone within
+ *     ADE_RX_LATENCY_CHEAP_TICKS (15 ms); the OBC's cyclic burst of six axis
+ *     commands and a heartbeat is through within 4 steps, within 6 when all
+ *     six commands are new, against its 50 ms period;
  *   - axis commands pass the receive path of cmd.h (E2E, ranges); a rejected
  *     frame is counted in ADE_ERRORS and never reaches an axis;
  *   - axis commands take effect only while the OBC heartbeat is fresh and
@@ -26,6 +40,9 @@
  *   - a cyclic axis command repeated with the same content only refreshes the
  *     command timeout; a changed content is a new command (hard or soft
  *     reset, axis.h);
+ *   - the command and heartbeat timeouts count from the step a frame was
+ *     handed over in, not from the step it was applied in (the queue delay
+ *     never makes a command look fresher than it is);
  *   - timeouts: an axis that is moving and gets no valid command for
  *     cmd_timeout_s, or every axis when no valid OBC heartbeat arrived for
  *     hb_timeout_s (or the heartbeat says the OBC is not ACTIVE), makes a
@@ -50,8 +67,20 @@
 #include "params.h"
 #include "tm.h"
 
-/** Most frames ade_step consumes per tick; more are dropped and counted. */
+/** Most frames one ade_step takes from the port; more are dropped and counted. */
 #define ADE_RX_MAX  32U
+/** Frames waiting to be checked and applied (receive queue); more are dropped and counted. */
+#define ADE_RX_QUEUE 32U
+/** Budget of one step's receive work, in frames (a node command takes all of it). */
+#ifndef ADE_RX_PER_STEP
+#define ADE_RX_PER_STEP 2U
+#endif
+/** Longest wait of a queued frame, in steps after the one it arrived in (one frame per step). */
+#define ADE_RX_LATENCY_MAX_TICKS (ADE_RX_QUEUE - 1U)
+/** The same when no queued frame changes an axis or the node (ADE_RX_PER_STEP per step). */
+#define ADE_RX_LATENCY_CHEAP_TICKS ((ADE_RX_QUEUE - 1U) / ADE_RX_PER_STEP)
+
+_Static_assert((ADE_RX_PER_STEP >= 1U) && (ADE_RX_PER_STEP <= ADE_RX_QUEUE), "the receive budget must allow one frame");
 /** Most frames one ade_step produces. */
 #define ADE_TX_MAX  8U
 /** Parameter responses waiting to be sent. */
@@ -102,7 +131,13 @@ typedef struct {
     bool hb_seen;
     bool hb_ok;
     uint32_t last_hb_tick;
-    uint32_t rx_overflow;
+    uint32_t cmd_timeout_steps;         /**< node.cmd_timeout_s in steps */
+    uint32_t hb_timeout_steps;          /**< node.hb_timeout_s in steps */
+    uint32_t rx_overflow;               /**< frames dropped: over ADE_RX_MAX or queue full */
+    ade_can_frame_t rxq[ADE_RX_QUEUE];  /**< receive queue, ring buffer */
+    uint32_t rxq_tick[ADE_RX_QUEUE];    /**< tick each queued frame arrived in */
+    uint32_t rxq_head;                  /**< oldest queued frame */
+    uint32_t rxq_count;
     uint8_t status_alive;
     ade_can_frame_t rsp[ADE_PARAM_RSP_QUEUE];
     uint32_t rsp_count;

@@ -549,7 +549,7 @@ static void test_telemetry_schedule_sends_each_axis_once_per_20ms_in_its_own_slo
     }
 }
 
-static void test_frames_beyond_the_per_step_budget_are_dropped_and_counted(void **s)
+static void test_frames_beyond_the_queue_are_dropped_and_counted(void **s)
 {
     (void)s;
     rig_t *r = rig_new(ADE_SIDE_L);
@@ -559,9 +559,117 @@ static void test_frames_beyond_the_per_step_budget_are_dropped_and_counted(void 
     }
     rig_step(r);
     assert_int_equal(r->ade.rx_overflow, 8);
-    assert_int_equal(ade_counters(&r->ade)->unknown_id, ADE_RX_MAX);
+    /* the first step checks only its budget's worth; the rest wait in the queue */
+    assert_int_equal(ade_counters(&r->ade)->unknown_id, ADE_RX_PER_STEP);
+    /* a full queue takes further frames only as it drains */
+    ade_can_frame_t g = { 0x10C, 8, { 0 } };
+    for (uint32_t k = 0; k < ADE_RX_PER_STEP + 1u; k++) {
+        rig_push(r, &g);
+    }
+    rig_step(r);
+    assert_int_equal(r->ade.rx_overflow, 9);
+    obc_t none = { -1, 0, 0, false };
+    run(r, &none, ADE_RX_LATENCY_MAX_TICKS);
+    assert_int_equal(ade_counters(&r->ade)->unknown_id, ADE_RX_MAX + ADE_RX_PER_STEP);
     axis_tm_t t;
     assert_false(ade_axis_tm(&r->ade, 6, &t));
+    free(r);
+}
+
+/* The bound of ade.h on the receive work of one step, for a burst of 32
+ * valid frames: never more than ADE_RX_PER_STEP checked per step, every one
+ * applied within ADE_RX_LATENCY_CHEAP_TICKS, in arrival order. */
+static void test_a_burst_of_32_frames_is_processed_within_the_bound(void **s)
+{
+    (void)s;
+    rig_t *r = enabled_rig(ADE_SIDE_L);
+    /* an idle OBC period: start the burst well clear of the cyclic heartbeat */
+    obc_t none = { -1, 0, 0, false };
+    run(r, &none, 5);
+    const uint32_t accepted0 = ade_counters(&r->ade)->accepted;
+    for (uint32_t k = 0; k < ADE_RX_MAX; k++) {
+        send_heartbeat(r, CMD_OBC_ACTIVE); /* consecutive alive counters: each one valid */
+    }
+    uint32_t prev = accepted0;
+    uint32_t steps = 0;
+    while (ade_counters(&r->ade)->accepted - accepted0 < ADE_RX_MAX) {
+        run(r, &none, 1);
+        steps++;
+        const uint32_t now = ade_counters(&r->ade)->accepted;
+        assert_true(now - prev <= ADE_RX_PER_STEP);
+        prev = now;
+        assert_true(steps <= ADE_RX_LATENCY_CHEAP_TICKS + 1u);
+    }
+    assert_int_equal(steps, (ADE_RX_MAX + ADE_RX_PER_STEP - 1u) / ADE_RX_PER_STEP);
+    assert_int_equal(ade_counters(&r->ade)->counter_jump, 0);
+    assert_int_equal(ade_counters(&r->ade)->counter_repeat, 0);
+    assert_int_equal(r->ade.rx_overflow, 0);
+    free(r);
+}
+
+/* A new command (re-targeting an axis) ends the step's receive work: six
+ * new commands in one burst reach the six axes in six consecutive steps. */
+static void test_new_axis_commands_are_applied_one_per_step(void **s)
+{
+    (void)s;
+    rig_t *r = enabled_rig(ADE_SIDE_L);
+    obc_t none = { -1, 0, 0, true };
+    for (uint32_t i = 0; i < 3; i++) {
+        send_axis(r, i, CMD_MODE_RATE, 0.1);
+        send_axis(r, 3 + i, CMD_MODE_POSITION, 0.1);
+    }
+    uint32_t applied_before = 0;
+    for (uint32_t k = 0; k < 6; k++) {
+        run(r, &none, 1);
+        uint32_t applied = 0;
+        for (uint32_t i = 0; i < ADE_AXES; i++) {
+            applied += tm_of(r, i).hard_resets + tm_of(r, i).soft_resets;
+        }
+        assert_int_equal(applied, applied_before + 1u);
+        applied_before = applied;
+    }
+    for (uint32_t i = 0; i < ADE_AXES; i++) {
+        assert_int_equal(tm_of(r, i).state, AXIS_STATE_MOVING);
+    }
+    assert_int_equal(r->ade.rxq_count, 0);
+    free(r);
+}
+
+/* A node command only starts a step's receive work, and takes all of it:
+ * the heartbeat before it is applied one step earlier, the axis command
+ * after it one step later. */
+static void test_a_node_command_is_handled_alone_in_its_step(void **s)
+{
+    (void)s;
+    rig_t *r = rig_new(ADE_SIDE_L);
+    send_heartbeat(r, CMD_OBC_ACTIVE);
+    send_node(r, CMD_NODE_ENABLE, ADE_AXIS_ALL, 0, 0.0f);
+    send_axis(r, 0, CMD_MODE_RATE, 0.1);
+    rig_step(r);
+    assert_true(r->ade.hb_ok);
+    assert_int_equal(tm_of(r, 0).state, AXIS_STATE_DISABLED);
+    rig_step(r);
+    assert_int_equal(tm_of(r, 0).state, AXIS_STATE_IDLE);
+    assert_int_equal(ade_counters(&r->ade)->accepted, 2);
+    rig_step(r);
+    assert_int_equal(tm_of(r, 0).state, AXIS_STATE_MOVING);
+    assert_int_equal(ade_counters(&r->ade)->accepted, 3);
+    free(r);
+}
+
+/* The command timeout counts from the step a frame arrived in, not from the
+ * step it was applied in: a command that waited in the queue is no fresher. */
+static void test_command_timeout_counts_from_arrival(void **s)
+{
+    (void)s;
+    rig_t *r = enabled_rig(ADE_SIDE_L);
+    obc_t none = { -1, 0, 0, true };
+    send_axis(r, 0, CMD_MODE_RATE, 0.1);
+    send_axis(r, 1, CMD_MODE_RATE, 0.1);
+    const uint32_t arrival = r->tick;
+    run(r, &none, 2);
+    assert_int_equal(r->ade.last_cmd_tick[0], arrival);
+    assert_int_equal(r->ade.last_cmd_tick[1], arrival);
     free(r);
 }
 
@@ -585,7 +693,11 @@ int main(void)
         cmocka_unit_test(test_fault_latch_holds_until_fault_reset),
         cmocka_unit_test(test_disable_switches_the_bridge_off),
         cmocka_unit_test(test_telemetry_schedule_sends_each_axis_once_per_20ms_in_its_own_slot),
-        cmocka_unit_test(test_frames_beyond_the_per_step_budget_are_dropped_and_counted),
+        cmocka_unit_test(test_frames_beyond_the_queue_are_dropped_and_counted),
+        cmocka_unit_test(test_a_burst_of_32_frames_is_processed_within_the_bound),
+        cmocka_unit_test(test_new_axis_commands_are_applied_one_per_step),
+        cmocka_unit_test(test_a_node_command_is_handled_alone_in_its_step),
+        cmocka_unit_test(test_command_timeout_counts_from_arrival),
     };
     return cmocka_run_group_tests_name("ade", tests, NULL, NULL);
 }
