@@ -6,7 +6,8 @@
  *
  * Without --out nothing is written (no candump logs, no signals.csv), which
  * measures the loop without its logging. --iterations overrides the scenario's
- * QuickStep iteration count (the plant tests hold only at the default 20).
+ * QuickStep iteration count (the plant tests hold at the default 5, not at 3
+ * or 4, nor at 10 where ODE starts reshuffling the rows: bench/README.md).
  * Prints one line: "sil_loop: sim_s S wall_s W rtf R status K".
  * ADE_SIL_PROFILE=1 adds the harness's phase split on stderr.
  */

@@ -168,8 +168,9 @@ def bench_sil(n):
     variants = (("  M4 whole loop, sil_loop with logs (reference of the rows below)",
                  ["--out", os.path.join(WORK, "sil", "loop-logs")]),
                 ("  M4 whole loop without logging (no candump logs, no signals.csv)", []),
-                ("  M4 whole loop, QuickStep 10 iterations (fails the plant tests)", ["--iterations", "10"]),
-                ("  M4 whole loop, QuickStep 5 iterations (fails the plant tests)", ["--iterations", "5"]))
+                ("  M4 whole loop, QuickStep 3 iterations (fails the plant tests)", ["--iterations", "3"]),
+                ("  M4 whole loop, QuickStep 1 iteration (the solver's fixed cost; not valid)",
+                 ["--iterations", "1"]))
     res = {label: ([], [], [], "") for label, _ in variants}
     for i in range(max(1, n)):
         ref_rtf = None
@@ -203,7 +204,7 @@ def bench_sil(n):
             hf.append(d["heightfield_rtf"])
             # The sweep of other settings is kept for bench/README.md's "what would meet it".
             shutil.copy(js, os.path.join(WORK, "plant-last.json"))
-        fig("plant alone, IVBB flat, defaults (QuickStep 20 it., 1 ms, 2 contacts/wheel merged)",
+        fig("plant alone, IVBB flat, defaults (QuickStep 5 it. w 1.0, 1 ms, 2 contacts/wheel merged)",
             round(statistics.median(flat), 1), "x real time", "> whole loop, >= 100", statistics.median(flat) >= 100,
             "bench_plant (six wheels PI-held), median of %d; height field %.1fx" % (len(flat), statistics.median(hf)))
         with open(os.path.join(WORK, "plant-last.json")) as f:

@@ -23,6 +23,7 @@ typedef struct {
     int iterations;
     int contacts;
     double step_s;
+    double sor_w;
 } config_t;
 
 typedef struct {
@@ -67,6 +68,7 @@ static int run(const rover_config_t *cfg, const plant_terrain_t *t, const config
     o.quickstep_iterations = c->iterations;
     o.contacts_per_wheel = c->contacts;
     o.step_s = c->step_s;
+    o.quickstep_sor_w = c->sor_w;
     plant_pose_t pose = {0.0, 0.0, 0.0, PLANT_PLACE_SETTLED, 0.0};
     plant_t *p = NULL;
     char err[512];
@@ -120,13 +122,17 @@ int main(int argc, char **argv)
     plant_options_t dflt;
     plant_options_default(&dflt);
     const config_t configs[] = {
-        {"default", dflt.stepper, dflt.quickstep_iterations, dflt.contacts_per_wheel, dflt.step_s},
-        {"quick-10it-2c", PLANT_STEPPER_QUICK, 10, 2, 1e-3},
-        {"quick-5it-2c", PLANT_STEPPER_QUICK, 5, 2, 1e-3},
-        {"quick-10it-1c", PLANT_STEPPER_QUICK, 10, 1, 1e-3},
-        {"quick-5it-1c", PLANT_STEPPER_QUICK, 5, 1, 1e-3},
-        {"quick-20it-2c-0.5ms", PLANT_STEPPER_QUICK, 20, 2, 5e-4},
-        {"direct-2c", PLANT_STEPPER_DIRECT, 20, 2, 1e-3},
+        {"default", dflt.stepper, dflt.quickstep_iterations, dflt.contacts_per_wheel, dflt.step_s,
+         dflt.quickstep_sor_w},
+        /* The former default, and settings the plant tests reject
+         * (bench/README.md, "Solver settings"). */
+        {"quick-20it-2c-w1.3", PLANT_STEPPER_QUICK, 20, 2, 1e-3, 1.3},
+        {"quick-10it-2c-w1.0", PLANT_STEPPER_QUICK, 10, 2, 1e-3, 1.0},
+        {"quick-8it-2c-w1.0", PLANT_STEPPER_QUICK, 8, 2, 1e-3, 1.0},
+        {"quick-5it-2c-w1.3", PLANT_STEPPER_QUICK, 5, 2, 1e-3, 1.3},
+        {"quick-5it-1c-w1.0", PLANT_STEPPER_QUICK, 5, 1, 1e-3, 1.0},
+        {"quick-5it-2c-0.5ms", PLANT_STEPPER_QUICK, 5, 2, 5e-4, 1.0},
+        {"direct-2c", PLANT_STEPPER_DIRECT, 20, 2, 1e-3, 1.0},
     };
     const size_t n_cfg = sizeof configs / sizeof configs[0];
     char hf_path[64];
@@ -151,8 +157,8 @@ int main(int argc, char **argv)
         return 1;
     }
     printf("IVBB plant, 1 ms harness tick, wheels held at 0.24 rad/s, 20 simulated s per run\n");
-    printf("%-22s %-8s %5s %4s %8s | %10s %10s | %10s %10s\n", "config", "stepper", "iter", "cpw",
-           "step_s", "flat rtf", "wall s/s", "hfield rtf", "wall s/s");
+    printf("%-22s %-8s %5s %4s %4s %8s | %10s %10s | %10s %10s\n", "config", "stepper", "iter",
+           "w", "cpw", "step_s", "flat rtf", "wall s/s", "hfield rtf", "wall s/s");
     fprintf(out, "{\n  \"rover\": \"ivbb\",\n  \"tick_s\": 0.001,\n  \"sim_s_per_run\": 20,\n");
     fprintf(out, "  \"load\": \"six wheels PI-held at 0.24 rad/s\",\n  \"configs\": [\n");
     result_t head_flat = {0};
@@ -172,14 +178,14 @@ int main(int argc, char **argv)
             head_hf = rh;
         }
         const char *st = c->stepper == PLANT_STEPPER_DIRECT ? "direct" : "quick";
-        printf("%-22s %-8s %5d %4d %8.4f | %10.1f %10.4f | %10.1f %10.4f\n", c->label, st,
-               c->iterations, c->contacts, c->step_s, rf.rtf_wall, 1.0 / rf.rtf_wall, rh.rtf_wall,
-               1.0 / rh.rtf_wall);
+        printf("%-22s %-8s %5d %4.1f %4d %8.4f | %10.1f %10.4f | %10.1f %10.4f\n", c->label, st,
+               c->iterations, c->sor_w, c->contacts, c->step_s, rf.rtf_wall, 1.0 / rf.rtf_wall,
+               rh.rtf_wall, 1.0 / rh.rtf_wall);
         fprintf(out,
-                "    {\"label\": \"%s\", \"stepper\": \"%s\", \"iterations\": %d, "
+                "    {\"label\": \"%s\", \"stepper\": \"%s\", \"iterations\": %d, \"sor_w\": %g, "
                 "\"contacts_per_wheel\": %d, \"step_s\": %g, \"flat_rtf\": %.1f, "
                 "\"flat_cpu_rtf\": %.1f, \"heightfield_rtf\": %.1f, \"heightfield_cpu_rtf\": %.1f}%s\n",
-                c->label, st, c->iterations, c->contacts, c->step_s, rf.rtf_wall, rf.rtf_cpu,
+                c->label, st, c->iterations, c->sor_w, c->contacts, c->step_s, rf.rtf_wall, rf.rtf_cpu,
                 rh.rtf_wall, rh.rtf_cpu, k + 1U < n_cfg ? "," : "");
     }
     fprintf(out,

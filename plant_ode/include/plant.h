@@ -19,11 +19,12 @@
  *     N and efficiency η, the reflected rotor inertia N²·J added to the wheel
  *     body, motor-side viscous friction, and a motor-side Coulomb friction that
  *     becomes a higher detent break-away torque when the axis is at rest. The
- *     joint torque is η·N·(k_t·i − b·ω_m) applied with dJointAddHinge2Torques;
- *     Coulomb/detent friction is ODE's joint motor with FMax equal to η·N times
- *     the friction torque and a target rate of zero (or, while held by the
- *     detent, a slow pull back to the rest angle): a friction model, never a
- *     drive. While clearly moving, Coulomb friction is an explicit torque.
+ *     joint torque is η·N·(k_t·i − b·ω_m) applied with dJointAddHinge2Torques,
+ *     together with the friction: near rest an elasto-plastic (stick-slip)
+ *     torque, a stiff spring to the rest angle limited to η·N times the detent
+ *     torque while sticking and the Coulomb torque while slipping; while
+ *     clearly moving, the Coulomb torque. All explicit: the friction costs no
+ *     constraint rows and does not depend on the solver's convergence.
  *   - sensors: DRV motor-side incremental encoder (uint16, wraps), STR joint
  *     potentiometer (ADC counts), STR motor-side rate (int16 counts), measured
  *     current per axis (int16 mA), temperature per wheel (int16 0.1 °C), all
@@ -141,15 +142,16 @@ typedef enum {
 typedef struct {
     double step_s;               /* ODE step; plant_step's dt must be a multiple (default 1 ms) */
     plant_stepper_t stepper;     /* default QUICK */
-    int quickstep_iterations;    /* 1..1000, default 20 */
-    double quickstep_sor_w;      /* over-relaxation, (0, 2), default 1.3 (ODE's) */
+    int quickstep_iterations;    /* 1..1000, default 5 (was 20; bench/README.md) */
+    double quickstep_sor_w;      /* over-relaxation, (0, 2), default 1.0: plain Gauss-Seidel
+                                    (ODE's 1.3 overshoots the bounded contact rows at 5) */
     int contacts_per_wheel;      /* 1..PLANT_MAX_CONTACTS_PER_WHEEL, default 2 */
     bool merge_contacts;         /* merge a wheel's points on one surface into one at their
                                     centre (default true: no edge-scrub artefact, plant.c) */
     double contact_stiffness_npm;  /* per wheel, default 1e6 N/m (rigid ground) */
     double contact_damping_nspm;   /* per wheel, default 5e3 N·s/m */
-    bool body_fixed;             /* test stand: chassis welded to the world, bogie
-                                    pivots locked, wheels free to spin and steer */
+    bool body_fixed;             /* test stand: chassis and bogies welded to the world
+                                    (pivots disabled), wheels free to spin and steer */
 } plant_options_t;
 
 void plant_options_default(plant_options_t *o);

@@ -35,25 +35,39 @@ void actuator_eval(const rover_actuator_t *a, const plant_motor_cmd_t *cmd,
         /* Clearly moving: Coulomb friction cannot reverse the motion within
          * a step, so it is an explicit torque and costs no constraint row. */
         drive -= copysign(a->coulomb_friction_nm, motor_rate);
-        out->friction_limit_nm = 0.0;
-        out->at_rest = false;
+        out->detent_limit_nm = 0.0;
+        out->coulomb_limit_nm = 0.0;
         out->moving = true;
     } else {
-        double tau_f = speed < a->stiction_rate_radps
-                           ? fmax(a->detent_torque_nm, a->coulomb_friction_nm)
-                           : a->coulomb_friction_nm;
-        out->friction_limit_nm = eta_n * tau_f;
-        out->at_rest = speed < a->stiction_rate_radps;
+        /* Near rest: which limit applies is the stick/slip state's business
+         * (actuator_friction_nm), not the rate's. */
+        out->detent_limit_nm = eta_n * fmax(a->detent_torque_nm, a->coulomb_friction_nm);
+        out->coulomb_limit_nm = eta_n * a->coulomb_friction_nm;
         out->moving = false;
     }
     out->torque_nm = eta_n * drive;
 }
 
-double actuator_hold_rate_radps(const rover_actuator_t *a, double angle_rad, double hold_rad)
+double actuator_friction_nm(const actuator_out_t *o, double angle_rad, double rate_radps,
+                            actuator_friction_t *f)
 {
-    double limit = 0.5 * a->stiction_rate_radps / a->gear_ratio;
-    double v = -(angle_rad - hold_rad) / ACTUATOR_HOLD_TAU_S;
-    return fmax(-limit, fmin(limit, v));
+    const double k = ACTUATOR_FRICTION_STIFFNESS_NM_PER_RAD;
+    if (!(o->detent_limit_nm > 0.0)) {
+        f->anchor_rad = angle_rad;
+        f->slipping = true;
+        return 0.0;
+    }
+    /* Stick or slip is the spring's state; the damper acts only while the
+     * axis sticks (actuators.h says why). */
+    double limit = f->slipping ? o->coulomb_limit_nm : o->detent_limit_nm;
+    double spring = -k * (angle_rad - f->anchor_rad);
+    f->slipping = fabs(spring) > limit;
+    if (f->slipping) {
+        double tau = copysign(limit, spring);
+        f->anchor_rad = angle_rad + tau / k; /* the spring stays at the limit */
+        return tau;
+    }
+    return spring - ACTUATOR_FRICTION_DAMPING_NMS_PER_RAD * rate_radps;
 }
 
 double actuator_reflected_inertia_kgm2(const rover_actuator_t *a)

@@ -39,8 +39,12 @@ void plant_options_default(plant_options_t *o)
     memset(o, 0, sizeof *o);
     o->step_s = 1e-3;
     o->stepper = PLANT_STEPPER_QUICK;
-    o->quickstep_iterations = 20;
-    o->quickstep_sor_w = 1.3;
+    /* 5 sweeps of plain Gauss-Seidel (bench/README.md, "Solver settings"):
+     * up to 8 iterations ODE 0.16 sweeps the rows in one fixed order (it
+     * reshuffles them at iterations 8 and 16), which leaves no drift at rest;
+     * over-relaxation (ODE's 1.3) overshoots the bounded contact rows. */
+    o->quickstep_iterations = 5;
+    o->quickstep_sor_w = 1.0;
     o->contacts_per_wheel = 2;
     o->merge_contacts = true;
     o->contact_stiffness_npm = 1e6;
@@ -163,6 +167,8 @@ int plant_create(const rover_config_t *cfg, const plant_terrain_t *terrain,
     for (int w = 0; w < PLANT_WHEELS; w++) {
         p->temperature_c[w] = cfg->sensors.ambient_temperature_c;
         p->wheel_raw_prev_rad[w] = -dJointGetHinge2Angle2(p->wheel_joint[w]);
+        p->steer_friction[w].anchor_rad = dJointGetHinge2Angle1(p->wheel_joint[w]);
+        p->drive_friction[w].anchor_rad = 0.0;
     }
     plant_update_truth(p);
     sensors_sample(&p->cfg, &p->truth, p->wheel_angle_rad, &p->rng, &p->sensors);
@@ -356,39 +362,21 @@ static void make_contact_joints(plant_t *p)
 
 /* ---------------------------------------------------------------- stepping */
 
-/* Joint-motor target rate for one axis: 0 (pure friction) while moving, the
- * detent's pull back to its rest angle while held. */
-static double friction_target(const rover_actuator_t *a, const actuator_out_t *o, double angle,
-                              bool *holding, double *hold)
-{
-    /* Hysteresis: engage at rest, release only once clearly moving, so
-     * solver jitter around the stiction rate does not re-anchor the detent. */
-    if (o->moving) {
-        *holding = false;
-    } else if (o->at_rest && !*holding) {
-        *holding = true;
-        *hold = angle;
-    }
-    return *holding ? actuator_hold_rate_radps(a, angle, *hold) : 0.0;
-}
-
 static void apply_actuators(plant_t *p, const plant_command_t *cmd)
 {
     for (int w = 0; w < PLANT_WHEELS; w++) {
         dJointID j = p->wheel_joint[w];
         actuator_out_t *so = &p->steer_out[w];
         actuator_out_t *dr = &p->drive_out[w];
-        actuator_eval(&p->cfg.steer, &cmd->steer[w], dJointGetHinge2Angle1Rate(j), so);
-        actuator_eval(&p->cfg.drive, &cmd->drive[w], dJointGetHinge2Angle2Rate(j), dr);
-        double vs = friction_target(&p->cfg.steer, so, dJointGetHinge2Angle1(j),
-                                    &p->steer_holding[w], &p->steer_hold_rad[w]);
-        double vd = friction_target(&p->cfg.drive, dr, p->wheel_angle_rad[w],
-                                    &p->drive_holding[w], &p->drive_hold_rad[w]);
-        dJointSetHinge2Param(j, dParamVel, vs);
-        dJointSetHinge2Param(j, dParamFMax, so->friction_limit_nm);
-        dJointSetHinge2Param(j, dParamVel2, vd);
-        dJointSetHinge2Param(j, dParamFMax2, dr->friction_limit_nm);
-        dJointAddHinge2Torques(j, so->torque_nm, dr->torque_nm);
+        double steer_rate = dJointGetHinge2Angle1Rate(j);
+        double wheel_rate = dJointGetHinge2Angle2Rate(j);
+        actuator_eval(&p->cfg.steer, &cmd->steer[w], steer_rate, so);
+        actuator_eval(&p->cfg.drive, &cmd->drive[w], wheel_rate, dr);
+        double fs = actuator_friction_nm(so, dJointGetHinge2Angle1(j), steer_rate,
+                                         &p->steer_friction[w]);
+        double fd = actuator_friction_nm(dr, p->wheel_angle_rad[w], wheel_rate,
+                                         &p->drive_friction[w]);
+        dJointAddHinge2Torques(j, so->torque_nm + fs, dr->torque_nm + fd);
     }
 }
 

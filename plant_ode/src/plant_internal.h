@@ -27,7 +27,8 @@ struct plant {
     dGeomID wheel_geom[PLANT_WHEELS];
     dJointID pivot[N_BOGIES];
     dJointID wheel_joint[PLANT_WHEELS]; /* hinge-2: axis 1 steering, axis 2 axle */
-    dJointID stand;                     /* fixed joint when opt.body_fixed */
+    dJointID stand;                     /* fixed joints when opt.body_fixed */
+    dJointID bogie_stand[N_BOGIES];
     dJointFeedback feedback[PLANT_WHEELS][PLANT_MAX_CONTACTS_PER_WHEEL];
     dContactGeom contact_geom[PLANT_WHEELS][PLANT_MAX_CONTACTS_PER_WHEEL];
     int n_contacts[PLANT_WHEELS];
@@ -38,10 +39,8 @@ struct plant {
     double wheel_raw_prev_rad[PLANT_WHEELS]; /* last ODE angle 2, for unwrapping */
     double wheel_angle_rad[PLANT_WHEELS];    /* unwrapped, relative to the bogie */
     double temperature_c[PLANT_WHEELS];
-    bool drive_holding[PLANT_WHEELS]; /* detent engaged at drive_hold_rad */
-    bool steer_holding[PLANT_WHEELS];
-    double drive_hold_rad[PLANT_WHEELS];
-    double steer_hold_rad[PLANT_WHEELS];
+    actuator_friction_t drive_friction[PLANT_WHEELS]; /* detent / Coulomb near rest */
+    actuator_friction_t steer_friction[PLANT_WHEELS];
     actuator_out_t drive_out[PLANT_WHEELS];
     actuator_out_t steer_out[PLANT_WHEELS];
     plant_truth_t truth;

@@ -295,8 +295,8 @@ static void build_wheel(plant_t *p, int w, const double pos[3])
     dJointSetHinge2Param(j, dParamHiStop, c->steer_hard_stop_rad);
     dJointSetHinge2Param(j, dParamSuspensionERP, 0.2);
     dJointSetHinge2Param(j, dParamSuspensionCFM, 1e-9);
-    dJointSetHinge2Param(j, dParamVel, 0.0);
-    dJointSetHinge2Param(j, dParamVel2, 0.0);
+    /* No joint motors (FMax stays 0): the axis friction is an explicit
+     * elasto-plastic torque (actuators.h), so it costs no solver rows. */
     p->wheel_joint[w] = j;
 }
 
@@ -332,15 +332,18 @@ int rover_build(plant_t *p, const plant_pose_t *pose, char *err, size_t errlen)
         return rc;
     }
     if (p->opt.body_fixed) {
-        /* Test stand: chassis clamped to the world and bogies clamped to the
-         * chassis (stops at the current angle), wheels free to spin/steer. */
+        /* Test stand: chassis and each bogie clamped to the world directly
+         * (the pivots are disabled, they would be redundant), wheels free to
+         * spin and steer. A direct clamp keeps each wheel one joint away from
+         * the world, so the stand is rigid at any solver iteration count. */
         p->stand = dJointCreateFixed(p->world, 0);
         dJointAttach(p->stand, p->body, 0);
         dJointSetFixed(p->stand);
         for (int b = 0; b < N_BOGIES; b++) {
-            double a = dJointGetHingeAngle(p->pivot[b]);
-            dJointSetHingeParam(p->pivot[b], dParamLoStop, a);
-            dJointSetHingeParam(p->pivot[b], dParamHiStop, a);
+            p->bogie_stand[b] = dJointCreateFixed(p->world, 0);
+            dJointAttach(p->bogie_stand[b], p->bogie[b], 0);
+            dJointSetFixed(p->bogie_stand[b]);
+            dJointDisable(p->pivot[b]);
         }
     }
     return PLANT_OK;

@@ -46,7 +46,7 @@ drive:
   coulomb_friction_nm: 0.003  # motor side
   viscous_friction_nms_per_rad: 2.0e-6
   detent_torque_nm: 0.006     # motor-side break-away torque (0.2 A at k_t 0.030)
-  stiction_rate_radps: 2.0    # ASSUMED: motor below 2 rad/s (2 mrad/s at the wheel) counts as at rest
+  stiction_rate_radps: 2.0    # ASSUMED: rest scale; above 25x (50 mrad/s at the wheel) the axis is moving
   winding_resistance_ohm: 5.0 # ASSUMED: small precious-metal brushed motor
 
 # Steering (STR): same motor family, lower gearbox efficiency.

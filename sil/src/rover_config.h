@@ -76,7 +76,9 @@ typedef struct {
     double coulomb_friction_nm;       /* motor side, while moving */
     double viscous_friction_nms_per_rad; /* motor side */
     double detent_torque_nm;          /* motor side break-away torque at rest */
-    double stiction_rate_radps;       /* motor rate below which the axis is at rest */
+    double stiction_rate_radps;       /* motor rate scale of rest: above 25 times it the axis
+                                         is clearly moving (explicit Coulomb friction,
+                                         plant_ode/src/actuators.h) */
     double winding_resistance_ohm;    /* copper loss for the temperature model */
 } rover_actuator_t;
 

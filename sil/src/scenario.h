@@ -18,7 +18,7 @@
  *     heartbeat_period_ms: 100
  *     plant_step_ms: 1              ODE step; the plant runs 1 ms / plant_step_ms sub-steps
  *     record_period_ms: 10          signals.csv sample period (multiple of 1 ms)
- *     quickstep_iterations: 20
+ *     quickstep_iterations: 5        default: the plant's (plant_options_default)
  *   terrain:                        optional (default flat, mu 0.8)
  *     kind: flat | slope | heightfield
  *     mu: 0.8

@@ -163,7 +163,7 @@ static void test_malformed_commands_are_rejected_without_stepping(void **state)
     plant_destroy(p);
 }
 
-static void test_actuator_friction_switches_from_detent_to_coulomb_to_explicit(void **state)
+static void test_actuator_gives_friction_limits_near_rest_and_explicit_coulomb_when_moving(void **state)
 {
     (void)state;
     rover_config_t cfg;
@@ -173,18 +173,63 @@ static void test_actuator_friction_switches_from_detent_to_coulomb_to_explicit(v
     actuator_out_t o;
     double eta_n = a->efficiency * a->gear_ratio;
     actuator_eval(a, &cmd, 0.0, &o);
-    assert_true(fabs(o.friction_limit_nm - eta_n * a->detent_torque_nm) < 1e-12);
+    assert_true(fabs(o.detent_limit_nm - eta_n * a->detent_torque_nm) < 1e-12);
+    assert_true(fabs(o.coulomb_limit_nm - eta_n * a->coulomb_friction_nm) < 1e-12);
+    assert_false(o.moving);
     double slow = 2.0 * a->stiction_rate_radps / a->gear_ratio;
     actuator_eval(a, &cmd, slow, &o);
-    assert_true(fabs(o.friction_limit_nm - eta_n * a->coulomb_friction_nm) < 1e-12);
+    assert_true(fabs(o.detent_limit_nm - eta_n * a->detent_torque_nm) < 1e-12);
+    assert_false(o.moving);
     double fast = 2.0 * ACTUATOR_KINETIC_FACTOR * a->stiction_rate_radps / a->gear_ratio;
     actuator_eval(a, &cmd, -fast, &o);
-    assert_true(o.friction_limit_nm == 0.0);
+    assert_true(o.detent_limit_nm == 0.0 && o.coulomb_limit_nm == 0.0);
+    assert_true(o.moving);
     double expect = eta_n * (a->coulomb_friction_nm +
                              a->viscous_friction_nms_per_rad * a->gear_ratio * fast);
     assert_true(fabs(o.torque_nm - expect) < 1e-12);
     assert_true(fabs(actuator_reflected_inertia_kgm2(a) - 1.0) < 1e-12);
     assert_true(actuator_check_command(&cmd) == PLANT_OK);
+}
+
+static void test_axis_friction_sticks_elastically_breaks_away_and_slips_at_coulomb(void **state)
+{
+    (void)state;
+    rover_config_t cfg;
+    fx_load_rover("ivbb", &cfg);
+    const rover_actuator_t *a = &cfg.drive;
+    plant_motor_cmd_t off = {0.0, 0U, 0U};
+    actuator_out_t o;
+    actuator_eval(a, &off, 0.0, &o);
+    const double k = ACTUATOR_FRICTION_STIFFNESS_NM_PER_RAD;
+    const double c = ACTUATOR_FRICTION_DAMPING_NMS_PER_RAD;
+    const double detent = o.detent_limit_nm;
+    const double coulomb = o.coulomb_limit_nm;
+    assert_true(detent > coulomb && coulomb > 0.0);
+    actuator_friction_t f = {0.0, false};
+    /* Sticking: a spring to the anchor plus the bristle damper. */
+    double tau = actuator_friction_nm(&o, 0.5 * detent / k, 1e-3, &f);
+    assert_true(fabs(tau - (-0.5 * detent - c * 1e-3)) < 1e-12);
+    assert_false(f.slipping);
+    /* Past the break-away the spring saturates at the detent torque and the
+     * anchor follows, so the spring stays at the limit... */
+    tau = actuator_friction_nm(&o, 2.0 * detent / k, 0.0, &f);
+    assert_true(fabs(tau + detent) < 1e-12);
+    assert_true(f.slipping);
+    assert_true(fabs(f.anchor_rad - detent / k) < 1e-15);
+    /* ...and while slipping the limit is the lower Coulomb torque. */
+    tau = actuator_friction_nm(&o, 3.0 * detent / k, 0.0, &f);
+    assert_true(fabs(tau + coulomb) < 1e-12);
+    /* Once the spring holds within the Coulomb torque the axis sticks again. */
+    double anchor = f.anchor_rad;
+    tau = actuator_friction_nm(&o, anchor + 0.5 * coulomb / k, 0.0, &f);
+    assert_false(f.slipping);
+    assert_true(fabs(tau + 0.5 * coulomb) < 1e-9);
+    /* Clearly moving: no friction torque here (Coulomb is in torque_nm) and
+     * the anchor follows the axis. */
+    double fast = 2.0 * ACTUATOR_KINETIC_FACTOR * a->stiction_rate_radps / a->gear_ratio;
+    actuator_eval(a, &off, fast, &o);
+    assert_true(actuator_friction_nm(&o, 7.0, fast, &f) == 0.0);
+    assert_true(f.anchor_rad == 7.0);
 }
 
 static void test_temperature_rises_with_copper_loss_towards_steady_state(void **state)
@@ -205,7 +250,8 @@ int main(void)
         cmocka_unit_test(test_positive_steer_current_turns_wheel_counter_clockwise_up_to_the_stop),
         cmocka_unit_test(test_current_above_limit_is_clamped_and_measured_with_sign),
         cmocka_unit_test(test_malformed_commands_are_rejected_without_stepping),
-        cmocka_unit_test(test_actuator_friction_switches_from_detent_to_coulomb_to_explicit),
+        cmocka_unit_test(test_actuator_gives_friction_limits_near_rest_and_explicit_coulomb_when_moving),
+        cmocka_unit_test(test_axis_friction_sticks_elastically_breaks_away_and_slips_at_coulomb),
         cmocka_unit_test(test_temperature_rises_with_copper_loss_towards_steady_state),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -143,11 +143,11 @@ static void test_rover_with_zero_commands_creeps_less_than_1mm_in_60s(void **sta
                     pow(b.body_pos_m[2] - a.body_pos_m[2], 2));
     print_message("body moved %.3g m in 60 s at rest\n", d);
     assert_true(d < 1e-3);
-    /* The detent holds each wheel on a velocity-level constraint and QuickStep's
-     * contact friction is iterative, so a wheel creeps slowly against the ground
-     * (measured 0.016 rad in 60 s, 2 mm at the rim, with merged contacts) while
-     * the body stays within the 1 mm of the requirement. Bound it at 0.03 rad. */
-    const double wheel_limit_rad = 0.03;
+    /* The detent is a positional stick-slip spring (actuators.h): a held wheel
+     * stays within the spring's deflection (measured 2e-7 rad in 60 s; the
+     * former velocity-level detent rows let it roll 0.016 rad). Bound it at
+     * 1 mrad, 0.13 mm at the rim. */
+    const double wheel_limit_rad = 1e-3;
     for (int w = 0; w < PLANT_WHEELS; w++) {
         const double dw = fabs(b.wheel_angle_rad[w] - a.wheel_angle_rad[w]);
         const double ds = fabs(b.steer_angle_rad[w] - a.steer_angle_rad[w]);
