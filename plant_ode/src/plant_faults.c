@@ -54,15 +54,22 @@ void plant_faults_joint(plant_t *p, int w)
 {
     const plant_faults_t *f = &p->faults;
     dJointID j = p->wheel_joint[w];
+    /* The joint motors are the lock and nothing else (friction is an explicit
+     * torque, actuators.h): FMax 0 takes their rows out of the solver again
+     * when an intermittent fault ends. */
     if (f->steer_locked[w]) {
         dJointSetHinge2Param(j, dParamVel, lock_rate(dJointGetHinge2Angle1(j), f->steer_lock_rad[w]));
         dJointSetHinge2Param(j, dParamFMax, PLANT_FAULT_LOCK_TORQUE_NM);
+    } else {
+        dJointSetHinge2Param(j, dParamFMax, 0.0);
     }
     if (f->drive_locked[w]) {
         /* Hinge-2 angle 2 runs opposite to its rate (plant.c, unwrap_wheels):
          * the unwrapped angle is the one with the rate's sign. */
         dJointSetHinge2Param(j, dParamVel2, lock_rate(p->wheel_angle_rad[w], f->drive_lock_rad[w]));
         dJointSetHinge2Param(j, dParamFMax2, PLANT_FAULT_LOCK_TORQUE_NM);
+    } else {
+        dJointSetHinge2Param(j, dParamFMax2, 0.0);
     }
 }
 
