@@ -35,9 +35,12 @@ $(B)/obj/tests/fuzz/%.o: CFLAGS_X = $(TEST_CFLAGS) -Itests/fuzz -D_GNU_SOURCE -D
 
 FUZZ_LINK_LIBS = $(LIB_HARNESS) $(LIB_OBC) $(LIB_SIL) $(LIB_PLANT) $(LIB_ROVERCFG) $(FW_LIBS)
 
+# fuzz_scenario keeps the tree's rovers once loaded (see its header).
+$(B)/bin/fuzz_scenario: FUZZ_LDFLAGS_X = -Wl,--wrap=rover_load_named
+
 $(B)/bin/fuzz_%: $(B)/obj/tests/fuzz/fuzz_%.o $$(FUZZ_LINK_LIBS)
 	@mkdir -p $(@D)
-	$(CC) $(EXTRA_CFLAGS) -fsanitize=fuzzer -o $@ $< $(FUZZ_LINK_LIBS) $(LDFLAGS) $(PLANT_LDLIBS)
+	$(CC) $(EXTRA_CFLAGS) -fsanitize=fuzzer -o $@ $< $(FUZZ_LINK_LIBS) $(LDFLAGS) $(FUZZ_LDFLAGS_X) $(PLANT_LDLIBS)
 
 .PHONY: fuzz fuzz-build fuzz-bins fuzz-smoke
 fuzz-bins: $(FUZZ_BINS)

@@ -93,27 +93,38 @@ double dbc_from_raw(const dbc_signal_t *s, uint64_t raw)
     return (double)raw * s->scale + s->offset;
 }
 
+/* Both work a byte at a time (at most 9 bytes per signal) rather than a bit at a
+ * time: the OBC packs four signals into each of 24 axis commands per period,
+ * and the bit loop was most of its step (and of fuzz_obc_tm's time per input).
+ * Signals are little-endian (Intel): bit k of the raw value is frame bit
+ * start + k, frame bit b is bit b % 8 of byte b / 8. */
 void dbc_put_raw(const dbc_signal_t *s, uint8_t *data, uint64_t raw)
 {
-    for (uint16_t i = 0; i < s->length; i++) {
-        const uint16_t bit = (uint16_t)(s->start + i);
-        const uint8_t m = (uint8_t)(1u << (bit % 8u));
-        if ((raw >> i) & 1ull) {
-            data[bit / 8u] |= m;
-        } else {
-            data[bit / 8u] &= (uint8_t)~m;
-        }
+    uint16_t done = 0;
+    while (done < s->length) {
+        const uint16_t bit = (uint16_t)(s->start + done);
+        const unsigned shift = bit % 8u;
+        const unsigned left = (unsigned)(s->length - done);
+        const unsigned n = (8u - shift) < left ? (8u - shift) : left;
+        const uint8_t mask = (uint8_t)(((1u << n) - 1u) << shift);
+        const uint8_t bits = (uint8_t)(((unsigned)(raw >> done) << shift) & mask);
+        data[bit / 8u] = (uint8_t)((data[bit / 8u] & (uint8_t)~mask) | bits);
+        done = (uint16_t)(done + n);
     }
 }
 
 uint64_t dbc_get_raw(const dbc_signal_t *s, const uint8_t *data)
 {
     uint64_t raw = 0;
-    for (uint16_t i = 0; i < s->length; i++) {
-        const uint16_t bit = (uint16_t)(s->start + i);
-        if ((data[bit / 8u] >> (bit % 8u)) & 1u) {
-            raw |= 1ull << i;
-        }
+    uint16_t done = 0;
+    while (done < s->length) {
+        const uint16_t bit = (uint16_t)(s->start + done);
+        const unsigned shift = bit % 8u;
+        const unsigned left = (unsigned)(s->length - done);
+        const unsigned n = (8u - shift) < left ? (8u - shift) : left;
+        const uint64_t bits = (uint64_t)((data[bit / 8u] >> shift) & ((1u << n) - 1u));
+        raw |= bits << done;
+        done = (uint16_t)(done + n);
     }
     return raw;
 }

@@ -38,7 +38,24 @@
 #define REC_LEN 11U
 #define MAX_STEPS 64U
 
+/* Senders of every 11-bit ID, and an ADE of each side, as e2e_tx_init() and
+ * ade_init() leave them: made once in LLVMFuzzerInitialize and copied per
+ * input (the 2 x 2048 init calls and ade_init() were about 15 % of an input). */
 static e2e_tx_t g_tx[0x800];
+static e2e_tx_t g_tx_init[0x800];
+static ade_t g_ade_init[2];
+
+int LLVMFuzzerInitialize(int *argc, char ***argv)
+{
+    (void)argc;
+    (void)argv;
+    for (uint32_t i = 0; i < 0x800U; i++) {
+        e2e_tx_init(&g_tx_init[i]);
+    }
+    ade_init(&g_ade_init[ADE_SIDE_L], ADE_SIDE_L);
+    ade_init(&g_ade_init[ADE_SIDE_R], ADE_SIDE_R);
+    return 0;
+}
 
 static void check_msg(const cmd_msg_t *m, cmd_kind_t kind)
 {
@@ -133,9 +150,7 @@ static void fuzz_cmd_receive(ade_side_t side, const uint8_t *recs, size_t n)
 {
     cmd_rx_t rx;
     cmd_init(&rx, side, (uint8_t)(n % 8U));
-    for (uint32_t i = 0; i < 0x800U; i++) {
-        e2e_tx_init(&g_tx[i]);
-    }
+    memcpy(g_tx, g_tx_init, sizeof g_tx);
     uint32_t frames = 0;
     uint32_t sequence = 0;
     for (size_t i = 0; i < n; i++) {
@@ -163,10 +178,8 @@ static void fuzz_steps(ade_side_t side, const ade_sensors_t *sensors, unsigned p
                        const uint8_t *recs, size_t n)
 {
     static ade_t ade;
-    ade_init(&ade, side);
-    for (uint32_t i = 0; i < 0x800U; i++) {
-        e2e_tx_init(&g_tx[i]);
-    }
+    ade = g_ade_init[side];
+    memcpy(g_tx, g_tx_init, sizeof g_tx);
     ade_can_frame_t rx[ADE_RX_MAX + 8U];
     uint32_t tick = 0;
     size_t i = 0;

@@ -5,6 +5,14 @@
  * the source tree (sil/rovers/), commands and expectations. Beyond the
  * sanitizers: documented return codes only, one error line, and a loaded
  * scenario's numbers within the schema's ranges.
+ *
+ * Speed: a scenario that names a rover made scenario_load() read and parse
+ * that rover file (a trusted file of this tree, never the fuzzed input) for
+ * every input, about half of the time per input. The link wraps
+ * rover_load_named() (mk/fuzz.mk: -Wl,--wrap=rover_load_named, which only
+ * redirects scenario.c's call): the first successful load of each plain rover
+ * name runs the real loader and is kept; later inputs naming it get the kept
+ * configuration. Paths, unknown names and failures always take the real path.
  */
 #include <math.h>
 
@@ -12,6 +20,39 @@
 #include "scenario.h"
 
 static fuzz_memfile_t g_file;
+
+#define ROVER_CACHE 4U
+static struct {
+    char name[ROVER_NAME_MAX];
+    rover_config_t cfg;
+} g_rovers[ROVER_CACHE];
+static size_t g_n_rovers;
+
+int __real_rover_load_named(const char *name_or_path, rover_config_t *cfg, char *err, size_t errlen);
+int __wrap_rover_load_named(const char *name_or_path, rover_config_t *cfg, char *err, size_t errlen);
+
+int __wrap_rover_load_named(const char *name_or_path, rover_config_t *cfg, char *err, size_t errlen)
+{
+    if (name_or_path == NULL || cfg == NULL) {
+        return __real_rover_load_named(name_or_path, cfg, err, errlen);
+    }
+    for (size_t i = 0; i < g_n_rovers; i++) {
+        if (strcmp(g_rovers[i].name, name_or_path) == 0) {
+            *cfg = g_rovers[i].cfg;
+            return ROVER_OK;
+        }
+    }
+    const int rc = __real_rover_load_named(name_or_path, cfg, err, errlen);
+    /* Only a plain name ([a-z0-9_-], so never a path like "x.yaml") is kept. */
+    const size_t len = strlen(name_or_path);
+    if (rc == ROVER_OK && g_n_rovers < ROVER_CACHE && len < ROVER_NAME_MAX &&
+        strspn(name_or_path, "abcdefghijklmnopqrstuvwxyz0123456789_-") == len) {
+        snprintf(g_rovers[g_n_rovers].name, ROVER_NAME_MAX, "%s", name_or_path);
+        g_rovers[g_n_rovers].cfg = *cfg;
+        g_n_rovers++;
+    }
+    return rc;
+}
 
 int LLVMFuzzerInitialize(int *argc, char ***argv)
 {

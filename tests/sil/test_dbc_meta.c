@@ -90,11 +90,42 @@ static void test_values_outside_the_physical_range_are_refused(void **state)
     assert_float_equal(dbc_from_raw(t, raw), -3.2767, 1e-9);
 }
 
+/* The byte-wise put/get against the plain definition, bit by bit, for every
+ * start bit and length of a 64-byte (FD) frame: the signal's bits take the
+ * value's bits, every other bit of the frame keeps its value. */
+static void test_raw_bits_go_exactly_where_the_signal_is(void **state)
+{
+    (void)state;
+    uint64_t x = 0x243F6A8885A308D3ull;
+    for (uint16_t start = 0; start < 64U * 8U; start += 3U) {
+        for (uint8_t len = 1; len <= 64U && start + len <= 64U * 8U; len++) {
+            x = x * 6364136223846793005ull + 1442695040888963407ull;
+            const uint64_t raw = len == 64U ? x : (x & ((1ull << len) - 1ull));
+            dbc_signal_t sig;
+            memset(&sig, 0, sizeof sig);
+            sig.start = start;
+            sig.length = len;
+            uint8_t data[64], ref[64];
+            for (int i = 0; i < 64; i++) {
+                data[i] = ref[i] = (uint8_t)(x >> (i % 8));
+            }
+            dbc_put_raw(&sig, data, raw);
+            for (uint8_t k = 0; k < len; k++) {
+                const uint16_t bit = (uint16_t)(start + k);
+                ref[bit / 8U] = (uint8_t)((ref[bit / 8U] & ~(1u << (bit % 8U))) | (((raw >> k) & 1u) << (bit % 8U)));
+            }
+            assert_memory_equal(data, ref, sizeof data);
+            assert_int_equal(dbc_get_raw(&sig, data), raw);
+        }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_every_message_of_both_databases_is_listed_with_its_id),
         cmocka_unit_test(test_generic_encode_matches_the_generated_pack),
+        cmocka_unit_test(test_raw_bits_go_exactly_where_the_signal_is),
         cmocka_unit_test(test_float_signals_and_choices_round_trip),
         cmocka_unit_test(test_values_outside_the_physical_range_are_refused),
     };
