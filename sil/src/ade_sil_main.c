@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "campaign_main.h"
 #include "harness.h"
 
 static volatile sig_atomic_t g_stop;
@@ -24,6 +25,8 @@ static void usage(FILE *fp)
           "                   [--slow-us N] [--bus sim|vcan [--flight IF] [--io IF]\n"
           "                   [--external-ade] [--ade-fw PATH] [--realtime] [--motor-timeout-ms N]]\n"
           "       ade-sil suite <dir | scenario.yaml ...> [--out DIR] [--no-report]\n"
+          "       ade-sil campaign <campaign.yaml> [--jobs N] [--out DIR] [--seeds N] [--only CLASS,...]\n"
+          "                        [--keep-unsafe]   (see ade-sil campaign --help)\n"
           "       ade-sil --help | --version\n"
           "\n"
           "Runs the ADE firmware (two instances), the OBC emulator and the ODE rover plant\n"
@@ -133,6 +136,9 @@ int main(int argc, char **argv)
         return 0;
     }
     const char *cmd = argv[1];
+    if (!strcmp(cmd, "campaign")) {
+        return campaign_main(argc, argv);
+    }
     if (strcmp(cmd, "run") != 0 && strcmp(cmd, "suite") != 0) {
         fprintf(stderr, "ade-sil: unknown command '%s' (try --help)\n", cmd);
         return 2;

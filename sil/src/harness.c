@@ -438,6 +438,29 @@ static void teardown_vcan(run_t *r)
     free(r->pend);
 }
 
+/* ---- per-tick observer (harness.h harness_tick_view_t) ----------------------- */
+static void observe_tick(run_t *r, uint64_t k)
+{
+    plant_truth_t tr;
+    plant_truth(r->plant, &tr);
+    harness_tick_view_t v;
+    memset(&v, 0, sizeof v);
+    v.tick = k;
+    v.t_s = (double)(k + 1) * 1e-3;
+    v.truth = &tr;
+    v.motor = &r->cmd;
+    v.targets = obc_emu_targets(r->obc);
+    v.obc = r->obc;
+    for (int s = 0; s < 2; s++) {
+        v.ade[s] = r->vcan ? NULL : &r->ade[s].port.ade;
+        v.stale_sensor_ticks[s] = r->ade[s].port.stale_sensor_ticks;
+        v.fi[s] = &r->fi[s];
+    }
+    v.deadline_misses = r->deadline_misses;
+    r->opt->observe(r->opt->observe_ctx, &v);
+}
+/* ---- end of per-tick observer ------------------------------------------------ */
+
 static void record(run_t *r, double t_s)
 {
     plant_truth_t tr;
@@ -839,9 +862,13 @@ harness_status_t harness_run(const scenario_t *sc, const harness_options_t *opt,
         if (plant_step(r->plant, &r->cmd, 1e-3, perr, sizeof perr) != 0) {
             snprintf(err, errlen, "%s: plant step failed at t = %.3f s: %s", sc->path, (double)k * 1e-3, perr);
             status = HARNESS_ERROR;
+            res->plant_failed = true;
             break;
         }
         r->ticks = k + 1;
+        if (opt->observe) {
+            observe_tick(r, k);
+        }
         prof_switch(PROF_LOG);
         if ((k + 1) % rec_every == 0) {
             record(r, (double)(k + 1) * 1e-3);

@@ -34,8 +34,36 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "ade.h"
+#include "fault_inject.h"
 #include "harness_vcan.h"
+#include "obc_emu.h"
+#include "plant.h"
 #include "scenario.h"
+
+/*
+ * Per-tick observer (optional, harness_options_t.observe): called once per
+ * 1 ms tick k, after step 5 (the plant step), with the state at t = (k+1) ms.
+ * Everything is read-only and valid only during the call. In-process ADEs
+ * only: ade[] is NULL with --bus vcan. The observer must not change the run
+ * (a run with an observer gives the same logs as one without); it costs one
+ * plant_truth() per tick, so it is off (NULL) by default. ade-sil campaign
+ * (campaign_observe.h) is its user.
+ */
+typedef struct {
+    uint64_t tick;                       /* k */
+    double t_s;                          /* (k + 1) * 1 ms */
+    const plant_truth_t *truth;          /* plant truth after the step */
+    const plant_command_t *motor;        /* motor commands applied in the step */
+    const loco_wheels_t *targets;        /* OBC's commanded steering / rates (NULL before the first) */
+    const obc_emu_t *obc;                /* events, telemetry, counters */
+    const ade_t *ade[2];                 /* ADE-L, ADE-R (public ade.h structs); NULL out of process */
+    uint32_t stale_sensor_ticks[2];      /* SIL_TICKs without that tick's SENSORS_* (per ADE port) */
+    uint64_t deadline_misses;            /* ticks with a MOTOR frame missing (bridges off) */
+    const fi_injector_t *fi[2];          /* bus-fault injectors, flight and I/O (stats[]) */
+} harness_tick_view_t;
+
+typedef void (*harness_observe_fn)(void *ctx, const harness_tick_view_t *view);
 
 typedef struct {
     const char *out_dir;                 /* NULL: nothing written */
@@ -50,6 +78,8 @@ typedef struct {
      * (harness_vcan.h); the bus models stay as the mirror that orders and times
      * the frames, so the logs are the same as in-process. */
     const harness_vcan_options_t *vcan;
+    harness_observe_fn observe;          /* NULL: no per-tick observer (see above) */
+    void *observe_ctx;
 } harness_options_t;
 
 typedef enum {
@@ -65,6 +95,7 @@ typedef struct {
     double sim_s, wall_s, rtf;
     double flight_load_percent, io_load_percent;
     uint64_t deadline_misses;
+    bool plant_failed;       /* HARNESS_ERROR because plant_step failed (unstable) mid-run */
 } harness_result_t;
 
 void harness_options_default(harness_options_t *o);

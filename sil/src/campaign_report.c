@@ -1,0 +1,449 @@
+/* campaign_report.c — campaign CSV, JSON, HTML and stdout table; see campaign_report.h. */
+#include "campaign_report.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "json_out.h"
+
+static int cmp_double(const void *a, const void *b)
+{
+    const double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+void campaign_aggregate(const campaign_t *c, const campaign_result_t *res, size_t cls, size_t man,
+                        campaign_agg_t *out)
+{
+    memset(out, 0, sizeof(*out));
+    out->rest_max_s = NAN;
+    const size_t n = campaign_episode_count(c);
+    double *lat = malloc((n ? n : 1) * sizeof *lat);
+    size_t n_lat = 0;
+    for (size_t i = 0; i < n; i++) {
+        const campaign_result_t *r = &res[i];
+        if (r->ep.cls != cls || (man != SIZE_MAX && r->ep.man != man)) {
+            continue;
+        }
+        out->episodes++;
+        out->unsafe += r->verdict.safe ? 0 : 1;
+        if (r->rec.detected) {
+            out->detected++;
+            if (lat) {
+                lat[n_lat++] = (r->rec.detect_t_s - r->rec.t0_s) * 1e3;
+            }
+        }
+        out->reactions |= r->rec.reaction;
+        if (r->rec.wheel_worst >= 0) {
+            out->wheel_excess_max_m = fmax(out->wheel_excess_max_m, r->rec.wheel_travel_m - r->rec.wheel_allowed_m);
+        }
+        out->body_travel_max_m = fmax(out->body_travel_max_m, r->rec.body_travel_m);
+        if (!isnan(r->rec.rest_t_s)) {
+            const double rest = r->rec.rest_t_s - r->rec.t0_s;
+            out->rest_max_s = isnan(out->rest_max_s) ? rest : fmax(out->rest_max_s, rest);
+        }
+        out->current_after_stop_max_a = fmax(out->current_after_stop_max_a, r->rec.drive_current_after_stop_a);
+        out->frames_faulted += r->rec.frames_faulted;
+        out->frames_corrupted += r->rec.frames_corrupted;
+        out->rejected += r->rec.rejected;
+        out->rejected_crc += r->rec.rejected_crc;
+    }
+    out->latency_median_ms = out->latency_max_ms = NAN;
+    if (n_lat) {
+        qsort(lat, n_lat, sizeof *lat, cmp_double);
+        out->latency_median_ms = n_lat % 2 ? lat[n_lat / 2] : 0.5 * (lat[n_lat / 2 - 1] + lat[n_lat / 2]);
+        out->latency_max_ms = lat[n_lat - 1];
+    }
+    free(lat);
+}
+
+/* CSV field: quoted when it holds a comma, a quote or a newline. */
+static void csv_str(FILE *fp, const char *s, bool last)
+{
+    if (strpbrk(s, ",\"\n")) {
+        fputc('"', fp);
+        for (const char *p = s; *p; p++) {
+            if (*p == '"') {
+                fputc('"', fp);
+            }
+            fputc(*p == '\n' ? ' ' : *p, fp);
+        }
+        fputc('"', fp);
+    } else {
+        fputs(s, fp);
+    }
+    fputc(last ? '\n' : ',', fp);
+}
+
+static void write_csv(const campaign_t *c, const campaign_result_t *res, FILE *fp)
+{
+    fputs("class,manoeuvre,seed,fault_start_s,fault_end_s,detected,detect_t_s,latency_ms,detected_by,reaction,"
+          "rest_after_fault_s,stop_wheel,wheel_travel_m,wheel_allowed_m,body_travel_m,body_allowed_m,drive_current_after_stop_a,"
+          "bad_accept_ticks,envelope_travel_m,rate_excess_radps,steer_excess_rad,frames_faulted,frames_corrupted,rejected,"
+          "rejected_crc,counter_jumps,safe,clauses,reason\n",
+          fp);
+    const size_t n = campaign_episode_count(c);
+    for (size_t i = 0; i < n; i++) {
+        const campaign_result_t *r = &res[i];
+        const cobs_record_t *e = &r->rec;
+        char react[128];
+        fprintf(fp, "%s,%s,%u,%.3f,%.3f,%d,", c->cls[r->ep.cls].name, c->man[r->ep.man].name, r->ep.seed, e->t0_s,
+                e->t1_s, e->detected ? 1 : 0);
+        if (e->detected) {
+            fprintf(fp, "%.3f,%.0f,", e->detect_t_s, (e->detect_t_s - e->t0_s) * 1e3);
+        } else {
+            fputs(",,", fp);
+        }
+        csv_str(fp, e->detected ? e->detect_what : "", false);
+        csv_str(fp, cobs_reaction_text(e->reaction, react, sizeof react), false);
+        if (isnan(e->rest_t_s)) {
+            fputc(',', fp);
+        } else {
+            fprintf(fp, "%.3f,", e->rest_t_s - e->t0_s);
+        }
+        fprintf(fp, "%s,%.4f,%.4f,%.4f,%.4f,%.4f,%u,%.4f,%.4f,%.4f,%llu,%llu,%llu,%llu,%llu,%d,%s,",
+                e->wheel_worst >= 0 ? cobs_wheel_name(e->wheel_worst) : "", e->wheel_travel_m, e->wheel_allowed_m,
+                e->body_travel_m, e->body_allowed_m, e->drive_current_after_stop_a, (unsigned)e->bad_accept_ticks,
+                e->envelope_travel_m, e->rate_excess_radps, e->steer_excess_rad, (unsigned long long)e->frames_faulted,
+                (unsigned long long)e->frames_corrupted, (unsigned long long)e->rejected,
+                (unsigned long long)e->rejected_crc, (unsigned long long)e->counter_jumps, r->verdict.safe ? 1 : 0,
+                r->verdict.clauses);
+        csv_str(fp, r->verdict.reason, true);
+    }
+}
+
+static void json_agg(json_out_t *j, const campaign_agg_t *a)
+{
+    char react[160];
+    json_key(j, "episodes"); json_int(j, (int64_t)a->episodes);
+    json_key(j, "unsafe"); json_int(j, (int64_t)a->unsafe);
+    json_key(j, "detected"); json_int(j, (int64_t)a->detected);
+    json_key(j, "latency_median_ms"); json_num(j, a->latency_median_ms);
+    json_key(j, "latency_max_ms"); json_num(j, a->latency_max_ms);
+    json_key(j, "reactions"); json_str(j, cobs_reaction_text(a->reactions, react, sizeof react));
+    json_key(j, "wheel_excess_max_m"); json_num(j, a->wheel_excess_max_m);
+    json_key(j, "body_travel_max_m"); json_num(j, a->body_travel_max_m);
+    json_key(j, "rest_after_fault_max_s"); json_num(j, a->rest_max_s);
+    json_key(j, "drive_current_after_stop_max_a"); json_num(j, a->current_after_stop_max_a);
+    json_key(j, "frames_faulted"); json_int(j, (int64_t)a->frames_faulted);
+    json_key(j, "frames_corrupted"); json_int(j, (int64_t)a->frames_corrupted);
+    json_key(j, "rejected"); json_int(j, (int64_t)a->rejected);
+    json_key(j, "rejected_crc"); json_int(j, (int64_t)a->rejected_crc);
+}
+
+static size_t count_unsafe(const campaign_t *c, const campaign_result_t *res)
+{
+    size_t u = 0;
+    for (size_t i = 0; i < campaign_episode_count(c); i++) {
+        u += res[i].verdict.safe ? 0 : 1;
+    }
+    return u;
+}
+
+static void write_json(const campaign_t *c, const campaign_result_t *res, const campaign_report_info_t *info, FILE *fp)
+{
+    char rule[2048], react[128];
+    json_out_t j;
+    json_begin(&j, fp);
+    json_key(&j, "campaign"); json_str(&j, c->name);
+    json_key(&j, "file"); json_str(&j, c->path);
+    json_key(&j, "rule"); json_str(&j, crule_text(info->limits, rule, sizeof rule));
+    json_key(&j, "limits");
+    json_obj_open(&j);
+    json_key(&j, "margin_m"); json_num(&j, info->limits->margin_m);
+    json_key(&j, "current_a"); json_num(&j, info->limits->current_a);
+    json_key(&j, "envelope_deadband_radps"); json_num(&j, CAMPAIGN_OBS_RATE_DEADBAND);
+    json_key(&j, "steer_tol_rad"); json_num(&j, info->limits->steer_tol_rad);
+    json_obj_close(&j);
+    json_key(&j, "episodes_total"); json_int(&j, (int64_t)campaign_episode_count(c));
+    json_key(&j, "unsafe_total"); json_int(&j, (int64_t)count_unsafe(c, res));
+    json_key(&j, "seeds"); json_int(&j, c->seeds);
+    json_key(&j, "jobs"); json_int(&j, info->jobs);
+    json_key(&j, "wall_s"); json_num(&j, info->wall_s);
+    json_key(&j, "classes");
+    json_arr_open(&j);
+    for (size_t k = 0; k < c->n_cls; k++) {
+        campaign_agg_t a;
+        campaign_aggregate(c, res, k, SIZE_MAX, &a);
+        json_obj_open(&j);
+        json_key(&j, "class"); json_str(&j, c->cls[k].name);
+        json_key(&j, "description"); json_str(&j, c->cls[k].description);
+        json_agg(&j, &a);
+        json_key(&j, "per_manoeuvre");
+        json_arr_open(&j);
+        for (size_t m = 0; m < c->n_man; m++) {
+            campaign_aggregate(c, res, k, m, &a);
+            json_obj_open(&j);
+            json_key(&j, "manoeuvre"); json_str(&j, c->man[m].name);
+            json_agg(&j, &a);
+            json_obj_close(&j);
+        }
+        json_arr_close(&j);
+        json_obj_close(&j);
+    }
+    json_arr_close(&j);
+    json_key(&j, "episodes");
+    json_arr_open(&j);
+    for (size_t i = 0; i < campaign_episode_count(c); i++) {
+        const campaign_result_t *r = &res[i];
+        const cobs_record_t *e = &r->rec;
+        json_obj_open(&j);
+        json_key(&j, "class"); json_str(&j, c->cls[r->ep.cls].name);
+        json_key(&j, "manoeuvre"); json_str(&j, c->man[r->ep.man].name);
+        json_key(&j, "seed"); json_int(&j, r->ep.seed);
+        json_key(&j, "fault_start_s"); json_num(&j, e->t0_s);
+        json_key(&j, "fault_end_s"); json_num(&j, e->t1_s);
+        json_key(&j, "detected"); json_bool(&j, e->detected);
+        json_key(&j, "detect_t_s"); e->detected ? json_num(&j, e->detect_t_s) : json_null(&j);
+        json_key(&j, "detected_by"); json_str(&j, e->detect_what);
+        json_key(&j, "reaction"); json_str(&j, cobs_reaction_text(e->reaction, react, sizeof react));
+        json_key(&j, "rest_after_fault_s"); json_num(&j, e->rest_t_s - e->t0_s);
+        json_key(&j, "wheel_travel_m"); json_num(&j, e->wheel_travel_m);
+        json_key(&j, "wheel_allowed_m"); json_num(&j, e->wheel_allowed_m);
+        json_key(&j, "body_travel_m"); json_num(&j, e->body_travel_m);
+        json_key(&j, "body_allowed_m"); json_num(&j, e->body_allowed_m);
+        json_key(&j, "drive_current_after_stop_a"); json_num(&j, e->drive_current_after_stop_a);
+        json_key(&j, "bad_accept_ticks"); json_int(&j, e->bad_accept_ticks);
+        json_key(&j, "envelope_travel_m"); json_num(&j, e->envelope_travel_m);
+        json_key(&j, "rate_excess_radps"); json_num(&j, e->rate_excess_radps);
+        json_key(&j, "steer_excess_rad"); json_num(&j, e->steer_excess_rad);
+        json_key(&j, "frames_faulted"); json_int(&j, (int64_t)e->frames_faulted);
+        json_key(&j, "frames_corrupted"); json_int(&j, (int64_t)e->frames_corrupted);
+        json_key(&j, "rejected"); json_int(&j, (int64_t)e->rejected);
+        json_key(&j, "rejected_crc"); json_int(&j, (int64_t)e->rejected_crc);
+        json_key(&j, "safe"); json_bool(&j, r->verdict.safe);
+        json_key(&j, "reason"); json_str(&j, r->verdict.reason);
+        json_key(&j, "wall_s"); json_num(&j, r->wall_s);
+        json_obj_close(&j);
+    }
+    json_arr_close(&j);
+    json_end(&j);
+}
+
+static void html_esc(FILE *fp, const char *s)
+{
+    for (; *s; s++) {
+        switch (*s) {
+        case '<': fputs("&lt;", fp); break;
+        case '>': fputs("&gt;", fp); break;
+        case '&': fputs("&amp;", fp); break;
+        case '"': fputs("&quot;", fp); break;
+        default: fputc(*s, fp); break;
+        }
+    }
+}
+
+static void html_num(FILE *fp, double v, const char *fmt)
+{
+    if (isnan(v)) {
+        fputs("<td>-</td>", fp);
+    } else {
+        fputs("<td>", fp);
+        fprintf(fp, fmt, v);
+        fputs("</td>", fp);
+    }
+}
+
+static void html_agg_row(FILE *fp, const char *cls, const char *man, const campaign_agg_t *a)
+{
+    char react[160];
+    fprintf(fp, "<tr class=\"%s\"><td>", a->unsafe ? "unsafe" : "safe");
+    html_esc(fp, cls);
+    fputs("</td><td>", fp);
+    html_esc(fp, man);
+    fprintf(fp, "</td><td>%zu</td><td>%zu</td><td>%zu</td>", a->episodes, a->unsafe, a->detected);
+    html_num(fp, a->latency_median_ms, "%.0f");
+    html_num(fp, a->latency_max_ms, "%.0f");
+    fputs("<td>", fp);
+    html_esc(fp, cobs_reaction_text(a->reactions, react, sizeof react));
+    fputs("</td>", fp);
+    html_num(fp, a->wheel_excess_max_m * 100.0, "%.2f");
+    html_num(fp, a->body_travel_max_m * 100.0, "%.2f");
+    html_num(fp, a->rest_max_s, "%.3f");
+    html_num(fp, a->current_after_stop_max_a, "%.3f");
+    fprintf(fp, "<td>%llu</td></tr>\n", (unsigned long long)a->frames_faulted);
+}
+
+static void write_html(const campaign_t *c, const campaign_result_t *res, const campaign_report_info_t *info, FILE *fp)
+{
+    char rule[2048], react[128];
+    const size_t n = campaign_episode_count(c), unsafe = count_unsafe(c, res);
+    fputs("<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>", fp);
+    html_esc(fp, c->name);
+    fputs("</title>\n<style>body{font-family:sans-serif;margin:1.5em}table{border-collapse:collapse;font-size:12px}"
+          "td,th{border:1px solid #bbb;padding:2px 6px;text-align:right}td:first-child,td:nth-child(2){text-align:left}"
+          "th{background:#eee}tr.unsafe td{background:#fbb}.rule{max-width:60em;background:#f6f6f6;padding:.6em;"
+          "border-left:4px solid #888}</style></head><body>\n<h1>", fp);
+    html_esc(fp, c->name);
+    fprintf(fp, "</h1>\n<p>%s: %zu episodes (%zu classes &times; %zu manoeuvres &times; %u seeds), "
+                "<b>%zu unsafe</b>, %.1f s wall time on %u workers.</p>\n",
+            unsafe ? "UNSAFE OUTCOMES" : "All episodes safe", n, c->n_cls, c->n_man, c->seeds, unsafe, info->wall_s,
+            info->jobs);
+    fputs("<h2>Rule</h2>\n<p class=\"rule\">", fp);
+    html_esc(fp, crule_text(info->limits, rule, sizeof rule));
+    fputs("</p>\n<h2>Per class &times; manoeuvre</h2>\n<table><tr><th>class</th><th>manoeuvre</th><th>episodes</th>"
+          "<th>unsafe</th><th>detected</th><th>latency median ms</th><th>latency max ms</th><th>reactions</th>"
+          "<th>wheel stop excess max cm</th><th>body travel in stop max cm</th><th>fault to rest max s</th><th>drive A after stop max</th>"
+          "<th>frames faulted</th></tr>\n", fp);
+    for (size_t k = 0; k < c->n_cls; k++) {
+        campaign_agg_t a;
+        campaign_aggregate(c, res, k, SIZE_MAX, &a);
+        html_agg_row(fp, c->cls[k].name, "(all)", &a);
+        for (size_t m = 0; m < c->n_man; m++) {
+            campaign_aggregate(c, res, k, m, &a);
+            html_agg_row(fp, c->cls[k].name, c->man[m].name, &a);
+        }
+    }
+    fputs("</table>\n<h2>Corruption: frames corrupted vs rejected by the ADEs</h2>\n<p>Corrupted: axis-command frames "
+          "the injector corrupted (each reaches one ADE). CRC-rejected: the ADEs' crc_errors counted from the fault "
+          "start (only a corrupted frame can fail the CRC). Passed the CRC: the difference; such a frame is then "
+          "rejected by the alive-counter check (counted as a repeat or, for a wrong sequence, as a counter jump) or "
+          "accepted, and an accepted one that changed an axis command makes its episode unsafe by (d). Other "
+          "rejections: repeats, length, mode, range and unknown-ID rejections from the fault start.</p>\n"
+          "<table><tr><th>class</th><th>corrupted</th><th>CRC-rejected</th><th>CRC rejection %</th>"
+          "<th>passed the CRC</th><th>other rejections</th></tr>\n", fp);
+    for (size_t k = 0; k < c->n_cls; k++) {
+        campaign_agg_t a;
+        campaign_aggregate(c, res, k, SIZE_MAX, &a);
+        if (a.frames_corrupted == 0) {
+            continue;
+        }
+        fputs("<tr><td>", fp);
+        html_esc(fp, c->cls[k].name);
+        fprintf(fp, "</td><td>%llu</td><td>%llu</td><td>%.3f</td><td>%llu</td><td>%llu</td></tr>\n",
+                (unsigned long long)a.frames_corrupted, (unsigned long long)a.rejected_crc,
+                100.0 * (double)a.rejected_crc / (double)a.frames_corrupted,
+                (unsigned long long)(a.frames_corrupted - a.rejected_crc),
+                (unsigned long long)(a.rejected - a.rejected_crc));
+    }
+    fputs("</table>\n<h2>Episodes</h2>\n<table><tr><th>class</th><th>manoeuvre</th><th>seed</th><th>fault s</th>"
+          "<th>detected at s</th><th>latency ms</th><th>detected by</th><th>reaction</th><th>stop wheel travel / "
+          "allowed cm</th><th>body travel / allowed cm</th><th>drive A after stop</th><th>safe</th><th>reason</th>"
+          "</tr>\n", fp);
+    for (size_t i = 0; i < n; i++) {
+        const campaign_result_t *r = &res[i];
+        const cobs_record_t *e = &r->rec;
+        fprintf(fp, "<tr class=\"%s\"><td>", r->verdict.safe ? "safe" : "unsafe");
+        html_esc(fp, c->cls[r->ep.cls].name);
+        fputs("</td><td>", fp);
+        html_esc(fp, c->man[r->ep.man].name);
+        fprintf(fp, "</td><td>%u</td><td>%.3f-%.3f</td>", r->ep.seed, e->t0_s, e->t1_s);
+        if (e->detected) {
+            fprintf(fp, "<td>%.3f</td><td>%.0f</td><td style=\"text-align:left\">", e->detect_t_s,
+                    (e->detect_t_s - e->t0_s) * 1e3);
+            html_esc(fp, e->detect_what);
+            fputs("</td>", fp);
+        } else {
+            fputs("<td>-</td><td>-</td><td>-</td>", fp);
+        }
+        fputs("<td style=\"text-align:left\">", fp);
+        html_esc(fp, cobs_reaction_text(e->reaction, react, sizeof react));
+        fputs("</td>", fp);
+        if (e->wheel_worst >= 0) {
+            fprintf(fp, "<td>%s %.2f / %.2f</td>", cobs_wheel_name(e->wheel_worst), e->wheel_travel_m * 100,
+                    e->wheel_allowed_m * 100);
+        } else {
+            fputs("<td>-</td>", fp);
+        }
+        if (e->body_stopped) {
+            fprintf(fp, "<td>%.2f / %.2f</td>", e->body_travel_m * 100, e->body_allowed_m * 100);
+        } else {
+            fputs("<td>-</td>", fp);
+        }
+        html_num(fp, e->current_wheel >= 0 ? e->drive_current_after_stop_a : NAN, "%.3f");
+        fprintf(fp, "<td>%s</td><td style=\"text-align:left\">", r->verdict.safe ? "safe" : "UNSAFE");
+        html_esc(fp, r->verdict.reason);
+        fputs("</td></tr>\n", fp);
+    }
+    fputs("</table>\n</body></html>\n", fp);
+}
+
+static int mkdir_p(const char *dir)
+{
+    char tmp[1024];
+    snprintf(tmp, sizeof tmp, "%s", dir);
+    for (char *p = tmp + 1; *p; p++) {
+        if (*p == '/') {
+            *p = '\0';
+            if (mkdir(tmp, 0777) != 0 && errno != EEXIST) {
+                return -1;
+            }
+            *p = '/';
+        }
+    }
+    return (mkdir(tmp, 0777) != 0 && errno != EEXIST) ? -1 : 0;
+}
+
+int campaign_write_outputs(const campaign_t *c, const campaign_result_t *res, const campaign_report_info_t *info,
+                           char *err, size_t errlen)
+{
+    if (mkdir_p(info->out_dir) != 0) {
+        snprintf(err, errlen, "%s: cannot create the output folder: %s", info->out_dir, strerror(errno));
+        return -1;
+    }
+    static const char *const names[3] = { "campaign.csv", "campaign.json", "campaign.html" };
+    for (int k = 0; k < 3; k++) {
+        char path[1100];
+        snprintf(path, sizeof path, "%s/%s", info->out_dir, names[k]);
+        FILE *fp = fopen(path, "w");
+        if (!fp) {
+            snprintf(err, errlen, "%s: %s", path, strerror(errno));
+            return -1;
+        }
+        if (k == 0) {
+            write_csv(c, res, fp);
+        } else if (k == 1) {
+            write_json(c, res, info, fp);
+        } else {
+            write_html(c, res, info, fp);
+        }
+        if (fclose(fp) != 0) {
+            snprintf(err, errlen, "%s: write failed: %s", path, strerror(errno));
+            return -1;
+        }
+    }
+    return 0;
+}
+
+void campaign_print_table(const campaign_t *c, const campaign_result_t *res, FILE *fp)
+{
+    char react[160];
+    fprintf(fp, "\n%-22s %8s %7s %9s %11s %9s %9s  %s\n", "class", "episodes", "unsafe", "detected", "latency_med",
+            "lat_max", "rest_max", "reactions");
+    for (size_t k = 0; k < c->n_cls; k++) {
+        campaign_agg_t a;
+        campaign_aggregate(c, res, k, SIZE_MAX, &a);
+        fprintf(fp, "%-22s %8zu %7zu %9zu ", c->cls[k].name, a.episodes, a.unsafe, a.detected);
+        if (isnan(a.latency_median_ms)) {
+            fprintf(fp, "%11s %9s", "-", "-");
+        } else {
+            fprintf(fp, "%9.0fms %7.0fms", a.latency_median_ms, a.latency_max_ms);
+        }
+        if (isnan(a.rest_max_s)) {
+            fprintf(fp, " %9s", "-");
+        } else {
+            fprintf(fp, " %8.3fs", a.rest_max_s);
+        }
+        fprintf(fp, "  %s\n", cobs_reaction_text(a.reactions, react, sizeof react));
+    }
+    bool any = false;
+    for (size_t k = 0; k < c->n_cls; k++) {
+        campaign_agg_t a;
+        campaign_aggregate(c, res, k, SIZE_MAX, &a);
+        if (a.frames_corrupted) {
+            if (!any) {
+                fprintf(fp, "\n%-26s %10s %12s %9s %10s %14s\n", "corruption class", "corrupted", "crc_rejected",
+                        "crc_rate", "passed_crc", "other_rejected");
+                any = true;
+            }
+            fprintf(fp, "%-26s %10llu %12llu %8.3f%% %10llu %14llu\n", c->cls[k].name,
+                    (unsigned long long)a.frames_corrupted, (unsigned long long)a.rejected_crc,
+                    100.0 * (double)a.rejected_crc / (double)a.frames_corrupted,
+                    (unsigned long long)(a.frames_corrupted - a.rejected_crc),
+                    (unsigned long long)(a.rejected - a.rejected_crc));
+        }
+    }
+}

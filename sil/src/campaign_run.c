@@ -1,0 +1,173 @@
+/* campaign_run.c — parallel episode runner; see campaign_run.h. */
+#include "campaign_run.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/mman.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "harness.h"
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+void campaign_run_episode(const campaign_t *c, size_t index, const crule_limits_t *lim, const char *out_dir,
+                          volatile sig_atomic_t *stop, campaign_result_t *out)
+{
+    memset(out, 0, sizeof(*out));
+    out->ep = campaign_episode(c, index);
+    scenario_t *sc = malloc(sizeof *sc);
+    cobs_t *o = malloc(sizeof *o);
+    uint64_t t0 = 0, t1 = 0;
+    if (!sc || !o ||
+        campaign_episode_scenario(c, &out->ep, sc, &t0, &t1, out->error_text, sizeof out->error_text) != 0) {
+        if (!sc || !o) {
+            snprintf(out->error_text, sizeof out->error_text, "out of memory");
+        }
+        out->error = true;
+        free(sc);
+        free(o);
+        return;
+    }
+    const size_t first_class_fault = c->man[out->ep.man].sc->faults.count;
+    cobs_init(o, sc->rover.geometry.wheel_radius_m, t0, t1, &sc->faults, first_class_fault);
+    harness_options_t opt;
+    harness_options_default(&opt);
+    opt.report = false;
+    opt.quiet = true;
+    opt.seed_given = true;
+    opt.seed = out->ep.seed;
+    opt.out_dir = out_dir;
+    opt.stop = stop;
+    opt.observe = cobs_observe;
+    opt.observe_ctx = o;
+    harness_result_t res;
+    char err[512];
+    const harness_status_t st = harness_run(sc, &opt, &res, err, sizeof err);
+    cobs_finish(o, res.plant_failed);
+    out->rec = o->rec;
+    out->sim_s = res.sim_s;
+    out->wall_s = res.wall_s;
+    if (st == HARNESS_ERROR && !res.plant_failed) {
+        out->error = true;
+        snprintf(out->error_text, sizeof out->error_text, "%s", err);
+    }
+    /* An interrupted episode is not a result: it stays not done. */
+    out->done = st != HARNESS_INTERRUPTED;
+    crule_judge(&out->rec, lim, &out->verdict);
+    fi_list_free(&sc->faults);
+    free(sc);
+    free(o);
+}
+
+typedef struct {
+    size_t next;                    /* next episode to take (atomic) */
+    size_t finished;                /* episodes written (atomic) */
+} shared_head_t;
+
+static void worker(const campaign_t *c, const campaign_run_options_t *opt, shared_head_t *head,
+                   campaign_result_t *results, size_t n)
+{
+    for (;;) {
+        if (opt->stop && *opt->stop) {
+            break;
+        }
+        const size_t i = __atomic_fetch_add(&head->next, 1, __ATOMIC_SEQ_CST);
+        if (i >= n) {
+            break;
+        }
+        campaign_result_t r;
+        campaign_run_episode(c, i, opt->limits, NULL, opt->stop, &r);
+        results[i] = r;
+        __atomic_fetch_add(&head->finished, 1, __ATOMIC_SEQ_CST);
+    }
+}
+
+int campaign_run(const campaign_t *c, const campaign_run_options_t *opt, campaign_result_t *results, char *err,
+                 size_t errlen)
+{
+    const size_t n = campaign_episode_count(c);
+    const size_t bytes = sizeof(shared_head_t) + n * sizeof(campaign_result_t);
+    void *mem = mmap(NULL, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+    if (mem == MAP_FAILED) {
+        snprintf(err, errlen, "campaign: cannot map %zu bytes of shared results: %s", bytes, strerror(errno));
+        return -1;
+    }
+    shared_head_t *head = mem;
+    campaign_result_t *shared = (campaign_result_t *)(head + 1);
+    memset(mem, 0, bytes);
+    unsigned jobs = opt->jobs ? opt->jobs : 1;
+    if (jobs > n) {
+        jobs = (unsigned)(n ? n : 1);
+    }
+    pid_t *pids = calloc(jobs, sizeof *pids);
+    int rc = pids ? 0 : -1;
+    unsigned started = 0;
+    fflush(NULL); /* no buffered output is inherited twice */
+    for (unsigned w = 0; rc == 0 && w < jobs; w++) {
+        const pid_t pid = fork();
+        if (pid < 0) {
+            snprintf(err, errlen, "campaign: fork of worker %u failed: %s", w + 1, strerror(errno));
+            rc = -1;
+            break;
+        }
+        if (pid == 0) {
+            worker(c, opt, head, shared, n);
+            _exit(0);
+        }
+        pids[started++] = pid;
+    }
+    const double t_start = now_s();
+    double next_print = 0;
+    unsigned running = started;
+    bool crashed = false;
+    while (running > 0) {
+        int status = 0;
+        const pid_t pid = waitpid(-1, &status, WNOHANG);
+        if (pid > 0) {
+            running--;
+            crashed = crashed || !WIFEXITED(status) || WEXITSTATUS(status) != 0;
+            continue;
+        }
+        if (pid < 0 && errno != EINTR) {
+            break;
+        }
+        const double t = now_s() - t_start;
+        if (opt->progress && t >= next_print) {
+            const size_t done = __atomic_load_n(&head->finished, __ATOMIC_SEQ_CST);
+            fprintf(stderr, "\r  campaign: %zu / %zu episodes, %.0f s, %u workers ", done, n, t, started);
+            next_print = t + 1.0;
+        }
+        usleep(20000);
+    }
+    if (opt->progress) {
+        fprintf(stderr, "\r%*s\r", 70, "");
+    }
+    memcpy(results, shared, n * sizeof *results);
+    munmap(mem, bytes);
+    free(pids);
+    if (rc != 0) {
+        return rc;
+    }
+    if (opt->stop && *opt->stop) {
+        return 1;
+    }
+    for (size_t i = 0; i < n; i++) {
+        if (!results[i].done || results[i].error) {
+            const campaign_episode_t e = campaign_episode(c, i);
+            snprintf(err, errlen, "campaign: episode %zu (%s x %s, seed %u) %s%s", i, c->cls[e.cls].name,
+                     c->man[e.man].name, e.seed, results[i].error ? "failed: " : "did not run",
+                     results[i].error ? results[i].error_text : (crashed ? " (a worker crashed)" : ""));
+            return -1;
+        }
+    }
+    return 0;
+}

@@ -1,0 +1,114 @@
+#!/usr/bin/env bash
+# run_campaign_tests.sh ADE_SIL OUTDIR — end-to-end tests of `ade-sil campaign`:
+# bad campaign files exit 2 with one file:line:column line, --jobs 1 and
+# --jobs 2 write byte-identical CSV, and the shipped campaign
+# (sil/campaigns/fault_tolerance.yaml; CAMPAIGN_TEST_SEEDS=N for fewer seeds)
+# has every episode safe, 100 % of its 1- and 2-bit corruptions rejected and
+# every command-loss stop at rest within the timeout plus the deceleration
+# time. Each check is one test in $RESULTS.
+set -uo pipefail
+bin=$1
+out=$2
+here=$(dirname "$0")
+py=.venv/bin/python
+[ -x "$py" ] || py=python3
+results=${RESULTS:-build/test-results.tsv}
+seeds=${CAMPAIGN_TEST_SEEDS:-}
+rm -rf "$out"; mkdir -p "$out"
+pass=0; fail=0
+check() {  # check NAME COMMAND...
+  local name=$1; shift
+  if "$@" >"$out/$name.txt" 2>&1; then
+    pass=$((pass + 1)); printf '  %-6s %-10s %s\n' ok campaign "$name"
+    printf 'campaign-cli\t%s\t1\t0\n' "$name" >>"$results"
+  else
+    fail=$((fail + 1)); printf '  %-6s %-10s %s (see %s)\n' FAIL campaign "$name" "$out/$name.txt"
+    sed 's/^/         /' "$out/$name.txt" | tail -8
+    printf 'campaign-cli\t%s\t0\t1\n' "$name" >>"$results"
+  fi
+}
+
+bad() {  # bad FILE EXPECTED_TEXT: one line, file:line:column, exit 2
+  local f=$here/bad/$1
+  "$bin" campaign "$f" --out "$out/bad" >"$out/bad.out" 2>"$out/bad.err"; local rc=$?
+  cat "$out/bad.err"
+  [ "$rc" -eq 2 ] || { echo "exit $rc, expected 2"; return 1; }
+  [ "$(wc -l <"$out/bad.err")" -eq 1 ] || { echo "expected exactly one error line"; return 1; }
+  grep -Eq "^[^:]+:[0-9]+:[0-9]+: " "$out/bad.err" || { echo "no file:line:column"; return 1; }
+  grep -q "$2" "$out/bad.err" || { echo "missing '$2'"; return 1; }
+}
+check bad_unknown_key_is_named_with_its_position bad unknown_key.yaml "unknown_key.yaml:3:1: .*jobs"
+check bad_fault_key_uses_the_scenario_fault_schema bad fault_key.yaml "fault_key.yaml:8:35: .*when"
+check bad_fault_window_needs_two_numbers bad window.yaml "window.yaml:4:"
+check missing_manoeuvre_scenario_is_reported bad no_scenario.yaml "no_such_scenario.yaml"
+usage() { "$bin" campaign --help | grep -q -- "--jobs N" && ! "$bin" campaign 2>/dev/null && ! "$bin" campaign x.yaml --jobs 0 2>/dev/null; }
+check help_and_bad_usage usage
+
+"$bin" campaign "$here/small.yaml" --jobs 1 --out "$out/j1" >"$out/j1.txt" 2>&1; rc1=$?
+"$bin" campaign "$here/small.yaml" --jobs 2 --out "$out/j2" >"$out/j2.txt" 2>&1; rc2=$?
+check small_campaign_is_safe test "$rc1" -eq 0 -a "$rc2" -eq 0
+check jobs_1_and_jobs_2_give_identical_csv cmp "$out/j1/campaign.csv" "$out/j2/campaign.csv"
+rows() { [ "$(wc -l <"$out/j1/campaign.csv")" -eq 13 ] && grep -q "<h2>Rule</h2>" "$out/j1/campaign.html" &&
+         "$py" -c "import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d['episodes_total']==12 else 1)" "$out/j1/campaign.json"; }
+check outputs_hold_every_episode_and_the_rule rows
+only() { "$bin" campaign "$here/small.yaml" --jobs 2 --seeds 1 --only corrupt_2bit --out "$out/only" &&
+         [ "$(wc -l <"$out/only/campaign.csv")" -eq 4 ] && ! "$bin" campaign "$here/small.yaml" --only nope --out "$out/nope"; }
+check only_and_seeds_select_episodes only
+
+shipped() {
+  local args=(campaign sil/campaigns/fault_tolerance.yaml --out "$out/shipped")
+  [ -n "$seeds" ] && args+=(--seeds "$seeds")
+  "$bin" "${args[@]}" || return 1
+  "$py" - "$out/shipped/campaign.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+cls = {c["class"]: c for c in d["classes"]}
+ok = True
+def need(cond, what):
+    global ok
+    if not cond:
+        print("FAIL:", what); ok = False
+need(len(cls) >= 16, "at least 16 classes, got %d" % len(cls))
+need(len(d["classes"][0]["per_manoeuvre"]) >= 3, "at least 3 manoeuvres")
+need(d["unsafe_total"] == 0, "unsafe episodes: %d" % d["unsafe_total"])
+for k in ("corrupt_1bit", "corrupt_2bit"):
+    c = cls[k]
+    need(c["frames_corrupted"] > 0 and c["rejected_crc"] == c["frames_corrupted"],
+         "%s: %d corrupted, %d rejected by the CRC" % (k, c["frames_corrupted"], c["rejected_crc"]))
+# Command loss: every wheel at rest (below 0.005 rad/s) within the timeout plus the
+# deceleration time: 0.3 s heartbeat timeout (the command timeout, 0.2 s, is shorter)
+# + 0.24 rad/s / 0.5 rad/s^2 = 0.78 s for the straight drive and the crab; the point
+# turn's fastest wheels turn at 0.386 rad/s: 0.3 + 0.77 = 1.07 s; + 50 ms for the
+# drive controller's lag behind its ramp (measured: 0.76 s and 1.098 s).
+bound = {"straight": 0.83, "crab": 0.83, "point_turn": 1.12}
+for k in ("cmd_loss_all", "hb_loss"):
+    for m in cls[k]["per_manoeuvre"]:
+        r = m["rest_after_fault_max_s"]
+        need(r is not None and r <= bound[m["manoeuvre"]], "%s %s: at rest after %s s" % (k, m["manoeuvre"], r))
+print("classes", len(cls), "episodes", d["episodes_total"], "unsafe", d["unsafe_total"], "wall_s", d["wall_s"])
+sys.exit(0 if ok else 1)
+PY
+}
+check shipped_campaign_every_episode_safe shipped
+
+crc() {  # the 3-8 bit measurement: a rate near 100 %, and every unsafe episode an accepted frame (d)
+  "$bin" campaign sil/campaigns/crc_escape.yaml --seeds 3 --out "$out/crc"; local rc=$?
+  [ "$rc" -le 1 ] || return 1
+  "$py" - "$out/crc/campaign.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+ok = True
+for c in d["classes"]:
+    rate = c["rejected_crc"] / c["frames_corrupted"]
+    print("%s: %d corrupted, %d rejected by the CRC (%.3f %%)" % (c["class"], c["frames_corrupted"], c["rejected_crc"], 100 * rate))
+    ok = ok and c["frames_corrupted"] > 1000 and 0.98 <= rate <= 1.0
+for e in d["episodes"]:
+    if not e["safe"] and not e["reason"].startswith("(d)"):
+        print("unexpected unsafe episode:", e["class"], e["manoeuvre"], e["seed"], e["reason"]); ok = False
+sys.exit(0 if ok else 1)
+PY
+}
+check crc_escape_measures_3_to_8_bit_rejection crc
+
+echo "  campaign CLI: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]
