@@ -3,7 +3,7 @@
 # The signal tables are host data: compiled as host code, with sil/src for dbc_meta.h.
 $(B)/obj/can_db/generated/%_meta.o: CFLAGS_X = $(HOST_CFLAGS)
 
-SIL_LIB_SRC := sil/src/sil_frame.c sil/src/can_timing.c sil/src/bus_sim.c sil/src/canlog.c \
+SIL_LIB_SRC := sil/src/sil_frame.c sil/src/can_timing.c sil/src/bus_sim.c sil/src/canlog.c sil/src/csv_num.c \
                sil/src/can_port_bus_sim.c sil/src/dbc_meta.c sil/src/ade_filters.c \
                can_db/generated/flight_meta.c can_db/generated/sil_io_meta.c
 LIB_SIL := $(B)/lib/libsil.a

@@ -224,6 +224,20 @@ int plant_create(const rover_config_t *cfg, const plant_terrain_t *terrain,
 
 /* Advances by dt_s (a positive integer multiple of opt.step_s, within 1e-9 s)
  * holding cmd constant, then samples the sensors. cmd NULL = all bridges off.
+ *
+ * Half-step sampling: dt_s may also be exactly opt.step_s / 2 (the SIL's 1 ms
+ * tick with a 2 ms ODE step). Then every other call integrates one ODE step
+ * with that call's cmd, held for the whole step (the next call's cmd is not
+ * used), and reports the state half-way: joint angles (steering, axle, bogie
+ * pivots) the mean of the step's start and end, which for ODE's semi-implicit
+ * Euler (θ' = θ + h·ω') is θ + ω'·h/2, on the integrator's path (to about 1e-5
+ * of the step: ODE measures angles from the body frames); rates,
+ * currents, torques and temperature those of the step. The call after reports
+ * the end of the step. Sensors are sampled (and their noise drawn) at every
+ * call, so an encoder advances by ω'·h/2 at each call instead of 0 and ω'·h.
+ * plant_truth's body pose, CM and contacts are the ODE state's, i.e. at the
+ * end of the step also after the half-way call. A whole-step dt between the two
+ * calls of a pair is PLANT_EARG (ODE is half a step ahead of time_s).
  * PLANT_EARG (nothing simulated) for a negative, NaN or infinite current, a
  * direction or enable other than 0/1, or a bad dt; PLANT_EUNSTABLE if the
  * simulation blew up. */

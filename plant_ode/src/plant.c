@@ -434,6 +434,38 @@ static bool state_finite(const plant_t *p)
     return ok;
 }
 
+static void one_step(plant_t *p, const plant_command_t *cmd)
+{
+    apply_actuators(p, cmd);
+    world_step(p);
+    unwrap_wheels(p);
+    heat(p, p->opt.step_s);
+}
+
+/* Half-step sampling (plant.h): the first call of a pair steps ODE and reports
+ * the joint angles half-way, the second reports the end of the step. */
+static void half_step(plant_t *p, const plant_command_t *cmd, double dt_s)
+{
+    p->time_s += dt_s;
+    if (p->half_pending) {
+        p->half_pending = false;
+        plant_update_truth(p);
+        return;
+    }
+    const plant_truth_t start = p->truth; /* the end of the last step: exact */
+    one_step(p, cmd);
+    p->half_pending = true;
+    plant_update_truth(p);
+    plant_truth_t *t = &p->truth;
+    for (int b = 0; b < N_BOGIES; b++) {
+        t->bogie_angle_rad[b] = 0.5 * (start.bogie_angle_rad[b] + t->bogie_angle_rad[b]);
+    }
+    for (int w = 0; w < PLANT_WHEELS; w++) {
+        t->steer_angle_rad[w] = 0.5 * (start.steer_angle_rad[w] + t->steer_angle_rad[w]);
+        t->wheel_angle_rad[w] = 0.5 * (start.wheel_angle_rad[w] + t->wheel_angle_rad[w]);
+    }
+}
+
 int plant_step(plant_t *p, const plant_command_t *cmd, double dt_s, char *err, size_t errlen)
 {
     if (p == NULL) {
@@ -444,12 +476,18 @@ int plant_step(plant_t *p, const plant_command_t *cmd, double dt_s, char *err, s
         memset(&off, 0, sizeof off);
         cmd = &off;
     }
+    const bool half = isfinite(dt_s) && fabs(2.0 * dt_s - p->opt.step_s) <= 1e-12;
     double n_real = dt_s / p->opt.step_s;
     double n_round = round(n_real);
-    if (!isfinite(dt_s) || n_round < 1.0 || n_round > 1e7 ||
-        fabs(n_round * p->opt.step_s - dt_s) > 1e-9) {
+    if (!half && (!isfinite(dt_s) || n_round < 1.0 || n_round > 1e7 ||
+                  fabs(n_round * p->opt.step_s - dt_s) > 1e-9)) {
         return plant_fail(err, errlen, PLANT_EARG, "plant: dt %g s is not a positive multiple of %g s",
                     dt_s, p->opt.step_s);
+    }
+    if (!half && p->half_pending) {
+        return plant_fail(err, errlen, PLANT_EARG,
+                          "plant: dt %g s after a half step: ODE is half a step ahead, step %g s first",
+                          dt_s, 0.5 * p->opt.step_s);
     }
     for (int w = 0; w < PLANT_WHEELS; w++) {
         if (actuator_check_command(&cmd->drive[w]) != PLANT_OK ||
@@ -460,20 +498,23 @@ int plant_step(plant_t *p, const plant_command_t *cmd, double dt_s, char *err, s
                         w);
         }
     }
-    long n = (long)n_round;
-    for (long k = 0; k < n; k++) {
-        apply_actuators(p, cmd);
-        world_step(p);
-        unwrap_wheels(p);
-        heat(p, p->opt.step_s);
-        p->time_s += p->opt.step_s;
+    if (half) {
+        half_step(p, cmd, dt_s);
+    } else {
+        long n = (long)n_round;
+        for (long k = 0; k < n; k++) {
+            one_step(p, cmd);
+            p->time_s += p->opt.step_s;
+        }
     }
     if (!state_finite(p)) {
         return plant_fail(err, errlen, PLANT_EUNSTABLE, "plant: simulation became non-finite at t = %g s",
                     p->time_s);
     }
-    plant_update_truth(p);
-    sensors_sample(&p->cfg, &p->truth, p->wheel_angle_rad, &p->rng, &p->sensors);
+    if (!half) {
+        plant_update_truth(p);
+    }
+    sensors_sample(&p->cfg, &p->truth, p->truth.wheel_angle_rad, &p->rng, &p->sensors);
     plant_faults_sensors(p);
     return PLANT_OK;
 }

@@ -47,6 +47,7 @@ struct plant {
     plant_truth_t truth;
     plant_sensors_t sensors;
     plant_faults_t faults;            /* injected faults (plant_faults.c) */
+    bool half_pending;                /* half-step sampling: ODE is 1/2 step ahead of time_s */
 };
 
 /* Which bogie carries wheel w. */

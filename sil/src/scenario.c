@@ -28,12 +28,14 @@ static int parse_rates(const ydoc_t *doc, const ydoc_node_t *m, scenario_t *sc, 
     if (rc == 0) rc = ydoc_opt_long(doc, m, "heartbeat_period_ms", 1, 1000, 100, &hb, err, errlen);
     if (rc == 0) rc = ydoc_opt_long(doc, m, "record_period_ms", 1, 10000, 10, &rec, err, errlen);
     if (rc == 0) rc = ydoc_opt_long(doc, m, "quickstep_iterations", 1, 1000, iters, &iters, err, errlen);
-    if (rc == 0) rc = ydoc_opt_double(doc, m, "plant_step_ms", 0.05, 1.0, 1.0, &step_ms, err, errlen);
+    if (rc == 0) rc = ydoc_opt_double(doc, m, "plant_step_ms", 0.05, 2.0, 1.0, &step_ms, err, errlen);
     if (rc == 0) {
+        /* 2 ms: one ODE step per two ticks, half-way samples between (plant.h) */
         const double sub = 1.0 / step_ms;
-        if (fabs(sub - round(sub)) > 1e-9) {
+        if (step_ms != 2.0 && fabs(sub - round(sub)) > 1e-9) {
             return ydoc_error(doc, ydoc_find(m, "plant_step_ms"), false, YDOC_ERANGE, err, errlen,
-                              "'rates.plant_step_ms' must divide 1 ms (1, 0.5, 0.25, ...), got %g", step_ms);
+                              "'rates.plant_step_ms' must divide 1 ms (1, 0.5, 0.25, ...) or be 2, got %g",
+                              step_ms);
         }
     }
     sc->obc_period_ms = (uint32_t)obc;

@@ -16,7 +16,9 @@
  *   rates:                          optional
  *     obc_period_ms: 50             OBC sequencer and axis command period
  *     heartbeat_period_ms: 100
- *     plant_step_ms: 1              ODE step; the plant runs 1 ms / plant_step_ms sub-steps
+ *     plant_step_ms: 1              ODE step; the plant runs 1 ms / plant_step_ms sub-steps,
+ *                                   or 2: one ODE step per two ticks, the tick between sampled
+ *                                   half-way (plant.h, half-step sampling)
  *     record_period_ms: 10          signals.csv sample period (multiple of 1 ms)
  *     quickstep_iterations: 5        default: the plant's (plant_options_default)
  *   terrain:                        optional (default flat, mu 0.8)

@@ -1,6 +1,8 @@
 /* signals.c — in-memory signal table with a streaming CSV copy; see signals.h. */
 #include "signals.h"
 
+#include "csv_num.h"
+
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
@@ -37,18 +39,62 @@ int sig_open(sig_table_t *t, const char *csv_path)
     return ferror(t->csv) ? fail(t) : 0;
 }
 
-static void write_row(FILE *f, const sig_row_t *r)
+/* One row: 1 time column, 11 pose columns, 6 per wheel, the sequencer state. */
+#define ROW_NUMS (1 + 11 + 6 * SIG_WHEELS)
+#define ROW_MAX (ROW_NUMS * (CSV_NUM_MAX + 1) + 16)
+
+/* What "%d" writes. */
+static size_t put_int(char *out, int v)
+{
+    char d[12];
+    int nd = 0;
+    size_t k = 0;
+    unsigned int u = (unsigned int)v;
+    if (v < 0) {
+        out[k++] = '-';
+        u = 0u - u;
+    }
+    do {
+        d[nd++] = (char)('0' + (int)(u % 10u));
+        u /= 10u;
+    } while (u != 0u);
+    while (nd > 0) {
+        out[k++] = d[--nd];
+    }
+    return k;
+}
+
+static size_t put_g9(char *line, size_t k, double v)
+{
+    line[k++] = ',';
+    return k + csv_num_g9(line + k, v);
+}
+
+static int write_row(FILE *f, const sig_row_t *r)
 {
     /* %.9g keeps every float32-derived value exact and doubles to ~1e-9: enough
-     * for plots and checks, and byte-identical run after run. */
-    fprintf(f, "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", r->t_s, r->x_m, r->y_m,
-            r->z_m, r->heading_rad, r->roll_rad, r->pitch_rad, r->cm_x_m, r->cm_y_m,
-            r->bogie_rad[0], r->bogie_rad[1], r->bogie_rad[2]);
-    for (int w = 0; w < SIG_WHEELS; w++) {
-        fprintf(f, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", r->steer_rad[w], r->steer_ref_rad[w],
-                r->rate_radps[w], r->rate_ref_radps[w], r->drv_current_a[w], r->str_current_a[w]);
+     * for plots and checks, and byte-identical run after run. csv_num writes
+     * exactly printf's "%.6f" / "%.9g" (csv_num.h), in a tenth of its time. */
+    char line[ROW_MAX];
+    size_t k = csv_num_f6(line, r->t_s);
+    const double pose[11] = { r->x_m,     r->y_m,        r->z_m,        r->heading_rad,
+                              r->roll_rad, r->pitch_rad, r->cm_x_m,     r->cm_y_m,
+                              r->bogie_rad[0], r->bogie_rad[1], r->bogie_rad[2] };
+    for (int i = 0; i < 11; i++) {
+        k = put_g9(line, k, pose[i]);
     }
-    fprintf(f, ",%d\n", r->seq_state);
+    for (int w = 0; w < SIG_WHEELS; w++) {
+        k = put_g9(line, k, r->steer_rad[w]);
+        k = put_g9(line, k, r->steer_ref_rad[w]);
+        k = put_g9(line, k, r->rate_radps[w]);
+        k = put_g9(line, k, r->rate_ref_radps[w]);
+        k = put_g9(line, k, r->drv_current_a[w]);
+        k = put_g9(line, k, r->str_current_a[w]);
+    }
+    line[k++] = ',';
+    k += put_int(line + k, r->seq_state);
+    line[k++] = '\n';
+    return fwrite_unlocked(line, 1, k, f) == k ? 0 : -1;
 }
 
 int sig_append(sig_table_t *t, const sig_row_t *row)
@@ -64,8 +110,7 @@ int sig_append(sig_table_t *t, const sig_row_t *row)
     }
     t->rows[t->n++] = *row;
     if (t->csv && !t->error) {
-        write_row(t->csv, row);
-        if (ferror(t->csv)) {
+        if (write_row(t->csv, row) != 0 || ferror(t->csv)) {
             return fail(t);
         }
     }

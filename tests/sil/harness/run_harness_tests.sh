@@ -87,6 +87,7 @@ check negative_duration_is_rejected_with_its_position bad negative_duration.yaml
 check command_after_the_end_is_rejected_with_its_position bad command_after_end.yaml "7.5"
 check unknown_manoeuvre_is_rejected_with_its_position bad unknown_manoeuvre.yaml "moonwalk"
 check unknown_expectation_kind_is_rejected_with_its_position bad unknown_expectation.yaml "happiness"
+check plant_step_not_dividing_1ms_nor_2ms_is_rejected bad plant_step_1_5ms.yaml "or be 2"
 usage() { "$bin" --help | grep -q "ade-sil run" && ! "$bin" frobnicate 2>/dev/null; }
 check help_and_unknown_command usage
 
