@@ -1,10 +1,11 @@
-# The shipped fault campaign of issue #7: 19 fault classes x 3 IVBB manoeuvres
-# x 20 seeds = 1140 episodes of 12 s each. Every fault starts at a seeded time
+# The shipped fault campaign of issue #7: 28 fault classes x 3 IVBB manoeuvres
+# x 20 seeds = 1680 episodes of 12 s each. Every fault starts at a seeded time
 # in the manoeuvre's fault window (when the wheels are at speed) and lasts
 # 3 s, so each episode also shows the recovery. The verdict is the safety
 # rule (sil/campaigns/README.md), not the manoeuvres' own results. Corruption
 # of 3 to 8 bits, which a CRC-8 does not always catch, is measured by
-# crc_escape.yaml (those episodes are expected to include unsafe ones).
+# crc_escape.yaml (those episodes are expected to include unsafe ones); a
+# stuck drive encoder, still unsafe, is in open_findings.yaml.
 #
 # Identifiers (can_db/flight.dbc, sil_io.dbc): OBC_HEARTBEAT 0x080, axis
 # commands CMD_DRV_FL/ML/RL 0x100-0x102, CMD_STR_FL/ML/RL 0x103-0x105 (ADE-L)
@@ -24,7 +25,7 @@ classes:
     faults: [{kind: drop, bus: flight, source: obc, duration_s: 3}]
   - name: hb_loss
     description: the OBC heartbeat only cut for 3 s (axis commands still arrive)
-    faults: [{kind: drop, bus: flight, source: obc, id: 0x080, duration_s: 3}]
+    faults: [{kind: heartbeat_loss, duration_s: 3}]
   - name: cmd_loss_drv_fl
     description: every CMD_DRV_FL cut for 3 s (one axis loses its commands)
     faults: [{kind: drop, bus: flight, source: obc, id: 0x100, duration_s: 3}]
@@ -78,3 +79,32 @@ classes:
   - name: io_motor_drop_50
     description: 50 % of MOTOR_L / MOTOR_R frames lost
     faults: [{kind: drop, bus: io, id: 0x030, id_mask: 0x7FE, probability: 0.5, duration_s: 3}]
+  # ---- ordering, babbling, bus-off, node reset
+  - name: reorder_cmd_20
+    description: 20 % of the axis commands swapped with the next one of the OBC
+    faults: [{kind: reorder, bus: flight, source: obc, id: 0x100, id_mask: 0x7E0, probability: 0.2, duration_s: 3}]
+  - name: babble_1s
+    description: a node sends id 0x000 back to back for 1 s (the flight bus is blocked)
+    faults: [{kind: babble, bus: flight, duration_s: 1}]
+  - name: bus_off_ade_r
+    description: ADE-R bus-off for 1 s, then the CAN recovery
+    faults: [{kind: bus_off, target: ade_r, duration_s: 1}]
+  - name: bus_off_obc
+    description: the OBC bus-off for 1 s, then the CAN recovery
+    faults: [{kind: bus_off, target: obc, duration_s: 1}]
+  - name: node_reset_ade_l
+    description: ADE-L power-cycled (10 ms in reset) in the middle of the manoeuvre
+    faults: [{kind: node_reset, target: ade_l}]
+  # ---- plant-side sensor and actuator faults
+  - name: pot_open_fr
+    description: FR steering potentiometer open (reads 0 counts)
+    faults: [{kind: pot_open, wheel: FR, duration_s: 3}]
+  - name: pot_short_ml
+    description: ML steering potentiometer shorted to supply (full scale)
+    faults: [{kind: pot_short, wheel: ML, duration_s: 3}]
+  - name: motor_stalled_mr
+    description: MR drive motor seized
+    faults: [{kind: motor_stalled, wheel: MR, axis: drive, duration_s: 3}]
+  - name: steer_jammed_rl
+    description: RL steering jammed at its angle
+    faults: [{kind: steer_jammed, wheel: RL, duration_s: 3}]
