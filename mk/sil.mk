@@ -5,6 +5,7 @@ $(B)/obj/can_db/generated/%_meta.o: CFLAGS_X = $(HOST_CFLAGS)
 
 SIL_LIB_SRC := sil/src/sil_frame.c sil/src/can_timing.c sil/src/bus_sim.c sil/src/canlog.c \
                sil/src/can_port_bus_sim.c sil/src/dbc_meta.c sil/src/ade_filters.c \
+               sil/src/ade_tm_watch.c \
                can_db/generated/flight_meta.c can_db/generated/sil_io_meta.c
 LIB_SIL := $(B)/lib/libsil.a
 $(LIB_SIL): $(call obj,$(SIL_LIB_SRC))
@@ -27,7 +28,7 @@ TEST_TARGETS += test-sil
 
 # ---------------------------------------------------------------- harness
 HARNESS_SRC := sil/src/harness.c sil/src/scenario.c sil/src/expect.c sil/src/signals.c sil/src/fault_inject.c \
-               sil/src/json_out.c firmware/port/sil/ade_port_sil.c
+               sil/src/json_out.c sil/src/summary_tm.c firmware/port/sil/ade_port_sil.c
 LIB_HARNESS := $(B)/lib/libharness.a
 $(LIB_HARNESS): $(call obj,$(HARNESS_SRC))
 

@@ -2,7 +2,7 @@
 # and the microVM test of the multi-process SIL over vcan.
 #
 #   make ade-fw       build/bin/ade-fw (one ADE on two SocketCAN interfaces)
-#   make test-vcan-full  the same plus M4 and M2 byte-identical over vcan (~15 min)
+#   make test-vcan-full  the full set with its own results file (as make test-vcan's default)
 #   make test-vcan    (in make test; VCAN_TESTS=ci for the quick subset) host checks of the SocketCAN code (clear errors without CAN),
 #                     then the microVM test (tests/vcan/run_vcan_tests.sh): builds an
 #                     initramfs with Debian's kernel, boots it under qemu (TCG),
@@ -14,7 +14,7 @@
 # SocketCAN port joins libsil.a (the archive rule takes every prerequisite),
 # which obc-emu and ade-sil already link.
 
-$(LIB_SIL): $(call obj,sil/src/bus_socketcan.c sil/src/harness_vcan.c)
+$(LIB_SIL): $(call obj,sil/src/bus_socketcan.c sil/src/harness_vcan.c sil/src/harness_rt.c)
 
 # The Linux port is firmware (strict flags) that talks to the host transport.
 $(B)/obj/firmware/port/linux/%.o: CFLAGS_X = $(FW_CFLAGS) -Isil/src
@@ -41,12 +41,13 @@ VCAN_OUT := $(B)/vcan
 
 # The VM script writes one record per check itself (and a "skip" record when
 # the VM cannot be built here), so it is not wrapped in run_check.sh.
-# make test runs the full set (issue: M2 and M4 byte-identical over vcan inside the
-# VM, about 15 minutes under TCG); VCAN_TESTS=ci gives the few-minute subset.
+# make test runs the full set (issue #6: M2 and M4 byte-identical over vcan, frames
+# injected while M4 runs, the four-process real-time M4 for 20 s; tens of minutes
+# under TCG, see sil/vm/README.md); VCAN_TESTS=ci gives the few-minute subset.
 VCAN_TESTS ?= full
 test-vcan: $(ADE_FW_BIN) $(ADE_SIL_BIN) $(OBC_BIN) $(VCAN_TEST_BINS)
 	@scripts/run_tests.sh vcan-host $(VCAN_TEST_BINS)
-	@PY=$(PY) VCAN_VM_TIMEOUT_S=2400 tests/vcan/run_vcan_tests.sh $(B) $(VCAN_OUT) $(VCAN_TESTS)
+	@PY=$(PY) VCAN_VM_TIMEOUT_S=3600 tests/vcan/run_vcan_tests.sh $(B) $(VCAN_OUT) $(VCAN_TESTS)
 
 # Not in make test (about 15 minutes under TCG): adds the M4 and M2 validation
 # runs, in-process and over vcan, byte-identical.
@@ -54,7 +55,7 @@ test-vcan: $(ADE_FW_BIN) $(ADE_SIL_BIN) $(OBC_BIN) $(VCAN_TEST_BINS)
 test-vcan-full: $(ADE_FW_BIN) $(ADE_SIL_BIN) $(OBC_BIN) $(VCAN_TEST_BINS)
 	@mkdir -p build; rm -f $(RESULTS)
 	@scripts/run_tests.sh vcan-host $(VCAN_TEST_BINS)
-	@PY=$(PY) VCAN_VM_TIMEOUT_S=2400 tests/vcan/run_vcan_tests.sh $(B) $(B)/vcan-full full; rc=$$?; \
+	@PY=$(PY) VCAN_VM_TIMEOUT_S=3600 tests/vcan/run_vcan_tests.sh $(B) $(B)/vcan-full full; rc=$$?; \
 	  scripts/test_summary.sh $(RESULTS); s=$$?; [ $$rc -eq 0 ] && [ $$s -eq 0 ]
 
 TEST_TARGETS += test-vcan

@@ -21,8 +21,9 @@ static void on_signal(int sig)
 static void usage(FILE *fp)
 {
     fputs("usage: ade-sil run <scenario.yaml> [--out DIR] [--seed N] [--no-report] [--quiet]\n"
-          "                   [--slow-us N] [--bus sim|vcan [--flight IF] [--io IF]\n"
-          "                   [--external-ade] [--ade-fw PATH] [--realtime] [--motor-timeout-ms N]]\n"
+          "                   [--slow-us N] [--duration-s S] [--bus sim|vcan [--flight IF] [--io IF]\n"
+          "                   [--external-ade] [--ade-fw PATH] [--realtime] [--motor-timeout-ms N]\n"
+          "                   [--external-obc]]\n"
           "       ade-sil suite <dir | scenario.yaml ...> [--out DIR] [--no-report]\n"
           "       ade-sil --help | --version\n"
           "\n"
@@ -38,6 +39,8 @@ static void usage(FILE *fp)
           "           --no-report   skip the plots and report.html (Python tools)\n"
           "           --quiet       no expectation table on stdout\n"
           "           --slow-us N   sleep N microseconds per 1 ms tick (results must not change)\n"
+          "           --duration-s S  run S seconds instead of the scenario's duration_s (the\n"
+          "                         expectations are then evaluated on the shorter run)\n"
           "           --bus vcan    run the two ADEs as ade-fw processes over SocketCAN (default\n"
           "                         --bus sim: in-process). The harness mirrors both buses in\n"
           "                         its bus model, so the logs equal the in-process run's.\n"
@@ -47,7 +50,17 @@ static void usage(FILE *fp)
           "           --ade-fw PATH the ade-fw to spawn (default: next to ade-sil)\n"
           "           --realtime    step the plant at wall-clock speed (1 tick per ms)\n"
           "           --motor-timeout-ms N  wait this long for an ADE's MOTOR frame before\n"
-          "                         counting a deadline miss (default 2000)\n"
+          "                         counting a deadline miss (default 2000; with --external-obc:\n"
+          "                         the age of the latest MOTOR frame at which that side's\n"
+          "                         bridges are switched off, default 100)\n"
+          "           --external-obc  with --realtime and --external-ade: the harness is only the\n"
+          "                         rover (hardware-in-the-loop style). Every wall-clock ms it sends\n"
+          "                         SENSORS_L/R on IF (io), steps the plant with the latest MOTOR\n"
+          "                         frame of each side and logs every frame of both interfaces\n"
+          "                         with kernel timestamps. Start two 'ade-fw --realtime' first,\n"
+          "                         then this, then 'obc-emu --can IF --scenario <scenario.yaml>'\n"
+          "                         when it prints its first tick. The summary reports each ADE's\n"
+          "                         overruns and worst step (ADE_STATUS) and the late ticks.\n"
           "suite    every *.yaml of a folder, or the files given; one folder per run under\n"
           "         DIR (default out/suite), then a table of all runs.\n"
           "\n"
@@ -82,6 +95,9 @@ static int exit_code(harness_status_t st)
     }
 }
 
+/* --duration-s: > 0 replaces the scenario's duration_s (plant and OBC alike). */
+static double g_duration_s;
+
 static harness_status_t run_one(const char *path, const harness_options_t *opt, harness_result_t *res)
 {
     scenario_t *sc = calloc(1, sizeof(*sc));
@@ -96,6 +112,10 @@ static harness_status_t run_one(const char *path, const harness_options_t *opt, 
         memset(res, 0, sizeof(*res));
         return res->status = HARNESS_ERROR;
     }
+    if (g_duration_s > 0) {
+        sc->duration_s = g_duration_s;
+        sc->script.duration_s = g_duration_s;
+    }
     const harness_status_t st = harness_run(sc, opt, res, err, sizeof err);
     if (st == HARNESS_ERROR) {
         fprintf(stderr, "ade-sil: %s\n", err);
@@ -103,6 +123,29 @@ static harness_status_t run_one(const char *path, const harness_options_t *opt, 
     scenario_free(sc);
     free(sc);
     return st;
+}
+
+/* --bus vcan: what the ADEs reported in ADE_STATUS (and, in real time, the harness's own late ticks). */
+static void print_ade_timing(const harness_result_t *res, bool realtime)
+{
+    for (int s = 0; s < 2; s++) {
+        const ade_tm_side_t *t = &res->ade_tm[s];
+        char worst[64];
+        ade_tm_format_worst_step(t, worst, sizeof worst);
+        if (t->status_frames) {
+            printf("  ADE-%c (ADE_STATUS): overruns %u%s, worst step %s\n", s ? 'R' : 'L', (unsigned)t->overruns,
+                   t->overruns >= 65535u ? " (saturated)" : "", worst);
+        } else {
+            printf("  ADE-%c: %s\n", s ? 'R' : 'L', worst);
+        }
+    }
+    if (realtime) {
+        printf("  ade-sil: %llu late ticks (started > 1 ms late)", (unsigned long long)res->late_ticks);
+        if (res->worst_lag_us > 0) {
+            printf(", worst lag %.1f ms", res->worst_lag_us * 1e-3);
+        }
+        printf("\n");
+    }
 }
 
 static int parse_u64(const char *s, unsigned long long *out)
@@ -184,6 +227,16 @@ int main(int argc, char **argv)
                 return 2;
             }
             vopt.motor_timeout_ms = (uint32_t)v;
+        } else if (!strcmp(a, "--duration-s") && i + 1 < argc) {
+            char *end;
+            const double d = strtod(argv[++i], &end);
+            if (end == argv[i] || *end || !(d >= 0.001 && d <= 86400.0)) {
+                fprintf(stderr, "ade-sil: --duration-s needs seconds in [0.001, 86400], got '%s'\n", argv[i]);
+                return 2;
+            }
+            g_duration_s = d;
+        } else if (!strcmp(a, "--external-obc")) {
+            vopt.external_obc = true;
         } else if (!strcmp(a, "--external-ade")) {
             vopt.external_ade = true;
         } else if (!strcmp(a, "--realtime")) {
@@ -203,9 +256,14 @@ int main(int argc, char **argv)
         }
     }
     if (!bus_vcan && (vopt.flight_if || vopt.io_if || vopt.ade_fw_path || vopt.external_ade || vopt.realtime ||
-                      vopt.motor_timeout_ms)) {
-        fprintf(stderr, "ade-sil: --flight, --io, --ade-fw, --external-ade, --realtime and --motor-timeout-ms "
-                        "need --bus vcan\n");
+                      vopt.motor_timeout_ms || vopt.external_obc)) {
+        fprintf(stderr, "ade-sil: --flight, --io, --ade-fw, --external-ade, --external-obc, --realtime and "
+                        "--motor-timeout-ms need --bus vcan\n");
+        return 2;
+    }
+    if (vopt.external_obc && (!vopt.realtime || !vopt.external_ade)) {
+        fprintf(stderr, "ade-sil: --external-obc (the plant only) needs --realtime and --external-ade: the ADEs "
+                        "are 'ade-fw --realtime' processes and the OBC is 'obc-emu --can'\n");
         return 2;
     }
     opt.vcan = bus_vcan ? &vopt : NULL;
@@ -230,6 +288,9 @@ int main(int argc, char **argv)
                    inputs[0], st == HARNESS_PASS ? "PASS" : st == HARNESS_FAIL ? "FAIL" : "INTERRUPTED",
                    res.expectations - res.failed, res.expectations, res.sim_s, res.wall_s, res.rtf,
                    res.flight_load_percent, out);
+            if (bus_vcan) {
+                print_ade_timing(&res, vopt.realtime);
+            }
         }
         free(inputs);
         return exit_code(st);

@@ -145,6 +145,7 @@ static int sc_recv(void *ctx, sil_frame_t *f, uint64_t t_ns, uint64_t *t_rx_ns)
         }
         f->len = cf.len > SIL_FRAME_MAX_DATA ? SIL_FRAME_MAX_DATA : cf.len;
         memcpy(f->data, cf.data, f->len);
+        s->rx_ts_ns = ts;
         if (ts) {
             if (!s->first_ts_ns) {
                 s->first_ts_ns = ts;
@@ -267,6 +268,16 @@ void can_socketcan_attach(can_port_t *port, can_socketcan_t *s, int fd, const ch
     port->send = sc_send;
     port->recv = sc_recv;
     port->ifname = s->ifname;
+}
+
+int can_socketcan_recv_own(can_socketcan_t *s, bool on, char *err, size_t errlen)
+{
+    const int v = on ? 1 : 0;
+    if (setsockopt(s->fd, SOL_CAN_RAW, CAN_RAW_RECV_OWN_MSGS, &v, sizeof v) != 0) {
+        snprintf(err, errlen, "%s: CAN_RAW_RECV_OWN_MSGS: %s", s->ifname, strerror(errno));
+        return -1;
+    }
+    return 0;
 }
 
 int can_socketcan_wait(const can_socketcan_t *s, int64_t timeout_us)

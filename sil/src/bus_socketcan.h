@@ -13,7 +13,8 @@
  * - Kernel drops: SO_RXQ_OVFL, the number of frames the kernel dropped on this
  *   socket's receive queue, is read from every received frame's ancillary data.
  * - Timestamps: SO_TIMESTAMPNS; the port keeps the kernel's first and last
- *   receive time (CLOCK_REALTIME) and prints the span in its statistics. recv
+ *   receive time (CLOCK_REALTIME) and prints the span in its statistics;
+ *   rx_ts_ns is the kernel time of the frame recv returned last (for logs). recv
  *   returns the caller's t_ns as the arrival time: every queued frame has
  *   arrived by then, and nodes compare arrival times with their own clock.
  * - Errors: open fails with one line that says what is wrong and what to do:
@@ -44,6 +45,7 @@ typedef struct {
     uint32_t error_classes;    /* OR of the CAN_ERR_* classes seen */
     uint32_t kernel_drops;     /* last SO_RXQ_OVFL value (cumulative in the kernel) */
     uint64_t first_ts_ns, last_ts_ns;
+    uint64_t rx_ts_ns;         /* kernel receive time (CLOCK_REALTIME) of the frame recv returned last, 0 if none */
     int last_errno;
 } can_socketcan_t;
 
@@ -57,6 +59,11 @@ int can_socketcan_open(can_port_t *port, can_socketcan_t *s, const char *ifname,
 /* Wraps a socket that is already open and carries struct can_frame / canfd_frame
  * datagrams (for tests: one end of an AF_UNIX datagram socketpair), as open would. */
 void can_socketcan_attach(can_port_t *port, can_socketcan_t *s, int fd, const char *name, bool fd_mode);
+
+/* Also receive the frames this socket sends (CAN_RAW_RECV_OWN_MSGS), so a
+ * node that logs "everything on the interface" logs its own frames with the
+ * kernel's timestamps too. 0, or -1 with one line in err. */
+int can_socketcan_recv_own(can_socketcan_t *s, bool on, char *err, size_t errlen);
 
 /* Waits up to timeout_us for a frame to be readable: 1 readable, 0 timeout, -1 error (EINTR too). */
 int can_socketcan_wait(const can_socketcan_t *s, int64_t timeout_us);

@@ -16,10 +16,12 @@
 #include "can_port.h"
 #include "canlog.h"
 #include "fault_inject.h"
+#include "harness_rt.h"
 #include "json_out.h"
 #include "obc_emu.h"
 #include "plant.h"
 #include "signals.h"
+#include "summary_tm.h"
 #include "sil_io.h"
 
 #define TICK_NS 1000000ull
@@ -56,6 +58,10 @@ typedef struct {
     struct vcan_pending { sil_frame_t f; uint64_t t_end_ns; } *pend;
     size_t pend_head, pend_n;
     uint64_t pend_overflow;
+    /* --external-obc: the plant-only real-time exchange (harness_rt.h). */
+    harness_rt_t *rt;
+    /* The ADEs' own ADE_STATUS / ADE_ERRORS, as seen on the flight bus (summary counters). */
+    ade_tm_watch_t tm;
 } run_t;
 
 #define VCAN_PENDING_MAX 4096u
@@ -132,12 +138,17 @@ static const char *out_path(run_t *r, const char *name)
     return r->path;
 }
 
-/* Observers: one per bus so that each line carries its interface name. */
+/* Observers: one per bus so that each line carries its interface name. The
+ * flight one also keeps the ADEs' status telemetry for the summary. */
 static void log_flight(void *ctx, int src, const sil_frame_t *f, uint64_t t_end_ns)
 {
     (void)src;
+    run_t *r = ctx;
     const int prev = prof_switch(PROF_LOG);
-    canlog_write(ctx, t_end_ns, "flight", f);
+    if (r->logs_open) {
+        canlog_write(&r->flight_log, t_end_ns, "flight", f);
+    }
+    ade_tm_watch_frame(&r->tm, f);
     prof_switch(prev);
 }
 
@@ -156,6 +167,7 @@ static void log_flight_vcan(void *ctx, int src, const sil_frame_t *f, uint64_t t
     if (r->logs_open) {
         canlog_write(&r->flight_log, t_end_ns, "flight", f);
     }
+    ade_tm_watch_frame(&r->tm, f);
     if (src != r->obc_sim.node) {
         return;
     }
@@ -403,8 +415,27 @@ static int step_ades_vcan(run_t *r, uint32_t tick, uint64_t horizon, char *err, 
     return rc;
 }
 
+/* --external-obc: no bus model between the nodes, the harness is the plant on the wire. */
+static int setup_plant_only(run_t *r, char *err, size_t errlen)
+{
+    if (r->sc->faults.count > 0) {
+        snprintf(err, errlen, "%s: faults: need the bus model, which --external-obc does not use "
+                 "(run this scenario without --external-obc)", r->sc->path);
+        return -1;
+    }
+    if (harness_rt_open(&r->rt, r->opt->vcan, r->logs_open ? &r->flight_log : NULL,
+                        r->logs_open ? &r->io_log : NULL, &r->tm, err, errlen) != 0) {
+        return -1;
+    }
+    r->plant_port = *harness_rt_io_port(r->rt);
+    return 0;
+}
+
 static int setup_vcan(run_t *r, char *err, size_t errlen)
 {
+    if (r->opt->vcan->external_obc) {
+        return setup_plant_only(r, err, errlen);
+    }
     r->pend = calloc(VCAN_PENDING_MAX, sizeof *r->pend);
     if (!r->pend) {
         snprintf(err, errlen, "out of memory");
@@ -417,6 +448,14 @@ static int setup_vcan(run_t *r, char *err, size_t errlen)
 /* End of a vcan run: the OBC frames the ADEs never stepped on still go out, so the wire has what the log has. */
 static void teardown_vcan(run_t *r)
 {
+    if (r->rt) {
+        FILE *fp = r->opt->out_dir ? fopen(out_path(r, "vcan.txt"), "w") : NULL;
+        harness_rt_close(r->rt, fp ? fp : stderr);
+        if (fp) {
+            fclose(fp);
+        }
+        r->rt = NULL;
+    }
     if (!r->vcan) {
         free(r->pend);
         return;
@@ -511,7 +550,6 @@ static int setup(run_t *r, char *err, size_t errlen)
             return -1;
         }
         r->logs_open = true;
-        sil_bus_set_observer(r->flight_bus, log_flight, &r->flight_log);
         sil_bus_set_observer(r->io_bus, log_io, &r->io_log);
         if (sig_open(&r->sig, out_path(r, "signals.csv")) != 0) {
             snprintf(err, errlen, "%s: %s", r->path, strerror(errno));
@@ -520,6 +558,7 @@ static int setup(run_t *r, char *err, size_t errlen)
     } else {
         sig_open(&r->sig, NULL);
     }
+    sil_bus_set_observer(r->flight_bus, log_flight, r);
     if (can_port_bus_sim_open(&r->plant_port, &r->plant_sim, r->io_bus, "plant") != 0 ||
         open_ade(r, &r->ade[0], ADE_SIDE_L) != 0 || open_ade(r, &r->ade[1], ADE_SIDE_R) != 0 ||
         can_port_bus_sim_open(&r->obc_port, &r->obc_sim, r->flight_bus, "obc") != 0) {
@@ -589,8 +628,10 @@ static void write_summary(run_t *r, harness_result_t *res, const expect_result_t
         json_key(&j, "error"); json_str(&j, error_text);
     }
     json_key(&j, "interrupted"); json_bool(&j, interrupted);
+    if (r->rt) {
+        summary_rt_json(&j, harness_rt_stats(r->rt));
+    }
     if (r->vcan) {
-        /* The ADE counters below are then those of the processes' logs (ade_fw_*.log), not of this one. */
         json_key(&j, "transport"); json_str(&j, r->opt->vcan->realtime ? "vcan-realtime" : "vcan");
         const harness_vcan_stats_t *vs = harness_vcan_stats(r->vcan);
         json_key(&j, "vcan_motor_timeouts"); json_int(&j, (int64_t)vs->motor_timeouts);
@@ -677,8 +718,16 @@ static void write_summary(run_t *r, harness_result_t *res, const expect_result_t
         json_key(&j, "fit_radius_m"); json_num(&j, fit_r);
     }
     for (int s = 0; s < 2; s++) {
-        const cmd_counters_t *c = ade_counters(&r->ade[s].port.ade);
         json_key(&j, s == 0 ? "ade_l" : "ade_r");
+        json_obj_open(&j);
+        summary_ade_tm_json(&j, &r->tm.side[s]);
+        if (r->opt->vcan) {
+            json_obj_close(&j);
+            continue; /* the ADEs are other processes: their own logs have the rest (ade_fw_*.log) */
+        }
+        /* In-process, the firmware's full 32-bit counters too (the telemetry saturates at 255). */
+        const cmd_counters_t *c = ade_counters(&r->ade[s].port.ade);
+        json_key(&j, "in_process");
         json_obj_open(&j);
         json_key(&j, "accepted"); json_int(&j, c->accepted);
         json_key(&j, "crc_errors"); json_int(&j, c->crc);
@@ -692,8 +741,9 @@ static void write_summary(run_t *r, harness_result_t *res, const expect_result_t
         json_key(&j, "steps"); json_int(&j, r->ade[s].port.steps);
         json_key(&j, "stale_sensor_ticks"); json_int(&j, r->ade[s].port.stale_sensor_ticks);
         json_obj_close(&j);
+        json_obj_close(&j);
     }
-    if (r->obc) {
+    if (r->obc && !r->rt) {
         const obc_counters_t *oc = obc_emu_counters(r->obc);
         json_key(&j, "obc");
         json_obj_open(&j);
@@ -777,6 +827,59 @@ static void teardown(run_t *r)
     sil_bus_destroy(r->io_bus);
 }
 
+static uint32_t motor_tick(const sil_frame_t *f)
+{
+    return f->len >= 4 ? (uint32_t)f->data[0] | (uint32_t)f->data[1] << 8 | (uint32_t)f->data[2] << 16 |
+                             (uint32_t)f->data[3] << 24
+                       : 0;
+}
+
+/*
+ * The tick loop of --external-obc (harness_rt.h): per wall-clock millisecond,
+ * the sensors out, the latest MOTOR frame of each side in (its own tick: the
+ * ADE's step count), a timed-out side's bridges off, 1 ms of plant.
+ */
+static harness_status_t loop_plant_only(run_t *r, uint64_t n_ticks, bool *interrupted, char *err, size_t errlen)
+{
+    const scenario_t *sc = r->sc;
+    for (uint64_t k = 0; k < n_ticks; k++) {
+        if (r->opt->stop && *r->opt->stop) {
+            *interrupted = true;
+            break;
+        }
+        prof_switch(PROF_OTHER);
+        harness_rt_wait_tick(r->rt, (uint32_t)k);
+        prof_switch(PROF_BUS);
+        send_sensors(r, (uint32_t)k, k * TICK_NS);
+        harness_rt_motor_t m[2];
+        if (harness_rt_collect(r->rt, m, err, errlen) != 0) {
+            return HARNESS_ERROR;
+        }
+        unsigned got = 0;
+        for (int s = 0; s < 2; s++) {
+            if (!m[s].timed_out) {
+                got |= take_motor(r, &m[s].frame, motor_tick(&m[s].frame));
+            }
+        }
+        if (got != 3u) {
+            r->deadline_misses++;
+            bridges_off(&r->cmd, (~got) & 3u);
+        }
+        char perr[256];
+        prof_switch(PROF_PLANT);
+        if (plant_step(r->plant, &r->cmd, 1e-3, perr, sizeof perr) != 0) {
+            snprintf(err, errlen, "%s: plant step failed at t = %.3f s: %s", sc->path, (double)k * 1e-3, perr);
+            return HARNESS_ERROR;
+        }
+        r->ticks = k + 1;
+        prof_switch(PROF_LOG);
+        if ((k + 1) % sc->record_period_ms == 0) {
+            record(r, (double)(k + 1) * 1e-3);
+        }
+    }
+    return HARNESS_PASS;
+}
+
 harness_status_t harness_run(const scenario_t *sc, const harness_options_t *opt, harness_result_t *res,
                              char *err, size_t errlen)
 {
@@ -802,7 +905,10 @@ harness_status_t harness_run(const scenario_t *sc, const harness_options_t *opt,
         record(r, 0.0);
     }
     prof_begin();
-    for (uint64_t k = 0; status == HARNESS_PASS && k < n_ticks; k++) {
+    if (status == HARNESS_PASS && r->rt) {
+        status = loop_plant_only(r, n_ticks, &interrupted, err, errlen);
+    }
+    for (uint64_t k = 0; !r->rt && status == HARNESS_PASS && k < n_ticks; k++) {
         if (opt->stop && *opt->stop) {
             interrupted = true;
             break;
@@ -865,9 +971,23 @@ harness_status_t harness_run(const scenario_t *sc, const harness_options_t *opt,
     res->wall_s = now_s() - wall0;
     res->rtf = res->wall_s > 0 ? res->sim_s / res->wall_s : 0.0;
     res->deadline_misses = r->deadline_misses;
+    res->ade_tm[0] = r->tm.side[0];
+    res->ade_tm[1] = r->tm.side[1];
+    if (r->rt) {
+        res->late_ticks = harness_rt_stats(r->rt)->late_ticks;
+        res->worst_lag_us = harness_rt_stats(r->rt)->worst_lag_us;
+    } else if (r->vcan) {
+        res->late_ticks = harness_vcan_stats(r->vcan)->late_ticks;
+    }
     if (r->flight_bus) {
         res->flight_load_percent = sil_bus_load_percent(r->flight_bus, r->ticks * TICK_NS);
         res->io_load_percent = sil_bus_load_percent(r->io_bus, r->ticks * TICK_NS);
+    }
+    if (r->rt && harness_rt_stats(r->rt)->elapsed_ns) {
+        /* No bus model: the load of the frames seen on the wire, over wall time. */
+        const harness_rt_stats_t *rs = harness_rt_stats(r->rt);
+        res->flight_load_percent = 100.0 * (double)rs->flight_busy_ns / (double)rs->elapsed_ns;
+        res->io_load_percent = 100.0 * (double)rs->io_busy_ns / (double)rs->elapsed_ns;
     }
     expect_result_t *er = NULL;
     if (r->sig.n || status != HARNESS_ERROR) {

@@ -25,6 +25,14 @@
  * made by sil/tools/report.py when the Python tools are installed. Every file
  * is flushed and closed however the run ends (expectation failed, plant
  * unstable, interrupted).
+ *
+ * Plant-only real time (vcan->external_obc, harness_rt.h): the ADEs and the
+ * OBC are other processes on their own clocks; each wall-clock millisecond the
+ * harness sends SENSORS_L/R, takes the latest MOTOR frame of each side and
+ * steps the plant, and logs the frames it sees on the interfaces (kernel
+ * timestamps). There is no OBC here, so the signals' OBC columns (targets,
+ * sequencer state) stay at their initial values, and bus faults, which need
+ * the bus model, are refused.
  */
 #ifndef HARNESS_H
 #define HARNESS_H
@@ -34,6 +42,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "ade_tm_watch.h"
 #include "harness_vcan.h"
 #include "scenario.h"
 
@@ -65,6 +74,12 @@ typedef struct {
     double sim_s, wall_s, rtf;
     double flight_load_percent, io_load_percent;
     uint64_t deadline_misses;
+    /* What each ADE reported in its last ADE_STATUS / ADE_ERRORS on the flight bus
+     * (every transport; ade_tm_watch.h), and the harness's own real-time timing
+     * (--bus vcan --realtime: ticks that started more than 1 ms late, worst lag). */
+    ade_tm_side_t ade_tm[2];
+    uint64_t late_ticks;
+    double worst_lag_us;
 } harness_result_t;
 
 void harness_options_default(harness_options_t *o);

@@ -291,7 +291,8 @@ int harness_vcan_exchange(harness_vcan_t *h, uint32_t tick, const sil_frame_t *f
     if (h->opt.realtime) {
         const uint64_t due = h->t0_ns + (uint64_t)tick * 1000000ull;
         struct timespec ts = { (time_t)(due / 1000000000ull), (long)(due % 1000000000ull) };
-        while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL) == EINTR) {
+        /* Late: no sleep (one to a past time still waits for a timer interrupt). */
+        while (mono_ns() < due && clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL) == EINTR) {
         }
         if (mono_ns() > due + 1000000ull) {
             h->st.late_ticks++;

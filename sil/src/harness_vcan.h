@@ -37,6 +37,8 @@ typedef struct {
     const char *ade_fw_path;     /* NULL: ade-fw next to the running executable */
     uint32_t motor_timeout_ms;   /* bounded wait for a MOTOR frame (0: 2000) */
     bool realtime;               /* one tick per wall-clock millisecond */
+    bool external_obc;           /* the plant only, in real time (harness_rt.h): the OBC is obc-emu --can;
+                                    needs realtime and external_ade (ade-fw --realtime processes) */
 } harness_vcan_options_t;
 
 #define HARNESS_VCAN_FLIGHT_MAX 32

@@ -59,9 +59,16 @@ static const char USAGE[] =
     "      and DIR/obc_wheels.csv (targets and measurements per OBC period).\n"
     "      DIR defaults to out/obc-sim.\n"
     "\n"
-    "  --can IF <script.yaml> [--events FILE]\n"
+    "  --can IF <script.yaml> [--scenario] [--duration-s S] [--telemetry-timeout-ms N]\n"
+    "        [--events FILE]\n"
     "      Plays the script in real time (1 ms grid) on the SocketCAN interface IF (the\n"
     "      flight bus, e.g. vcan0) against whatever ADEs are on it (ade-fw --realtime).\n"
+    "      --scenario: the file is a SIL scenario (sil/scenarios/); its rover, duration,\n"
+    "      rates and commands are played, for a rover simulated by\n"
+    "      'ade-sil run FILE --bus vcan --realtime --external-ade --external-obc'.\n"
+    "      --duration-s S stops after S seconds instead of the script's duration_s.\n"
+    "      --telemetry-timeout-ms N: a wheel whose telemetry is older is stale (the\n"
+    "      sequencer brakes); instead of the script's (100 ms for a scenario).\n"
     "      Prints the OBC counters and the ADEs' reported overruns and worst step time;\n"
     "      --events writes the event log as CSV. Stops on SIGINT/SIGTERM (status 130).\n"
     "      A missing, down or non-CAN interface is a usage error (status 2, one line).\n"
@@ -272,12 +279,15 @@ static int cmd_ik(int argc, char **argv)
 
 /* ------------------------------------------------------------------ check / sim */
 
-/* Loads and fully validates a script and its rover; prints the error line itself. */
-static int load_checked(const char *path, obc_script_t *script, rover_config_t *rover,
-                        uint32_t *warnings)
+/* Loads and fully validates a script (or a SIL scenario's OBC part) and its rover;
+ * prints the error line itself. */
+static int load_checked_as(const char *path, bool scenario, obc_script_t *script, rover_config_t *rover,
+                           uint32_t *warnings)
 {
     char err[ERR_MAX], rerr[ERR_MAX];
-    if (obc_script_load(path, script, err, sizeof err) != YDOC_OK) {
+    const int lrc = scenario ? obc_script_load_scenario(path, script, err, sizeof err)
+                             : obc_script_load(path, script, err, sizeof err);
+    if (lrc != YDOC_OK) {
         fprintf(stderr, "%s\n", err);
         return EXIT_BAD_INPUT;
     }
@@ -296,6 +306,11 @@ static int load_checked(const char *path, obc_script_t *script, rover_config_t *
         return EXIT_BAD_INPUT;
     }
     return EXIT_OK;
+}
+
+static int load_checked(const char *path, obc_script_t *script, rover_config_t *rover, uint32_t *warnings)
+{
+    return load_checked_as(path, false, script, rover, warnings);
 }
 
 static int cmd_check(int argc, char **argv)
@@ -381,12 +396,35 @@ static uint64_t can_mono_ns(void)
 static int cmd_can(int argc, char **argv)
 {
     const char *ifname = NULL, *script_path = NULL, *events_path = NULL;
+    bool scenario = false;
+    double duration_s = 0.0;
+    long telemetry_timeout_ms = 0;
     for (int i = 0; i < argc; i++) {
         if (strcmp(argv[i], "--events") == 0) {
             if (i + 1 >= argc) {
                 return usage_error("--can: --events needs a file%s", "");
             }
             events_path = argv[++i];
+        } else if (strcmp(argv[i], "--scenario") == 0) {
+            scenario = true;
+        } else if (strcmp(argv[i], "--telemetry-timeout-ms") == 0) {
+            char *end = NULL;
+            telemetry_timeout_ms = i + 1 < argc ? strtol(argv[i + 1], &end, 10) : 0;
+            if (i + 1 >= argc || end == argv[i + 1] || *end != '\0' || telemetry_timeout_ms < 1 ||
+                telemetry_timeout_ms > 60000) {
+                return usage_error("--can: --telemetry-timeout-ms needs 1..60000, got '%s'",
+                                   i + 1 < argc ? argv[i + 1] : "");
+            }
+            i++;
+        } else if (strcmp(argv[i], "--duration-s") == 0) {
+            char *end = NULL;
+            duration_s = i + 1 < argc ? strtod(argv[i + 1], &end) : 0.0;
+            if (i + 1 >= argc || end == argv[i + 1] || *end != '\0' || !(duration_s >= 0.001) ||
+                duration_s > OBC_SCRIPT_MAX_DURATION_S) {
+                return usage_error("--can: --duration-s needs seconds in [0.001, 86400], got '%s'",
+                                   i + 1 < argc ? argv[i + 1] : "");
+            }
+            i++;
         } else if (strncmp(argv[i], "--", 2) == 0) {
             return usage_error("--can: unknown option '%s'", argv[i]);
         } else if (ifname == NULL) {
@@ -403,9 +441,15 @@ static int cmd_can(int argc, char **argv)
     static rover_config_t rover;
     obc_script_t script;
     uint32_t warnings = 0;
-    int rc = load_checked(script_path, &script, &rover, &warnings);
+    int rc = load_checked_as(script_path, scenario, &script, &rover, &warnings);
     if (rc != EXIT_OK) {
         return rc;
+    }
+    if (duration_s > 0.0) {
+        script.duration_s = duration_s; /* entries after it are simply never reached */
+    }
+    if (telemetry_timeout_ms > 0) {
+        script.telemetry_timeout_ms = (uint32_t)telemetry_timeout_ms;
     }
     print_warnings(warnings);
     char err[ERR_MAX];
@@ -433,20 +477,28 @@ static int cmd_can(int argc, char **argv)
     sigaction(SIGTERM, &sa, NULL);
     printf("obc-emu: playing %s on %s for %g s\n", script_path, ifname, script.duration_s);
     fflush(stdout);
-    /* 1 ms grid on absolute deadlines: a late wake-up does not shift the later ones. */
+    /* 1 ms grid on absolute deadlines: a late wake-up does not shift the later ones,
+     * and it steps at the slot it woke in (the emulator skips the missed slots'
+     * work itself), so a starved OBC catches up at once instead of replaying
+     * every missed millisecond. */
     const uint64_t t0 = can_mono_ns();
     uint64_t late_steps = 0;
     for (uint64_t k = 0; !g_can_stop; k++) {
-        const uint64_t t = k * 1000000ull;
-        if (obc_emu_finished(emu, t)) {
-            break;
-        }
+        uint64_t t = k * 1000000ull;
         const uint64_t due = t0 + t;
         struct timespec ts = { (time_t)(due / 1000000000ull), (long)(due % 1000000000ull) };
-        while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL) == EINTR && !g_can_stop) {
+        /* Late: no sleep (one to a past time still waits for a timer interrupt). */
+        while (can_mono_ns() < due && clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL) == EINTR &&
+               !g_can_stop) {
         }
-        if (can_mono_ns() > due + 1000000ull) {
+        const uint64_t now = can_mono_ns();
+        if (now > due + 1000000ull) {
             late_steps++;
+            k = (now - t0) / 1000000ull;
+            t = k * 1000000ull;
+        }
+        if (obc_emu_finished(emu, t)) {
+            break;
         }
         obc_emu_step(emu, t);
     }

@@ -657,6 +657,63 @@ int obc_script_load(const char *path, obc_script_t *script, char *err, size_t er
     return rc;
 }
 
+/* The scenario's layout of the same header (scenario.c): periods under rates:, no telemetry timeout. */
+static int parse_scenario(const ydoc_t *doc, obc_script_t *s, char *err, size_t errlen)
+{
+    const ydoc_node_t *root = ydoc_root(doc);
+    if (ydoc_kind(root) != YDOC_MAPPING) {
+        return ydoc_error(doc, root, false, YDOC_ETYPE, err, errlen,
+                          "a scenario must be a mapping (name, rover, duration_s, commands, ...)");
+    }
+    int rc = ydoc_get_string(doc, root, "rover", s->rover, sizeof s->rover, err, errlen);
+    if (rc == YDOC_OK) {
+        const ydoc_node_t *rv = ydoc_find(root, "rover");
+        s->rover_line = ydoc_line(rv);
+        s->rover_column = ydoc_column(rv);
+        rc = ydoc_get_double(doc, root, "duration_s", 1e-3, OBC_SCRIPT_MAX_DURATION_S, &s->duration_s, err,
+                             errlen);
+    }
+    s->obc_period_ms = 50;
+    s->heartbeat_period_ms = 100;
+    s->telemetry_timeout_ms = 100;
+    const ydoc_node_t *rates = ydoc_find(root, "rates");
+    if (rc == YDOC_OK && rates != NULL) {
+        rc = get_period(doc, rates, "obc_period_ms", 1000, 50, &s->obc_period_ms, err, errlen);
+        if (rc == YDOC_OK) {
+            rc = get_period(doc, rates, "heartbeat_period_ms", 1000, 100, &s->heartbeat_period_ms, err, errlen);
+        }
+    }
+    if (rc == YDOC_OK) {
+        rc = ydoc_opt_bool(doc, root, "locomotion", true, &s->locomotion, err, errlen);
+    }
+    const ydoc_node_t *seq = NULL;
+    if (rc == YDOC_OK) {
+        rc = ydoc_get_seq(doc, root, "commands", &seq, err, errlen);
+    }
+    if (rc == YDOC_OK) {
+        rc = obc_script_parse_commands(doc, seq, s->duration_s, &s->commands, err, errlen);
+    }
+    return rc;
+}
+
+int obc_script_load_scenario(const char *path, obc_script_t *script, char *err, size_t errlen)
+{
+    ydoc_t *doc = NULL;
+    memset(script, 0, sizeof *script);
+    int rc = ydoc_parse_file(path, &doc, err, errlen);
+    if (rc == YDOC_OK) {
+        rc = parse_scenario(doc, script, err, errlen);
+    }
+    if (rc == YDOC_OK) {
+        snprintf(script->source, sizeof script->source, "%s", path);
+    } else {
+        obc_cmd_list_free(&script->commands);
+        memset(script, 0, sizeof *script);
+    }
+    ydoc_free(doc);
+    return rc;
+}
+
 int obc_script_load_string(const char *name, const char *text, obc_script_t *script, char *err,
                            size_t errlen)
 {

@@ -155,6 +155,17 @@ int obc_script_parse(const ydoc_t *doc, obc_script_t *script, char *err, size_t 
 /** Reads and parses the script file at path. */
 int obc_script_load(const char *path, obc_script_t *script, char *err, size_t errlen);
 
+/**
+ * Reads the OBC's part of a SIL scenario file (scenario.h), for obc-emu --can
+ * playing a scenario as its own process against a plant-only harness: rover,
+ * duration_s, rates.obc_period_ms, rates.heartbeat_period_ms, locomotion and
+ * commands, with the scenario's defaults and ranges (telemetry_timeout_ms 100,
+ * as the in-process harness uses). The plant's keys (terrain, start, expect,
+ * faults, the other rates) are not this reader's: they are left to ade-sil,
+ * which loads the same file. Errors as obc_script_load ("file:line:column: ...").
+ */
+int obc_script_load_scenario(const char *path, obc_script_t *script, char *err, size_t errlen);
+
 /** Parses script text (name is used in errors). */
 int obc_script_load_string(const char *name, const char *text, obc_script_t *script, char *err,
                            size_t errlen);

@@ -462,6 +462,71 @@ static void test_random_scripts_read_back_as_written(void **state)
     }
 }
 
+/* Writes text to a fresh temporary file; its name goes to path (at least 32 bytes). */
+static void temp_file(char *path, const char *text)
+{
+    snprintf(path, 32, "/tmp/obc_scenario_XXXXXX");
+    const int fd = mkstemp(path);
+    assert_true(fd >= 0);
+    FILE *fp = fdopen(fd, "w");
+    assert_non_null(fp);
+    fputs(text, fp);
+    fclose(fp);
+}
+
+static void test_a_scenario_file_gives_the_obc_its_part_and_leaves_the_plant_keys(void **state)
+{
+    (void)state;
+    char path[32];
+    temp_file(path, "name: M4 straight\n"
+                    "rover: ivbb\n"
+                    "seed: 3\n"
+                    "duration_s: 110\n"
+                    "rates: {obc_period_ms: 20, plant_step_ms: 0.5, record_period_ms: 5}\n"
+                    "terrain: {kind: slope, rise_x_deg: 5}\n"
+                    "commands:\n"
+                    "  - {at: 0.0, enable: all}\n"
+                    "  - {at: 1.0, manoeuvre: straight, speed_mps: 0.03}\n"
+                    "  - {at: 101.0, manoeuvre: stop}\n"
+                    "expect:\n"
+                    "  - {kind: distance, expected: 2.9985, tolerance_percent: 2}\n");
+    obc_script_t s;
+    assert_int_equal(obc_script_load_scenario(path, &s, err, sizeof err), 0);
+    assert_string_equal(s.rover, "ivbb");
+    assert_float_equal(s.duration_s, 110.0, 1e-12);
+    assert_int_equal(s.obc_period_ms, 20);
+    assert_int_equal(s.heartbeat_period_ms, 100);  /* the scenario default */
+    assert_int_equal(s.telemetry_timeout_ms, 100); /* as the in-process harness */
+    assert_true(s.locomotion);
+    assert_int_equal(s.commands.count, 3);
+    assert_int_equal(s.commands.items[1].kind, OBC_CMD_MANOEUVRE);
+    assert_int_equal(s.commands.items[1].manoeuvre.kind, LOCO_MAN_STRAIGHT);
+    assert_float_equal(s.commands.items[1].manoeuvre.speed_mps, 0.03, 1e-12);
+    assert_string_equal(s.source, path);
+    obc_script_free(&s);
+    remove(path);
+}
+
+static void test_a_bad_scenario_names_file_line_and_column_for_the_obc(void **state)
+{
+    (void)state;
+    char path[32];
+    temp_file(path, "name: x\nrover: ivbb\nduration_s: 10\nrates:\n  obc_period_ms: 0\ncommands: []\n");
+    obc_script_t s;
+    assert_int_not_equal(obc_script_load_scenario(path, &s, err, sizeof err), 0);
+    char want[64];
+    snprintf(want, sizeof want, "%s:5:", path);
+    assert_non_null(strstr(err, want));
+    assert_non_null(strstr(err, "obc_period_ms"));
+    assert_int_equal(s.commands.count, 0);
+    remove(path);
+    temp_file(path, "name: x\nrover: ivbb\nduration_s: 10\ncommands:\n  - {at: 11, enable: all}\n");
+    assert_int_not_equal(obc_script_load_scenario(path, &s, err, sizeof err), 0);
+    snprintf(want, sizeof want, "%s:5:", path);
+    assert_non_null(strstr(err, want));
+    remove(path);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -481,6 +546,8 @@ int main(void)
         cmocka_unit_test(test_names_round_trip_and_unknown_values_are_named_unknown),
         cmocka_unit_test(test_missing_file_is_an_io_error_with_its_name),
         cmocka_unit_test(test_random_scripts_read_back_as_written),
+        cmocka_unit_test(test_a_scenario_file_gives_the_obc_its_part_and_leaves_the_plant_keys),
+        cmocka_unit_test(test_a_bad_scenario_names_file_line_and_column_for_the_obc),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -17,9 +17,19 @@ check in $RESULTS (the test summary). Checks, for each test folder present:
            harness's flight.log (same multiset, same order per identifier;
            timestamps and the global interleaving of ADE frames aside)
   inject   cansend frames (bad CRC, wrong length, unknown ID, replayed counter)
-           are rejected and counted by ADE-L and the run still passes
+           injected into both ADEs' command blocks while the rover moves (the
+           10 s straight, or M4 in the full set) are rejected and counted by the
+           ADE that owns the identifier, exactly, as its ADE_ERRORS telemetry in
+           the run's flight.log says (decoded with cantools; summary.json agrees);
+           and the run passes every expectation of the scenario
   rt       ade-sil --bus vcan --realtime completes, reports late ticks and
            its worst wait, and gives the same logs as in-process
+  hil      plant-only real time (ade-fw --realtime x2, obc-emu --can --scenario,
+           ade-sil --realtime --external-ade --external-obc), M4 for 20 s: the
+           summary reports each ADE's overruns and worst step time, equal to the
+           last ADE_STATUS in flight.log, plausible against the ade-fw logs, and
+           the harness's late ticks; the rover moved forward (+x); the logs
+           decode with cantools
   ext      --external-ade: two runs against the same running ade-fw processes
            both give the in-process logs (ade-fw resets on a new run's tick 0)
 Exit 1 if any check failed, 2 if nothing was there to check.
@@ -139,12 +149,16 @@ def check_smoke(d: Path) -> None:
     record("smoke-candump-decodes", ok, msg)
 
 
+def verdict(out: str) -> str:
+    """The run's "PASS, n/n expectations held" line (else its last line)."""
+    lines = out.strip().splitlines()
+    return next((l for l in lines if " expectations held" in l), lines[-1] if lines else "")
+
+
 def check_pair(name: str, d: Path) -> None:
     sim, vc = read(d / "sim.sha256"), read(d / "vcan.sha256")
-    record(f"{name}-in-process-pass", rc(d / "sim.rc") == 0, read(d / "sim.txt").strip().splitlines()[-1:][0]
-           if read(d / "sim.txt").strip() else "")
-    record(f"{name}-vcan-pass", rc(d / "vcan.rc") == 0, read(d / "vcan.txt").strip().splitlines()[-1:][0]
-           if read(d / "vcan.txt").strip() else "")
+    record(f"{name}-in-process-pass", rc(d / "sim.rc") == 0, verdict(read(d / "sim.txt")))
+    record(f"{name}-vcan-pass", rc(d / "vcan.rc") == 0, verdict(read(d / "vcan.txt")))
     hs = {l.split()[1]: l.split()[0] for l in sim.splitlines() if len(l.split()) == 2}
     hv = {l.split()[1]: l.split()[0] for l in vc.splitlines() if len(l.split()) == 2}
     for f in ("flight.log", "io.log", "signals.csv"):
@@ -161,18 +175,127 @@ def check_pair(name: str, d: Path) -> None:
     record(f"{name}-candump-matches-flight-log", ok, msg)
 
 
+def last_decoded(log_text: str, names: tuple[str, ...]) -> dict[str, dict]:
+    """The last frame of each named flight.dbc message in a candump -l log, decoded with cantools."""
+    import cantools  # the project's venv (make deps)
+    db = cantools.database.load_file(str(ROOT / "can_db/flight.dbc"))
+    want = {db.get_message_by_name(n).frame_id: n for n in names}
+    last: dict[str, dict] = {}
+    for ident, data in frames(log_text):
+        if "#" in data:
+            continue  # CAN FD: not a flight-bus frame
+        fid = int(ident, 16)
+        if fid in want:
+            last[want[fid]] = db.decode_message(fid, bytes.fromhex(data), decode_choices=False)
+    return last
+
+
+ERROR_SIGNALS = {"crc": "CrcErrors", "length": "LengthErrors", "unknown": "UnknownIds"}
+SUMMARY_KEYS = {"CrcErrors": "crc_errors", "LengthErrors": "length_errors", "UnknownIds": "unknown_ids",
+                "CounterRepeats": "counter_repeats", "CounterJumps": "counter_jumps",
+                "Overruns": "overruns", "WorstStepUs": "worst_step_us"}
+
+
+def summary_json(p: Path) -> dict:
+    try:
+        return json.loads(read(p) or "{}")
+    except json.JSONDecodeError:
+        return {}
+
+
 def check_inject(d: Path) -> None:
-    record("inject-run-passes", rc(d / "vcan.rc") == 0,
-           (read(d / "vcan.txt").strip().splitlines() or [""])[-1][:120])
+    scen, lo, hi = (read(d / "scenario.txt").split() + ["?", "0", "0"])[:3]
+    scen = Path(scen).stem
+    out = read(d / "vcan.txt").strip().splitlines()
+    verdict = next((l for l in out if " expectations held" in l), "")
+    m = re.search(r": PASS, (\d+)/(\d+) expectations held", verdict)
+    record(f"inject-{scen}-run-passes", rc(d / "vcan.rc") == 0 and bool(m) and m.group(1) == m.group(2),
+           (verdict or (out or [""])[-1])[:160])
+    injected = [l.split() for l in read(d / "injected.txt").splitlines() if len(l.split()) == 4]
+    n = Counter((side, kind) for _, side, kind, _ in injected)
+    ticks = [int(t) for t, *_ in injected]
+    during = bool(ticks) and min(ticks) >= int(lo) and max(ticks) < int(hi)
+    record(f"inject-{scen}-during-motion", during and all(n[(s, k)] > 0 for s in "LR"
+                                                           for k in ("crc", "length", "unknown", "stale")),
+           f"{len(injected)} frames at ticks {min(ticks, default=0)}..{max(ticks, default=0)} "
+           f"(moving {lo}..{hi}): " + ", ".join(f"{s} {k} {n[(s, k)]}" for s in "LR"
+                                                for k in ("crc", "length", "unknown", "stale")))
+    tm = last_decoded(read(d / "flight.log.gz"), ("ADE_ERRORS_L", "ADE_ERRORS_R"))
+    summ = summary_json(d / "summary.json").get("metrics", {})
+    for s in "LR":
+        e = tm.get(f"ADE_ERRORS_{s}")
+        if e is None:
+            record(f"inject-{scen}-ade-{s}-counts", False, f"no ADE_ERRORS_{s} in flight.log")
+            continue
+        for kind, sig in ERROR_SIGNALS.items():
+            record(f"inject-{scen}-ade-{s}-{kind}-counted", int(e[sig]) == n[(s, kind)],
+                   f"ADE_ERRORS_{s}.{sig} {int(e[sig])}, injected {n[(s, kind)]}")
+        stale = int(e["CounterRepeats"]) + int(e["CounterJumps"])
+        record(f"inject-{scen}-ade-{s}-stale-counter-counted", stale == n[(s, "stale")] > 0,
+               f"ADE_ERRORS_{s}.CounterRepeats {int(e['CounterRepeats'])} + CounterJumps "
+               f"{int(e['CounterJumps'])}, replayed {n[(s, 'stale')]}")
+        side = summ.get(f"ade_{s.lower()}", {})
+        same = all(side.get(SUMMARY_KEYS[sig]) == int(e[sig]) for sig in
+                   ("CrcErrors", "LengthErrors", "UnknownIds", "CounterRepeats", "CounterJumps"))
+        record(f"inject-{scen}-ade-{s}-summary-from-telemetry", same and side.get("errors_frames", 0) > 0,
+               f"summary.json ade_{s.lower()}: crc {side.get('crc_errors')} length {side.get('length_errors')} "
+               f"unknown {side.get('unknown_ids')} ({side.get('errors_frames')} ADE_ERRORS frames)")
     a = kv(read(d / "ade_fw_L.log"), "ade-fw L: mode=")
-    n = {k: int(a.get(k, 0)) for k in ("crc_errors", "length_errors", "unknown_ids", "counter_repeats",
-                                        "counter_jumps")}
-    record("inject-bad-crc-counted", n["crc_errors"] > 0, f"crc_errors {n['crc_errors']}")
-    record("inject-wrong-length-counted", n["length_errors"] > 0, f"length_errors {n['length_errors']}")
-    record("inject-unknown-id-counted", n["unknown_ids"] > 0, f"unknown_ids {n['unknown_ids']}")
-    record("inject-stale-counter-counted", n["counter_repeats"] + n["counter_jumps"] > 0,
-           f"counter_repeats {n['counter_repeats']} counter_jumps {n['counter_jumps']}, "
-           f"{len(read(d / 'replayed.txt').split())} replayed")
+    record(f"inject-{scen}-ade-fw-log-agrees", int(a.get("crc_errors", -1)) == n[("L", "crc")],
+           f"ade_fw_L.log crc_errors {a.get('crc_errors')} (stderr counters, not the telemetry)")
+
+
+def check_hil(d: Path) -> None:
+    summ = summary_json(d / "summary.json")
+    met = summ.get("metrics", {})
+    sil = read(d / "sil.txt").strip().splitlines()
+    ok = rc(d / "sil.rc") in (0, 1) and summ.get("transport") == "vcan-realtime-plant-only" \
+        and abs(float(summ.get("simulated_s", 0)) - 20.0) < 1e-6
+    record("hil-plant-only-run-completes", ok,
+           f"exit {rc(d / 'sil.rc')}, {summ.get('simulated_s')} s simulated in {summ.get('wall_s')} s wall; "
+           + (sil[0][:100] if sil else read(d / "sil.err").strip()[-160:]))
+    obc = kv(read(d / "obc.txt"), "obc-emu: vcan0: frames_sent")
+    record("hil-obc-emu-played-the-scenario", rc(d / "obc.rc") in (0, 130) and int(obc.get("frames_sent", 0)) > 0
+           and int(obc.get("telemetry_received", 0)) > 0,
+           f"obc-emu --scenario (stopped when the plant was done, exit {rc(d / 'obc.rc')}): sent "
+           f"{obc.get('frames_sent')} received {obc.get('telemetry_received')} late_steps {obc.get('late_steps')}")
+    tm = last_decoded(read(d / "flight.log.gz"), ("ADE_STATUS_L", "ADE_STATUS_R"))
+    ticks = int(summ.get("simulated_s", 0) * 1000)
+    for s in "LR":
+        side = met.get(f"ade_{s.lower()}", {})
+        st = tm.get(f"ADE_STATUS_{s}")
+        log = kv(read(d / f"ade_fw_{s}.log"), f"ade-fw {s}: mode=")
+        have = st is not None and side.get("status_frames", 0) > 0 and "overruns" in side and "worst_step_us" in side
+        same = have and side["overruns"] == int(st["Overruns"]) and side["worst_step_us"] == int(st["WorstStepUs"])
+        # The ade-fw log's counters are final (the frame is up to a period older) and not saturated.
+        plaus = have and 0 < side["worst_step_us"] <= 65535 and side["worst_step_us"] <= int(
+            log.get("worst_step_us", 0)) and side["overruns"] <= min(int(log.get("overruns", 0)), 65535) \
+            and side["worst_step_saturated"] == (side["worst_step_us"] == 65535)
+        worst = ">= 65.5 ms (saturated)" if have and side["worst_step_saturated"] else f"{side.get('worst_step_us')} us"
+        record(f"hil-ade-{s}-overruns-and-worst-step-reported", same and plaus,
+               f"ADE_STATUS_{s}: overruns {side.get('overruns')}, worst step {worst} "
+               f"({side.get('status_frames')} frames; ade_fw_{s}.log at exit: steps {log.get('steps')} "
+               f"overruns {log.get('overruns')} worst_step_us {log.get('worst_step_us')})")
+    late = summ.get("vcan_late_ticks")
+    record("hil-harness-late-ticks-reported", isinstance(late, int) and 0 <= late <= ticks
+           and "vcan_worst_lag_us" in summ and any("late ticks" in l for l in sil),
+           f"late ticks {late} of {ticks}, worst lag {float(summ.get('vcan_worst_lag_us', 0)) * 1e-3:.1f} ms, "
+           f"MOTOR frames L {summ.get('vcan_motor_frames_l')} R {summ.get('vcan_motor_frames_r')}, "
+           f"bridges-off ticks L {summ.get('vcan_motor_timeout_ticks_l')} R {summ.get('vcan_motor_timeout_ticks_r')}")
+    x, y, dist = (float(met.get(k, 0)) for k in ("final_x_m", "final_y_m", "distance_m"))
+    record("hil-rover-moved-forward", dist > 0.01 and x > 0.01 and abs(y) < 0.2 * x,
+           f"distance {dist:.3f} m, final x {x:.3f} m y {y:.4f} m (M4: straight along +x)")
+    flight = read(d / "flight.log.gz")
+    ok, msg = decode(flight, d / ".decode.log") if flight else (False, "no flight.log")
+    record("hil-flight-log-decodes", ok, msg)
+    io = read(d / "io.log.gz")
+    ids = Counter(i for i, _ in frames(io))
+    ts = [float(l.split()[0].strip("()")) for l in io.splitlines() if l.startswith("(")]
+    back = sum(1 for a, b in zip(ts, ts[1:]) if b < a)  # reported: the kernel stamps, the harness reads in turn
+    record("hil-io-log-has-sensors-and-motor", all(ids[i] > 0 for i in ("020", "021", "030", "031"))
+           and bool(ts) and ts[-1] > 0,
+           f"SENSORS_L {ids['020']} SENSORS_R {ids['021']} MOTOR_L {ids['030']} MOTOR_R {ids['031']}, "
+           f"kernel timestamps over {ts[-1] if ts else 0:.1f} s ({back} steps back)")
 
 
 def check_rt(d: Path) -> None:
@@ -198,7 +321,7 @@ def main() -> int:
     base = Path(sys.argv[1])
     found = False
     for name, fn in (("errors", check_errors), ("smoke", check_smoke), ("inject", check_inject), ("rt", check_rt),
-                     ("ext", check_ext)):
+                     ("hil", check_hil), ("ext", check_ext)):
         if (base / name).is_dir():
             found = True
             fn(base / name)

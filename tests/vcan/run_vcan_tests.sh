@@ -35,6 +35,19 @@ for cmd in "$B/bin/ade-fw --side L --flight adesil_none0 --io adesil_none1 --loc
   if [ $st -eq 2 ] && echo "$msg" | grep -Eq "no SocketCAN|no such CAN interface"; then rec "$name" 1 "$msg"
   else rec "$name" 0 "exit $st: $msg"; fi
 done
+# the plant-only real-time mode and obc-emu playing a scenario: the same clear error
+M4=sil/scenarios/validation/ivbb_m4_straight.yaml
+for pair in "host-error-ade-sil-external-obc|$B/bin/ade-sil run $M4 --bus vcan --realtime --external-ade --external-obc --duration-s 1 --flight adesil_none0 --out $OUT/host-err --no-report" \
+            "host-error-obc-emu-scenario|$B/bin/obc-emu --can adesil_none0 $M4 --scenario --duration-s 1"; do
+  name=${pair%%|*}; cmd=${pair#*|}
+  msg=$($cmd 2>&1 >/dev/null); st=$?
+  if [ $st -eq 2 ] && echo "$msg" | grep -Eq "no SocketCAN|no such CAN interface" && [ "$(echo "$msg" | wc -l)" -eq 1 ]; then
+    rec "$name" 1 "$msg"
+  else rec "$name" 0 "exit $st: $msg"; fi
+done
+msg=$($B/bin/ade-sil run $M4 --bus vcan --external-obc 2>&1 >/dev/null); st=$?
+if [ $st -eq 2 ] && echo "$msg" | grep -q "needs --realtime and --external-ade"; then rec host-error-external-obc-alone 1 "$msg"
+else rec host-error-external-obc-alone 0 "exit $st: $msg"; fi
 
 # ---- 2. a host that has vcan itself
 if ip -d link show vcan0 2>/dev/null | grep -qw vcan && ip -d link show vcan1 2>/dev/null | grep -qw vcan; then
