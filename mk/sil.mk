@@ -28,7 +28,7 @@ TEST_TARGETS += test-sil
 
 # ---------------------------------------------------------------- harness
 HARNESS_SRC := sil/src/harness.c sil/src/scenario.c sil/src/expect.c sil/src/signals.c sil/src/fault_inject.c \
-               sil/src/json_out.c sil/src/summary_tm.c firmware/port/sil/ade_port_sil.c \
+               sil/src/json_out.c sil/src/summary_tm.c sil/src/out_dir.c firmware/port/sil/ade_port_sil.c \
                sil/src/campaign.c sil/src/campaign_observe.c sil/src/campaign_rule.c sil/src/campaign_run.c \
                sil/src/campaign_report.c sil/src/campaign_main.c
 LIB_HARNESS := $(B)/lib/libharness.a

@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 
 #include "json_out.h"
+#include "out_dir.h"
 
 static int cmp_double(const void *a, const void *b)
 {
@@ -361,26 +362,10 @@ static void write_html(const campaign_t *c, const campaign_result_t *res, const 
     fputs("</table>\n</body></html>\n", fp);
 }
 
-static int mkdir_p(const char *dir)
-{
-    char tmp[1024];
-    snprintf(tmp, sizeof tmp, "%s", dir);
-    for (char *p = tmp + 1; *p; p++) {
-        if (*p == '/') {
-            *p = '\0';
-            if (mkdir(tmp, 0777) != 0 && errno != EEXIST) {
-                return -1;
-            }
-            *p = '/';
-        }
-    }
-    return (mkdir(tmp, 0777) != 0 && errno != EEXIST) ? -1 : 0;
-}
-
 int campaign_write_outputs(const campaign_t *c, const campaign_result_t *res, const campaign_report_info_t *info,
                            char *err, size_t errlen)
 {
-    if (mkdir_p(info->out_dir) != 0) {
+    if (out_dir_create(info->out_dir) != 0) {
         snprintf(err, errlen, "%s: cannot create the output folder: %s", info->out_dir, strerror(errno));
         return -1;
     }

@@ -23,6 +23,7 @@
 #include "signals.h"
 #include "summary_tm.h"
 #include "sil_io.h"
+#include "out_dir.h"
 
 #define TICK_NS 1000000ull
 #define FLIGHT_BPS 1000000u
@@ -179,22 +180,6 @@ static void log_flight_vcan(void *ctx, int src, const sil_frame_t *f, uint64_t t
     p->f = *f;
     p->t_end_ns = t_end_ns;
     r->pend_n++;
-}
-
-static int mkdir_p(const char *dir)
-{
-    char tmp[1024];
-    snprintf(tmp, sizeof tmp, "%s", dir);
-    for (char *p = tmp + 1; *p; p++) {
-        if (*p == '/') {
-            *p = '\0';
-            if (mkdir(tmp, 0777) != 0 && errno != EEXIST) {
-                return -1;
-            }
-            *p = '/';
-        }
-    }
-    return (mkdir(tmp, 0777) != 0 && errno != EEXIST) ? -1 : 0;
 }
 
 static sil_frame_t to_sil(const ade_can_frame_t *f)
@@ -578,7 +563,7 @@ static int setup(run_t *r, char *err, size_t errlen)
         return -1;
     }
     if (r->opt->out_dir) {
-        if (mkdir_p(r->opt->out_dir) != 0) {
+        if (out_dir_create(r->opt->out_dir) != 0) {
             snprintf(err, errlen, "%s: cannot create the output folder: %s", r->opt->out_dir, strerror(errno));
             return -1;
         }
