@@ -2,17 +2,15 @@
 # after mk/sil.mk (sorted), whose ADE_SIL_BIN and HARNESS_LINK_LIBS its rules name.
 #
 #   make campaign        the shipped campaign sil/campaigns/fault_tolerance.yaml
-#                        (28 classes x 3 manoeuvres x 20 seeds), outputs in build/campaign/
+#                        (29 classes x 3 manoeuvres x 20 seeds), outputs in build/campaign/
 #   make campaign-crc    the CRC-escape measurement sil/campaigns/crc_escape.yaml (3, 5 and 8
 #                        flipped bits), outputs in build/campaign-crc/; it has unsafe episodes
 #                        (accepted corrupted frames, rule clause d): reported, not a failure
-#   make campaign-findings  sil/campaigns/open_findings.yaml: classes still unsafe (a stuck
-#                        drive encoder), outputs in build/campaign-findings/; exit 1 expected
 #   make test-campaign   part of `make test`: the CMocka tests of the rule, the observer and
 #                        the loader; the CLI tests (bad files, --jobs 1 = --jobs 2); and the
 #                        shipped campaign, whose every episode must be safe.
 #
-# The shipped campaign costs about 0.2 s of CPU per 12 s episode (1680 episodes: a few
+# The shipped campaign costs about 0.2 s of CPU per 12 s episode (1740 episodes: a few
 # minutes on 2 idle cores), so `make test` runs it in full.
 # CAMPAIGN_TEST_SEEDS=N runs N seeds instead (e.g. 5 on a loaded machine).
 CAMPAIGN_FILE       := sil/campaigns/fault_tolerance.yaml
@@ -25,7 +23,7 @@ $(CAMPAIGN_TEST_BINS): $(B)/tests/campaign/%: $(B)/obj/tests/campaign/%.o $(HARN
 	@mkdir -p $(@D)
 	$(CC) $(EXTRA_CFLAGS) -o $@ $< $(HARNESS_LINK_LIBS) $(LDFLAGS) -lcmocka $(PLANT_LDLIBS)
 
-.PHONY: campaign campaign-crc campaign-findings test-campaign campaign-build
+.PHONY: campaign campaign-crc test-campaign campaign-build
 campaign-build: $(CAMPAIGN_TEST_BINS)
 all: campaign-build
 
@@ -36,11 +34,6 @@ campaign-crc: $(ADE_SIL_BIN)
 	@ADE_SIL_ROOT=$(CURDIR) $(ADE_SIL_BIN) campaign sil/campaigns/crc_escape.yaml --out $(B)/campaign-crc; \
 	  rc=$$?; [ $$rc -le 1 ] || exit $$rc; \
 	  [ $$rc -eq 0 ] || echo "campaign-crc: unsafe episodes are accepted corrupted frames (see $(B)/campaign-crc/campaign.html)"
-
-campaign-findings: $(ADE_SIL_BIN)
-	@ADE_SIL_ROOT=$(CURDIR) $(ADE_SIL_BIN) campaign sil/campaigns/open_findings.yaml --out $(B)/campaign-findings; \
-	  rc=$$?; [ $$rc -le 1 ] || exit $$rc; \
-	  [ $$rc -eq 0 ] || echo "campaign-findings: open findings still unsafe (see $(B)/campaign-findings/campaign.html)"
 
 test-campaign: $(ADE_SIL_BIN) $(CAMPAIGN_TEST_BINS)
 	@ADE_SIL_ROOT=$(CURDIR) scripts/run_tests.sh campaign $(CAMPAIGN_TEST_BINS); a=$$?; \

@@ -2898,7 +2898,8 @@ int flight_tm_drv_fl_pack(
     dst_p[6] |= pack_left_shift_u8(src_p->state, 0u, 0x0fu);
     dst_p[6] |= pack_left_shift_u8(src_p->reset_kind, 4u, 0x30u);
     dst_p[6] |= pack_left_shift_u8(src_p->timeout_stop, 6u, 0x40u);
-    dst_p[7] |= pack_left_shift_u8(src_p->faults, 0u, 0xffu);
+    dst_p[6] |= pack_left_shift_u16(src_p->faults, 7u, 0x80u);
+    dst_p[7] |= pack_right_shift_u16(src_p->faults, 1u, 0xffu);
 
     return (8);
 }
@@ -2928,7 +2929,8 @@ int flight_tm_drv_fl_unpack(
     dst_p->state = unpack_right_shift_u8(src_p[6], 0u, 0x0fu);
     dst_p->reset_kind = unpack_right_shift_u8(src_p[6], 4u, 0x30u);
     dst_p->timeout_stop = unpack_right_shift_u8(src_p[6], 6u, 0x40u);
-    dst_p->faults = unpack_right_shift_u8(src_p[7], 0u, 0xffu);
+    dst_p->faults = unpack_right_shift_u16(src_p[6], 7u, 0x80u);
+    dst_p->faults |= unpack_left_shift_u16(src_p[7], 1u, 0xffu);
 
     return (0);
 }
@@ -3062,26 +3064,24 @@ bool flight_tm_drv_fl_timeout_stop_is_in_phys_range(float value)
     return ((value >= 0.0f) && (value <= 1.0f));
 }
 
-uint8_t flight_tm_drv_fl_faults_encode(float value)
+uint16_t flight_tm_drv_fl_faults_encode(float value)
 {
-    return (uint8_t)(cantools_unsigned_from_double(value));
+    return (uint16_t)(cantools_unsigned_from_double(value));
 }
 
-float flight_tm_drv_fl_faults_decode(uint8_t value)
+float flight_tm_drv_fl_faults_decode(uint16_t value)
 {
     return ((float)value);
 }
 
-bool flight_tm_drv_fl_faults_is_in_range(uint8_t value)
+bool flight_tm_drv_fl_faults_is_in_range(uint16_t value)
 {
-    (void)value;
-
-    return (true);
+    return (value <= 511u);
 }
 
 bool flight_tm_drv_fl_faults_is_in_phys_range(float value)
 {
-    return ((value >= 0.0f) && (value <= 255.0f));
+    return ((value >= 0.0f) && (value <= 511.0f));
 }
 
 int flight_tm_str_fl_pack(
@@ -3111,7 +3111,8 @@ int flight_tm_str_fl_pack(
     dst_p[6] |= pack_left_shift_u8(src_p->state, 0u, 0x0fu);
     dst_p[6] |= pack_left_shift_u8(src_p->reset_kind, 4u, 0x30u);
     dst_p[6] |= pack_left_shift_u8(src_p->timeout_stop, 6u, 0x40u);
-    dst_p[7] |= pack_left_shift_u8(src_p->faults, 0u, 0xffu);
+    dst_p[6] |= pack_left_shift_u16(src_p->faults, 7u, 0x80u);
+    dst_p[7] |= pack_right_shift_u16(src_p->faults, 1u, 0xffu);
 
     return (8);
 }
@@ -3141,7 +3142,8 @@ int flight_tm_str_fl_unpack(
     dst_p->state = unpack_right_shift_u8(src_p[6], 0u, 0x0fu);
     dst_p->reset_kind = unpack_right_shift_u8(src_p[6], 4u, 0x30u);
     dst_p->timeout_stop = unpack_right_shift_u8(src_p[6], 6u, 0x40u);
-    dst_p->faults = unpack_right_shift_u8(src_p[7], 0u, 0xffu);
+    dst_p->faults = unpack_right_shift_u16(src_p[6], 7u, 0x80u);
+    dst_p->faults |= unpack_left_shift_u16(src_p[7], 1u, 0xffu);
 
     return (0);
 }
@@ -3275,26 +3277,24 @@ bool flight_tm_str_fl_timeout_stop_is_in_phys_range(float value)
     return ((value >= 0.0f) && (value <= 1.0f));
 }
 
-uint8_t flight_tm_str_fl_faults_encode(float value)
+uint16_t flight_tm_str_fl_faults_encode(float value)
 {
-    return (uint8_t)(cantools_unsigned_from_double(value));
+    return (uint16_t)(cantools_unsigned_from_double(value));
 }
 
-float flight_tm_str_fl_faults_decode(uint8_t value)
+float flight_tm_str_fl_faults_decode(uint16_t value)
 {
     return ((float)value);
 }
 
-bool flight_tm_str_fl_faults_is_in_range(uint8_t value)
+bool flight_tm_str_fl_faults_is_in_range(uint16_t value)
 {
-    (void)value;
-
-    return (true);
+    return (value <= 511u);
 }
 
 bool flight_tm_str_fl_faults_is_in_phys_range(float value)
 {
-    return ((value >= 0.0f) && (value <= 255.0f));
+    return ((value >= 0.0f) && (value <= 511.0f));
 }
 
 int flight_tm_drv_ml_pack(
@@ -3324,7 +3324,8 @@ int flight_tm_drv_ml_pack(
     dst_p[6] |= pack_left_shift_u8(src_p->state, 0u, 0x0fu);
     dst_p[6] |= pack_left_shift_u8(src_p->reset_kind, 4u, 0x30u);
     dst_p[6] |= pack_left_shift_u8(src_p->timeout_stop, 6u, 0x40u);
-    dst_p[7] |= pack_left_shift_u8(src_p->faults, 0u, 0xffu);
+    dst_p[6] |= pack_left_shift_u16(src_p->faults, 7u, 0x80u);
+    dst_p[7] |= pack_right_shift_u16(src_p->faults, 1u, 0xffu);
 
     return (8);
 }
@@ -3354,7 +3355,8 @@ int flight_tm_drv_ml_unpack(
     dst_p->state = unpack_right_shift_u8(src_p[6], 0u, 0x0fu);
     dst_p->reset_kind = unpack_right_shift_u8(src_p[6], 4u, 0x30u);
     dst_p->timeout_stop = unpack_right_shift_u8(src_p[6], 6u, 0x40u);
-    dst_p->faults = unpack_right_shift_u8(src_p[7], 0u, 0xffu);
+    dst_p->faults = unpack_right_shift_u16(src_p[6], 7u, 0x80u);
+    dst_p->faults |= unpack_left_shift_u16(src_p[7], 1u, 0xffu);
 
     return (0);
 }
@@ -3488,26 +3490,24 @@ bool flight_tm_drv_ml_timeout_stop_is_in_phys_range(float value)
     return ((value >= 0.0f) && (value <= 1.0f));
 }
 
-uint8_t flight_tm_drv_ml_faults_encode(float value)
+uint16_t flight_tm_drv_ml_faults_encode(float value)
 {
-    return (uint8_t)(cantools_unsigned_from_double(value));
+    return (uint16_t)(cantools_unsigned_from_double(value));
 }
 
-float flight_tm_drv_ml_faults_decode(uint8_t value)
+float flight_tm_drv_ml_faults_decode(uint16_t value)
 {
     return ((float)value);
 }
 
-bool flight_tm_drv_ml_faults_is_in_range(uint8_t value)
+bool flight_tm_drv_ml_faults_is_in_range(uint16_t value)
 {
-    (void)value;
-
-    return (true);
+    return (value <= 511u);
 }
 
 bool flight_tm_drv_ml_faults_is_in_phys_range(float value)
 {
-    return ((value >= 0.0f) && (value <= 255.0f));
+    return ((value >= 0.0f) && (value <= 511.0f));
 }
 
 int flight_tm_str_ml_pack(
@@ -3537,7 +3537,8 @@ int flight_tm_str_ml_pack(
     dst_p[6] |= pack_left_shift_u8(src_p->state, 0u, 0x0fu);
     dst_p[6] |= pack_left_shift_u8(src_p->reset_kind, 4u, 0x30u);
     dst_p[6] |= pack_left_shift_u8(src_p->timeout_stop, 6u, 0x40u);
-    dst_p[7] |= pack_left_shift_u8(src_p->faults, 0u, 0xffu);
+    dst_p[6] |= pack_left_shift_u16(src_p->faults, 7u, 0x80u);
+    dst_p[7] |= pack_right_shift_u16(src_p->faults, 1u, 0xffu);
 
     return (8);
 }
@@ -3567,7 +3568,8 @@ int flight_tm_str_ml_unpack(
     dst_p->state = unpack_right_shift_u8(src_p[6], 0u, 0x0fu);
     dst_p->reset_kind = unpack_right_shift_u8(src_p[6], 4u, 0x30u);
     dst_p->timeout_stop = unpack_right_shift_u8(src_p[6], 6u, 0x40u);
-    dst_p->faults = unpack_right_shift_u8(src_p[7], 0u, 0xffu);
+    dst_p->faults = unpack_right_shift_u16(src_p[6], 7u, 0x80u);
+    dst_p->faults |= unpack_left_shift_u16(src_p[7], 1u, 0xffu);
 
     return (0);
 }
@@ -3701,26 +3703,24 @@ bool flight_tm_str_ml_timeout_stop_is_in_phys_range(float value)
     return ((value >= 0.0f) && (value <= 1.0f));
 }
 
-uint8_t flight_tm_str_ml_faults_encode(float value)
+uint16_t flight_tm_str_ml_faults_encode(float value)
 {
-    return (uint8_t)(cantools_unsigned_from_double(value));
+    return (uint16_t)(cantools_unsigned_from_double(value));
 }
 
-float flight_tm_str_ml_faults_decode(uint8_t value)
+float flight_tm_str_ml_faults_decode(uint16_t value)
 {
     return ((float)value);
 }
 
-bool flight_tm_str_ml_faults_is_in_range(uint8_t value)
+bool flight_tm_str_ml_faults_is_in_range(uint16_t value)
 {
-    (void)value;
-
-    return (true);
+    return (value <= 511u);
 }
 
 bool flight_tm_str_ml_faults_is_in_phys_range(float value)
 {
-    return ((value >= 0.0f) && (value <= 255.0f));
+    return ((value >= 0.0f) && (value <= 511.0f));
 }
 
 int flight_tm_drv_rl_pack(
@@ -3750,7 +3750,8 @@ int flight_tm_drv_rl_pack(
     dst_p[6] |= pack_left_shift_u8(src_p->state, 0u, 0x0fu);
     dst_p[6] |= pack_left_shift_u8(src_p->reset_kind, 4u, 0x30u);
     dst_p[6] |= pack_left_shift_u8(src_p->timeout_stop, 6u, 0x40u);
-    dst_p[7] |= pack_left_shift_u8(src_p->faults, 0u, 0xffu);
+    dst_p[6] |= pack_left_shift_u16(src_p->faults, 7u, 0x80u);
+    dst_p[7] |= pack_right_shift_u16(src_p->faults, 1u, 0xffu);
 
     return (8);
 }
@@ -3780,7 +3781,8 @@ int flight_tm_drv_rl_unpack(
     dst_p->state = unpack_right_shift_u8(src_p[6], 0u, 0x0fu);
     dst_p->reset_kind = unpack_right_shift_u8(src_p[6], 4u, 0x30u);
     dst_p->timeout_stop = unpack_right_shift_u8(src_p[6], 6u, 0x40u);
-    dst_p->faults = unpack_right_shift_u8(src_p[7], 0u, 0xffu);
+    dst_p->faults = unpack_right_shift_u16(src_p[6], 7u, 0x80u);
+    dst_p->faults |= unpack_left_shift_u16(src_p[7], 1u, 0xffu);
 
     return (0);
 }
@@ -3914,26 +3916,24 @@ bool flight_tm_drv_rl_timeout_stop_is_in_phys_range(float value)
     return ((value >= 0.0f) && (value <= 1.0f));
 }
 
-uint8_t flight_tm_drv_rl_faults_encode(float value)
+uint16_t flight_tm_drv_rl_faults_encode(float value)
 {
-    return (uint8_t)(cantools_unsigned_from_double(value));
+    return (uint16_t)(cantools_unsigned_from_double(value));
 }
 
-float flight_tm_drv_rl_faults_decode(uint8_t value)
+float flight_tm_drv_rl_faults_decode(uint16_t value)
 {
     return ((float)value);
 }
 
-bool flight_tm_drv_rl_faults_is_in_range(uint8_t value)
+bool flight_tm_drv_rl_faults_is_in_range(uint16_t value)
 {
-    (void)value;
-
-    return (true);
+    return (value <= 511u);
 }
 
 bool flight_tm_drv_rl_faults_is_in_phys_range(float value)
 {
-    return ((value >= 0.0f) && (value <= 255.0f));
+    return ((value >= 0.0f) && (value <= 511.0f));
 }
 
 int flight_tm_str_rl_pack(
@@ -3963,7 +3963,8 @@ int flight_tm_str_rl_pack(
     dst_p[6] |= pack_left_shift_u8(src_p->state, 0u, 0x0fu);
     dst_p[6] |= pack_left_shift_u8(src_p->reset_kind, 4u, 0x30u);
     dst_p[6] |= pack_left_shift_u8(src_p->timeout_stop, 6u, 0x40u);
-    dst_p[7] |= pack_left_shift_u8(src_p->faults, 0u, 0xffu);
+    dst_p[6] |= pack_left_shift_u16(src_p->faults, 7u, 0x80u);
+    dst_p[7] |= pack_right_shift_u16(src_p->faults, 1u, 0xffu);
 
     return (8);
 }
@@ -3993,7 +3994,8 @@ int flight_tm_str_rl_unpack(
     dst_p->state = unpack_right_shift_u8(src_p[6], 0u, 0x0fu);
     dst_p->reset_kind = unpack_right_shift_u8(src_p[6], 4u, 0x30u);
     dst_p->timeout_stop = unpack_right_shift_u8(src_p[6], 6u, 0x40u);
-    dst_p->faults = unpack_right_shift_u8(src_p[7], 0u, 0xffu);
+    dst_p->faults = unpack_right_shift_u16(src_p[6], 7u, 0x80u);
+    dst_p->faults |= unpack_left_shift_u16(src_p[7], 1u, 0xffu);
 
     return (0);
 }
@@ -4127,26 +4129,24 @@ bool flight_tm_str_rl_timeout_stop_is_in_phys_range(float value)
     return ((value >= 0.0f) && (value <= 1.0f));
 }
 
-uint8_t flight_tm_str_rl_faults_encode(float value)
+uint16_t flight_tm_str_rl_faults_encode(float value)
 {
-    return (uint8_t)(cantools_unsigned_from_double(value));
+    return (uint16_t)(cantools_unsigned_from_double(value));
 }
 
-float flight_tm_str_rl_faults_decode(uint8_t value)
+float flight_tm_str_rl_faults_decode(uint16_t value)
 {
     return ((float)value);
 }
 
-bool flight_tm_str_rl_faults_is_in_range(uint8_t value)
+bool flight_tm_str_rl_faults_is_in_range(uint16_t value)
 {
-    (void)value;
-
-    return (true);
+    return (value <= 511u);
 }
 
 bool flight_tm_str_rl_faults_is_in_phys_range(float value)
 {
-    return ((value >= 0.0f) && (value <= 255.0f));
+    return ((value >= 0.0f) && (value <= 511.0f));
 }
 
 int flight_ade_status_l_pack(
@@ -4743,7 +4743,8 @@ int flight_tm_drv_fr_pack(
     dst_p[6] |= pack_left_shift_u8(src_p->state, 0u, 0x0fu);
     dst_p[6] |= pack_left_shift_u8(src_p->reset_kind, 4u, 0x30u);
     dst_p[6] |= pack_left_shift_u8(src_p->timeout_stop, 6u, 0x40u);
-    dst_p[7] |= pack_left_shift_u8(src_p->faults, 0u, 0xffu);
+    dst_p[6] |= pack_left_shift_u16(src_p->faults, 7u, 0x80u);
+    dst_p[7] |= pack_right_shift_u16(src_p->faults, 1u, 0xffu);
 
     return (8);
 }
@@ -4773,7 +4774,8 @@ int flight_tm_drv_fr_unpack(
     dst_p->state = unpack_right_shift_u8(src_p[6], 0u, 0x0fu);
     dst_p->reset_kind = unpack_right_shift_u8(src_p[6], 4u, 0x30u);
     dst_p->timeout_stop = unpack_right_shift_u8(src_p[6], 6u, 0x40u);
-    dst_p->faults = unpack_right_shift_u8(src_p[7], 0u, 0xffu);
+    dst_p->faults = unpack_right_shift_u16(src_p[6], 7u, 0x80u);
+    dst_p->faults |= unpack_left_shift_u16(src_p[7], 1u, 0xffu);
 
     return (0);
 }
@@ -4907,26 +4909,24 @@ bool flight_tm_drv_fr_timeout_stop_is_in_phys_range(float value)
     return ((value >= 0.0f) && (value <= 1.0f));
 }
 
-uint8_t flight_tm_drv_fr_faults_encode(float value)
+uint16_t flight_tm_drv_fr_faults_encode(float value)
 {
-    return (uint8_t)(cantools_unsigned_from_double(value));
+    return (uint16_t)(cantools_unsigned_from_double(value));
 }
 
-float flight_tm_drv_fr_faults_decode(uint8_t value)
+float flight_tm_drv_fr_faults_decode(uint16_t value)
 {
     return ((float)value);
 }
 
-bool flight_tm_drv_fr_faults_is_in_range(uint8_t value)
+bool flight_tm_drv_fr_faults_is_in_range(uint16_t value)
 {
-    (void)value;
-
-    return (true);
+    return (value <= 511u);
 }
 
 bool flight_tm_drv_fr_faults_is_in_phys_range(float value)
 {
-    return ((value >= 0.0f) && (value <= 255.0f));
+    return ((value >= 0.0f) && (value <= 511.0f));
 }
 
 int flight_tm_str_fr_pack(
@@ -4956,7 +4956,8 @@ int flight_tm_str_fr_pack(
     dst_p[6] |= pack_left_shift_u8(src_p->state, 0u, 0x0fu);
     dst_p[6] |= pack_left_shift_u8(src_p->reset_kind, 4u, 0x30u);
     dst_p[6] |= pack_left_shift_u8(src_p->timeout_stop, 6u, 0x40u);
-    dst_p[7] |= pack_left_shift_u8(src_p->faults, 0u, 0xffu);
+    dst_p[6] |= pack_left_shift_u16(src_p->faults, 7u, 0x80u);
+    dst_p[7] |= pack_right_shift_u16(src_p->faults, 1u, 0xffu);
 
     return (8);
 }
@@ -4986,7 +4987,8 @@ int flight_tm_str_fr_unpack(
     dst_p->state = unpack_right_shift_u8(src_p[6], 0u, 0x0fu);
     dst_p->reset_kind = unpack_right_shift_u8(src_p[6], 4u, 0x30u);
     dst_p->timeout_stop = unpack_right_shift_u8(src_p[6], 6u, 0x40u);
-    dst_p->faults = unpack_right_shift_u8(src_p[7], 0u, 0xffu);
+    dst_p->faults = unpack_right_shift_u16(src_p[6], 7u, 0x80u);
+    dst_p->faults |= unpack_left_shift_u16(src_p[7], 1u, 0xffu);
 
     return (0);
 }
@@ -5120,26 +5122,24 @@ bool flight_tm_str_fr_timeout_stop_is_in_phys_range(float value)
     return ((value >= 0.0f) && (value <= 1.0f));
 }
 
-uint8_t flight_tm_str_fr_faults_encode(float value)
+uint16_t flight_tm_str_fr_faults_encode(float value)
 {
-    return (uint8_t)(cantools_unsigned_from_double(value));
+    return (uint16_t)(cantools_unsigned_from_double(value));
 }
 
-float flight_tm_str_fr_faults_decode(uint8_t value)
+float flight_tm_str_fr_faults_decode(uint16_t value)
 {
     return ((float)value);
 }
 
-bool flight_tm_str_fr_faults_is_in_range(uint8_t value)
+bool flight_tm_str_fr_faults_is_in_range(uint16_t value)
 {
-    (void)value;
-
-    return (true);
+    return (value <= 511u);
 }
 
 bool flight_tm_str_fr_faults_is_in_phys_range(float value)
 {
-    return ((value >= 0.0f) && (value <= 255.0f));
+    return ((value >= 0.0f) && (value <= 511.0f));
 }
 
 int flight_tm_drv_mr_pack(
@@ -5169,7 +5169,8 @@ int flight_tm_drv_mr_pack(
     dst_p[6] |= pack_left_shift_u8(src_p->state, 0u, 0x0fu);
     dst_p[6] |= pack_left_shift_u8(src_p->reset_kind, 4u, 0x30u);
     dst_p[6] |= pack_left_shift_u8(src_p->timeout_stop, 6u, 0x40u);
-    dst_p[7] |= pack_left_shift_u8(src_p->faults, 0u, 0xffu);
+    dst_p[6] |= pack_left_shift_u16(src_p->faults, 7u, 0x80u);
+    dst_p[7] |= pack_right_shift_u16(src_p->faults, 1u, 0xffu);
 
     return (8);
 }
@@ -5199,7 +5200,8 @@ int flight_tm_drv_mr_unpack(
     dst_p->state = unpack_right_shift_u8(src_p[6], 0u, 0x0fu);
     dst_p->reset_kind = unpack_right_shift_u8(src_p[6], 4u, 0x30u);
     dst_p->timeout_stop = unpack_right_shift_u8(src_p[6], 6u, 0x40u);
-    dst_p->faults = unpack_right_shift_u8(src_p[7], 0u, 0xffu);
+    dst_p->faults = unpack_right_shift_u16(src_p[6], 7u, 0x80u);
+    dst_p->faults |= unpack_left_shift_u16(src_p[7], 1u, 0xffu);
 
     return (0);
 }
@@ -5333,26 +5335,24 @@ bool flight_tm_drv_mr_timeout_stop_is_in_phys_range(float value)
     return ((value >= 0.0f) && (value <= 1.0f));
 }
 
-uint8_t flight_tm_drv_mr_faults_encode(float value)
+uint16_t flight_tm_drv_mr_faults_encode(float value)
 {
-    return (uint8_t)(cantools_unsigned_from_double(value));
+    return (uint16_t)(cantools_unsigned_from_double(value));
 }
 
-float flight_tm_drv_mr_faults_decode(uint8_t value)
+float flight_tm_drv_mr_faults_decode(uint16_t value)
 {
     return ((float)value);
 }
 
-bool flight_tm_drv_mr_faults_is_in_range(uint8_t value)
+bool flight_tm_drv_mr_faults_is_in_range(uint16_t value)
 {
-    (void)value;
-
-    return (true);
+    return (value <= 511u);
 }
 
 bool flight_tm_drv_mr_faults_is_in_phys_range(float value)
 {
-    return ((value >= 0.0f) && (value <= 255.0f));
+    return ((value >= 0.0f) && (value <= 511.0f));
 }
 
 int flight_tm_str_mr_pack(
@@ -5382,7 +5382,8 @@ int flight_tm_str_mr_pack(
     dst_p[6] |= pack_left_shift_u8(src_p->state, 0u, 0x0fu);
     dst_p[6] |= pack_left_shift_u8(src_p->reset_kind, 4u, 0x30u);
     dst_p[6] |= pack_left_shift_u8(src_p->timeout_stop, 6u, 0x40u);
-    dst_p[7] |= pack_left_shift_u8(src_p->faults, 0u, 0xffu);
+    dst_p[6] |= pack_left_shift_u16(src_p->faults, 7u, 0x80u);
+    dst_p[7] |= pack_right_shift_u16(src_p->faults, 1u, 0xffu);
 
     return (8);
 }
@@ -5412,7 +5413,8 @@ int flight_tm_str_mr_unpack(
     dst_p->state = unpack_right_shift_u8(src_p[6], 0u, 0x0fu);
     dst_p->reset_kind = unpack_right_shift_u8(src_p[6], 4u, 0x30u);
     dst_p->timeout_stop = unpack_right_shift_u8(src_p[6], 6u, 0x40u);
-    dst_p->faults = unpack_right_shift_u8(src_p[7], 0u, 0xffu);
+    dst_p->faults = unpack_right_shift_u16(src_p[6], 7u, 0x80u);
+    dst_p->faults |= unpack_left_shift_u16(src_p[7], 1u, 0xffu);
 
     return (0);
 }
@@ -5546,26 +5548,24 @@ bool flight_tm_str_mr_timeout_stop_is_in_phys_range(float value)
     return ((value >= 0.0f) && (value <= 1.0f));
 }
 
-uint8_t flight_tm_str_mr_faults_encode(float value)
+uint16_t flight_tm_str_mr_faults_encode(float value)
 {
-    return (uint8_t)(cantools_unsigned_from_double(value));
+    return (uint16_t)(cantools_unsigned_from_double(value));
 }
 
-float flight_tm_str_mr_faults_decode(uint8_t value)
+float flight_tm_str_mr_faults_decode(uint16_t value)
 {
     return ((float)value);
 }
 
-bool flight_tm_str_mr_faults_is_in_range(uint8_t value)
+bool flight_tm_str_mr_faults_is_in_range(uint16_t value)
 {
-    (void)value;
-
-    return (true);
+    return (value <= 511u);
 }
 
 bool flight_tm_str_mr_faults_is_in_phys_range(float value)
 {
-    return ((value >= 0.0f) && (value <= 255.0f));
+    return ((value >= 0.0f) && (value <= 511.0f));
 }
 
 int flight_tm_drv_rr_pack(
@@ -5595,7 +5595,8 @@ int flight_tm_drv_rr_pack(
     dst_p[6] |= pack_left_shift_u8(src_p->state, 0u, 0x0fu);
     dst_p[6] |= pack_left_shift_u8(src_p->reset_kind, 4u, 0x30u);
     dst_p[6] |= pack_left_shift_u8(src_p->timeout_stop, 6u, 0x40u);
-    dst_p[7] |= pack_left_shift_u8(src_p->faults, 0u, 0xffu);
+    dst_p[6] |= pack_left_shift_u16(src_p->faults, 7u, 0x80u);
+    dst_p[7] |= pack_right_shift_u16(src_p->faults, 1u, 0xffu);
 
     return (8);
 }
@@ -5625,7 +5626,8 @@ int flight_tm_drv_rr_unpack(
     dst_p->state = unpack_right_shift_u8(src_p[6], 0u, 0x0fu);
     dst_p->reset_kind = unpack_right_shift_u8(src_p[6], 4u, 0x30u);
     dst_p->timeout_stop = unpack_right_shift_u8(src_p[6], 6u, 0x40u);
-    dst_p->faults = unpack_right_shift_u8(src_p[7], 0u, 0xffu);
+    dst_p->faults = unpack_right_shift_u16(src_p[6], 7u, 0x80u);
+    dst_p->faults |= unpack_left_shift_u16(src_p[7], 1u, 0xffu);
 
     return (0);
 }
@@ -5759,26 +5761,24 @@ bool flight_tm_drv_rr_timeout_stop_is_in_phys_range(float value)
     return ((value >= 0.0f) && (value <= 1.0f));
 }
 
-uint8_t flight_tm_drv_rr_faults_encode(float value)
+uint16_t flight_tm_drv_rr_faults_encode(float value)
 {
-    return (uint8_t)(cantools_unsigned_from_double(value));
+    return (uint16_t)(cantools_unsigned_from_double(value));
 }
 
-float flight_tm_drv_rr_faults_decode(uint8_t value)
+float flight_tm_drv_rr_faults_decode(uint16_t value)
 {
     return ((float)value);
 }
 
-bool flight_tm_drv_rr_faults_is_in_range(uint8_t value)
+bool flight_tm_drv_rr_faults_is_in_range(uint16_t value)
 {
-    (void)value;
-
-    return (true);
+    return (value <= 511u);
 }
 
 bool flight_tm_drv_rr_faults_is_in_phys_range(float value)
 {
-    return ((value >= 0.0f) && (value <= 255.0f));
+    return ((value >= 0.0f) && (value <= 511.0f));
 }
 
 int flight_tm_str_rr_pack(
@@ -5808,7 +5808,8 @@ int flight_tm_str_rr_pack(
     dst_p[6] |= pack_left_shift_u8(src_p->state, 0u, 0x0fu);
     dst_p[6] |= pack_left_shift_u8(src_p->reset_kind, 4u, 0x30u);
     dst_p[6] |= pack_left_shift_u8(src_p->timeout_stop, 6u, 0x40u);
-    dst_p[7] |= pack_left_shift_u8(src_p->faults, 0u, 0xffu);
+    dst_p[6] |= pack_left_shift_u16(src_p->faults, 7u, 0x80u);
+    dst_p[7] |= pack_right_shift_u16(src_p->faults, 1u, 0xffu);
 
     return (8);
 }
@@ -5838,7 +5839,8 @@ int flight_tm_str_rr_unpack(
     dst_p->state = unpack_right_shift_u8(src_p[6], 0u, 0x0fu);
     dst_p->reset_kind = unpack_right_shift_u8(src_p[6], 4u, 0x30u);
     dst_p->timeout_stop = unpack_right_shift_u8(src_p[6], 6u, 0x40u);
-    dst_p->faults = unpack_right_shift_u8(src_p[7], 0u, 0xffu);
+    dst_p->faults = unpack_right_shift_u16(src_p[6], 7u, 0x80u);
+    dst_p->faults |= unpack_left_shift_u16(src_p[7], 1u, 0xffu);
 
     return (0);
 }
@@ -5972,26 +5974,24 @@ bool flight_tm_str_rr_timeout_stop_is_in_phys_range(float value)
     return ((value >= 0.0f) && (value <= 1.0f));
 }
 
-uint8_t flight_tm_str_rr_faults_encode(float value)
+uint16_t flight_tm_str_rr_faults_encode(float value)
 {
-    return (uint8_t)(cantools_unsigned_from_double(value));
+    return (uint16_t)(cantools_unsigned_from_double(value));
 }
 
-float flight_tm_str_rr_faults_decode(uint8_t value)
+float flight_tm_str_rr_faults_decode(uint16_t value)
 {
     return ((float)value);
 }
 
-bool flight_tm_str_rr_faults_is_in_range(uint8_t value)
+bool flight_tm_str_rr_faults_is_in_range(uint16_t value)
 {
-    (void)value;
-
-    return (true);
+    return (value <= 511u);
 }
 
 bool flight_tm_str_rr_faults_is_in_phys_range(float value)
 {
-    return ((value >= 0.0f) && (value <= 255.0f));
+    return ((value >= 0.0f) && (value <= 511.0f));
 }
 
 int flight_ade_status_r_pack(

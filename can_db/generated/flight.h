@@ -1630,13 +1630,13 @@ struct flight_tm_drv_fl_t {
     uint8_t timeout_stop;
 
     /**
-     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal. Only a FAULT_RESET clears them.
+     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal, 8 encoder disagrees with the back-EMF rate. Only a FAULT_RESET clears them.
      *
-     * Range: 0..255 (0..255 -)
+     * Range: 0..511 (0..511 -)
      * Scale: 1
      * Offset: 0
      */
-    uint8_t faults;
+    uint16_t faults;
 };
 
 /**
@@ -1702,13 +1702,13 @@ struct flight_tm_str_fl_t {
     uint8_t timeout_stop;
 
     /**
-     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal. Only a FAULT_RESET clears them.
+     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal, 8 encoder disagrees with the back-EMF rate. Only a FAULT_RESET clears them.
      *
-     * Range: 0..255 (0..255 -)
+     * Range: 0..511 (0..511 -)
      * Scale: 1
      * Offset: 0
      */
-    uint8_t faults;
+    uint16_t faults;
 };
 
 /**
@@ -1774,13 +1774,13 @@ struct flight_tm_drv_ml_t {
     uint8_t timeout_stop;
 
     /**
-     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal. Only a FAULT_RESET clears them.
+     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal, 8 encoder disagrees with the back-EMF rate. Only a FAULT_RESET clears them.
      *
-     * Range: 0..255 (0..255 -)
+     * Range: 0..511 (0..511 -)
      * Scale: 1
      * Offset: 0
      */
-    uint8_t faults;
+    uint16_t faults;
 };
 
 /**
@@ -1846,13 +1846,13 @@ struct flight_tm_str_ml_t {
     uint8_t timeout_stop;
 
     /**
-     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal. Only a FAULT_RESET clears them.
+     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal, 8 encoder disagrees with the back-EMF rate. Only a FAULT_RESET clears them.
      *
-     * Range: 0..255 (0..255 -)
+     * Range: 0..511 (0..511 -)
      * Scale: 1
      * Offset: 0
      */
-    uint8_t faults;
+    uint16_t faults;
 };
 
 /**
@@ -1918,13 +1918,13 @@ struct flight_tm_drv_rl_t {
     uint8_t timeout_stop;
 
     /**
-     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal. Only a FAULT_RESET clears them.
+     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal, 8 encoder disagrees with the back-EMF rate. Only a FAULT_RESET clears them.
      *
-     * Range: 0..255 (0..255 -)
+     * Range: 0..511 (0..511 -)
      * Scale: 1
      * Offset: 0
      */
-    uint8_t faults;
+    uint16_t faults;
 };
 
 /**
@@ -1990,13 +1990,13 @@ struct flight_tm_str_rl_t {
     uint8_t timeout_stop;
 
     /**
-     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal. Only a FAULT_RESET clears them.
+     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal, 8 encoder disagrees with the back-EMF rate. Only a FAULT_RESET clears them.
      *
-     * Range: 0..255 (0..255 -)
+     * Range: 0..511 (0..511 -)
      * Scale: 1
      * Offset: 0
      */
-    uint8_t faults;
+    uint16_t faults;
 };
 
 /**
@@ -2260,13 +2260,13 @@ struct flight_tm_drv_fr_t {
     uint8_t timeout_stop;
 
     /**
-     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal. Only a FAULT_RESET clears them.
+     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal, 8 encoder disagrees with the back-EMF rate. Only a FAULT_RESET clears them.
      *
-     * Range: 0..255 (0..255 -)
+     * Range: 0..511 (0..511 -)
      * Scale: 1
      * Offset: 0
      */
-    uint8_t faults;
+    uint16_t faults;
 };
 
 /**
@@ -2332,13 +2332,13 @@ struct flight_tm_str_fr_t {
     uint8_t timeout_stop;
 
     /**
-     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal. Only a FAULT_RESET clears them.
+     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal, 8 encoder disagrees with the back-EMF rate. Only a FAULT_RESET clears them.
      *
-     * Range: 0..255 (0..255 -)
+     * Range: 0..511 (0..511 -)
      * Scale: 1
      * Offset: 0
      */
-    uint8_t faults;
+    uint16_t faults;
 };
 
 /**
@@ -2404,13 +2404,13 @@ struct flight_tm_drv_mr_t {
     uint8_t timeout_stop;
 
     /**
-     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal. Only a FAULT_RESET clears them.
+     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal, 8 encoder disagrees with the back-EMF rate. Only a FAULT_RESET clears them.
      *
-     * Range: 0..255 (0..255 -)
+     * Range: 0..511 (0..511 -)
      * Scale: 1
      * Offset: 0
      */
-    uint8_t faults;
+    uint16_t faults;
 };
 
 /**
@@ -2476,13 +2476,13 @@ struct flight_tm_str_mr_t {
     uint8_t timeout_stop;
 
     /**
-     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal. Only a FAULT_RESET clears them.
+     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal, 8 encoder disagrees with the back-EMF rate. Only a FAULT_RESET clears them.
      *
-     * Range: 0..255 (0..255 -)
+     * Range: 0..511 (0..511 -)
      * Scale: 1
      * Offset: 0
      */
-    uint8_t faults;
+    uint16_t faults;
 };
 
 /**
@@ -2548,13 +2548,13 @@ struct flight_tm_drv_rr_t {
     uint8_t timeout_stop;
 
     /**
-     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal. Only a FAULT_RESET clears them.
+     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal, 8 encoder disagrees with the back-EMF rate. Only a FAULT_RESET clears them.
      *
-     * Range: 0..255 (0..255 -)
+     * Range: 0..511 (0..511 -)
      * Scale: 1
      * Offset: 0
      */
-    uint8_t faults;
+    uint16_t faults;
 };
 
 /**
@@ -2620,13 +2620,13 @@ struct flight_tm_str_rr_t {
     uint8_t timeout_stop;
 
     /**
-     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal. Only a FAULT_RESET clears them.
+     * Latched fault bits (firmware/core/fault.h): 0 following error, 1 stall, 2 over-current, 3 sensor out of range, 4 sensor jump, 5 overspeed, 6 configuration, 7 internal, 8 encoder disagrees with the back-EMF rate. Only a FAULT_RESET clears them.
      *
-     * Range: 0..255 (0..255 -)
+     * Range: 0..511 (0..511 -)
      * Scale: 1
      * Offset: 0
      */
-    uint8_t faults;
+    uint16_t faults;
 };
 
 /**
@@ -7186,7 +7186,7 @@ bool flight_tm_drv_fl_timeout_stop_is_in_phys_range(float value);
  *
  * @return Encoded signal.
  */
-uint8_t flight_tm_drv_fl_faults_encode(float value);
+uint16_t flight_tm_drv_fl_faults_encode(float value);
 
 /**
  * Decode given signal by applying scaling and offset.
@@ -7195,7 +7195,7 @@ uint8_t flight_tm_drv_fl_faults_encode(float value);
  *
  * @return Decoded signal.
  */
-float flight_tm_drv_fl_faults_decode(uint8_t value);
+float flight_tm_drv_fl_faults_decode(uint16_t value);
 
 /**
  * Check that given signal is in allowed range.
@@ -7204,7 +7204,7 @@ float flight_tm_drv_fl_faults_decode(uint8_t value);
  *
  * @return true if in range, false otherwise.
  */
-bool flight_tm_drv_fl_faults_is_in_range(uint8_t value);
+bool flight_tm_drv_fl_faults_is_in_range(uint16_t value);
 
 /**
  * Check that given physical value is in allowed range before encoding.
@@ -7503,7 +7503,7 @@ bool flight_tm_str_fl_timeout_stop_is_in_phys_range(float value);
  *
  * @return Encoded signal.
  */
-uint8_t flight_tm_str_fl_faults_encode(float value);
+uint16_t flight_tm_str_fl_faults_encode(float value);
 
 /**
  * Decode given signal by applying scaling and offset.
@@ -7512,7 +7512,7 @@ uint8_t flight_tm_str_fl_faults_encode(float value);
  *
  * @return Decoded signal.
  */
-float flight_tm_str_fl_faults_decode(uint8_t value);
+float flight_tm_str_fl_faults_decode(uint16_t value);
 
 /**
  * Check that given signal is in allowed range.
@@ -7521,7 +7521,7 @@ float flight_tm_str_fl_faults_decode(uint8_t value);
  *
  * @return true if in range, false otherwise.
  */
-bool flight_tm_str_fl_faults_is_in_range(uint8_t value);
+bool flight_tm_str_fl_faults_is_in_range(uint16_t value);
 
 /**
  * Check that given physical value is in allowed range before encoding.
@@ -7820,7 +7820,7 @@ bool flight_tm_drv_ml_timeout_stop_is_in_phys_range(float value);
  *
  * @return Encoded signal.
  */
-uint8_t flight_tm_drv_ml_faults_encode(float value);
+uint16_t flight_tm_drv_ml_faults_encode(float value);
 
 /**
  * Decode given signal by applying scaling and offset.
@@ -7829,7 +7829,7 @@ uint8_t flight_tm_drv_ml_faults_encode(float value);
  *
  * @return Decoded signal.
  */
-float flight_tm_drv_ml_faults_decode(uint8_t value);
+float flight_tm_drv_ml_faults_decode(uint16_t value);
 
 /**
  * Check that given signal is in allowed range.
@@ -7838,7 +7838,7 @@ float flight_tm_drv_ml_faults_decode(uint8_t value);
  *
  * @return true if in range, false otherwise.
  */
-bool flight_tm_drv_ml_faults_is_in_range(uint8_t value);
+bool flight_tm_drv_ml_faults_is_in_range(uint16_t value);
 
 /**
  * Check that given physical value is in allowed range before encoding.
@@ -8137,7 +8137,7 @@ bool flight_tm_str_ml_timeout_stop_is_in_phys_range(float value);
  *
  * @return Encoded signal.
  */
-uint8_t flight_tm_str_ml_faults_encode(float value);
+uint16_t flight_tm_str_ml_faults_encode(float value);
 
 /**
  * Decode given signal by applying scaling and offset.
@@ -8146,7 +8146,7 @@ uint8_t flight_tm_str_ml_faults_encode(float value);
  *
  * @return Decoded signal.
  */
-float flight_tm_str_ml_faults_decode(uint8_t value);
+float flight_tm_str_ml_faults_decode(uint16_t value);
 
 /**
  * Check that given signal is in allowed range.
@@ -8155,7 +8155,7 @@ float flight_tm_str_ml_faults_decode(uint8_t value);
  *
  * @return true if in range, false otherwise.
  */
-bool flight_tm_str_ml_faults_is_in_range(uint8_t value);
+bool flight_tm_str_ml_faults_is_in_range(uint16_t value);
 
 /**
  * Check that given physical value is in allowed range before encoding.
@@ -8454,7 +8454,7 @@ bool flight_tm_drv_rl_timeout_stop_is_in_phys_range(float value);
  *
  * @return Encoded signal.
  */
-uint8_t flight_tm_drv_rl_faults_encode(float value);
+uint16_t flight_tm_drv_rl_faults_encode(float value);
 
 /**
  * Decode given signal by applying scaling and offset.
@@ -8463,7 +8463,7 @@ uint8_t flight_tm_drv_rl_faults_encode(float value);
  *
  * @return Decoded signal.
  */
-float flight_tm_drv_rl_faults_decode(uint8_t value);
+float flight_tm_drv_rl_faults_decode(uint16_t value);
 
 /**
  * Check that given signal is in allowed range.
@@ -8472,7 +8472,7 @@ float flight_tm_drv_rl_faults_decode(uint8_t value);
  *
  * @return true if in range, false otherwise.
  */
-bool flight_tm_drv_rl_faults_is_in_range(uint8_t value);
+bool flight_tm_drv_rl_faults_is_in_range(uint16_t value);
 
 /**
  * Check that given physical value is in allowed range before encoding.
@@ -8771,7 +8771,7 @@ bool flight_tm_str_rl_timeout_stop_is_in_phys_range(float value);
  *
  * @return Encoded signal.
  */
-uint8_t flight_tm_str_rl_faults_encode(float value);
+uint16_t flight_tm_str_rl_faults_encode(float value);
 
 /**
  * Decode given signal by applying scaling and offset.
@@ -8780,7 +8780,7 @@ uint8_t flight_tm_str_rl_faults_encode(float value);
  *
  * @return Decoded signal.
  */
-float flight_tm_str_rl_faults_decode(uint8_t value);
+float flight_tm_str_rl_faults_decode(uint16_t value);
 
 /**
  * Check that given signal is in allowed range.
@@ -8789,7 +8789,7 @@ float flight_tm_str_rl_faults_decode(uint8_t value);
  *
  * @return true if in range, false otherwise.
  */
-bool flight_tm_str_rl_faults_is_in_range(uint8_t value);
+bool flight_tm_str_rl_faults_is_in_range(uint16_t value);
 
 /**
  * Check that given physical value is in allowed range before encoding.
@@ -9959,7 +9959,7 @@ bool flight_tm_drv_fr_timeout_stop_is_in_phys_range(float value);
  *
  * @return Encoded signal.
  */
-uint8_t flight_tm_drv_fr_faults_encode(float value);
+uint16_t flight_tm_drv_fr_faults_encode(float value);
 
 /**
  * Decode given signal by applying scaling and offset.
@@ -9968,7 +9968,7 @@ uint8_t flight_tm_drv_fr_faults_encode(float value);
  *
  * @return Decoded signal.
  */
-float flight_tm_drv_fr_faults_decode(uint8_t value);
+float flight_tm_drv_fr_faults_decode(uint16_t value);
 
 /**
  * Check that given signal is in allowed range.
@@ -9977,7 +9977,7 @@ float flight_tm_drv_fr_faults_decode(uint8_t value);
  *
  * @return true if in range, false otherwise.
  */
-bool flight_tm_drv_fr_faults_is_in_range(uint8_t value);
+bool flight_tm_drv_fr_faults_is_in_range(uint16_t value);
 
 /**
  * Check that given physical value is in allowed range before encoding.
@@ -10276,7 +10276,7 @@ bool flight_tm_str_fr_timeout_stop_is_in_phys_range(float value);
  *
  * @return Encoded signal.
  */
-uint8_t flight_tm_str_fr_faults_encode(float value);
+uint16_t flight_tm_str_fr_faults_encode(float value);
 
 /**
  * Decode given signal by applying scaling and offset.
@@ -10285,7 +10285,7 @@ uint8_t flight_tm_str_fr_faults_encode(float value);
  *
  * @return Decoded signal.
  */
-float flight_tm_str_fr_faults_decode(uint8_t value);
+float flight_tm_str_fr_faults_decode(uint16_t value);
 
 /**
  * Check that given signal is in allowed range.
@@ -10294,7 +10294,7 @@ float flight_tm_str_fr_faults_decode(uint8_t value);
  *
  * @return true if in range, false otherwise.
  */
-bool flight_tm_str_fr_faults_is_in_range(uint8_t value);
+bool flight_tm_str_fr_faults_is_in_range(uint16_t value);
 
 /**
  * Check that given physical value is in allowed range before encoding.
@@ -10593,7 +10593,7 @@ bool flight_tm_drv_mr_timeout_stop_is_in_phys_range(float value);
  *
  * @return Encoded signal.
  */
-uint8_t flight_tm_drv_mr_faults_encode(float value);
+uint16_t flight_tm_drv_mr_faults_encode(float value);
 
 /**
  * Decode given signal by applying scaling and offset.
@@ -10602,7 +10602,7 @@ uint8_t flight_tm_drv_mr_faults_encode(float value);
  *
  * @return Decoded signal.
  */
-float flight_tm_drv_mr_faults_decode(uint8_t value);
+float flight_tm_drv_mr_faults_decode(uint16_t value);
 
 /**
  * Check that given signal is in allowed range.
@@ -10611,7 +10611,7 @@ float flight_tm_drv_mr_faults_decode(uint8_t value);
  *
  * @return true if in range, false otherwise.
  */
-bool flight_tm_drv_mr_faults_is_in_range(uint8_t value);
+bool flight_tm_drv_mr_faults_is_in_range(uint16_t value);
 
 /**
  * Check that given physical value is in allowed range before encoding.
@@ -10910,7 +10910,7 @@ bool flight_tm_str_mr_timeout_stop_is_in_phys_range(float value);
  *
  * @return Encoded signal.
  */
-uint8_t flight_tm_str_mr_faults_encode(float value);
+uint16_t flight_tm_str_mr_faults_encode(float value);
 
 /**
  * Decode given signal by applying scaling and offset.
@@ -10919,7 +10919,7 @@ uint8_t flight_tm_str_mr_faults_encode(float value);
  *
  * @return Decoded signal.
  */
-float flight_tm_str_mr_faults_decode(uint8_t value);
+float flight_tm_str_mr_faults_decode(uint16_t value);
 
 /**
  * Check that given signal is in allowed range.
@@ -10928,7 +10928,7 @@ float flight_tm_str_mr_faults_decode(uint8_t value);
  *
  * @return true if in range, false otherwise.
  */
-bool flight_tm_str_mr_faults_is_in_range(uint8_t value);
+bool flight_tm_str_mr_faults_is_in_range(uint16_t value);
 
 /**
  * Check that given physical value is in allowed range before encoding.
@@ -11227,7 +11227,7 @@ bool flight_tm_drv_rr_timeout_stop_is_in_phys_range(float value);
  *
  * @return Encoded signal.
  */
-uint8_t flight_tm_drv_rr_faults_encode(float value);
+uint16_t flight_tm_drv_rr_faults_encode(float value);
 
 /**
  * Decode given signal by applying scaling and offset.
@@ -11236,7 +11236,7 @@ uint8_t flight_tm_drv_rr_faults_encode(float value);
  *
  * @return Decoded signal.
  */
-float flight_tm_drv_rr_faults_decode(uint8_t value);
+float flight_tm_drv_rr_faults_decode(uint16_t value);
 
 /**
  * Check that given signal is in allowed range.
@@ -11245,7 +11245,7 @@ float flight_tm_drv_rr_faults_decode(uint8_t value);
  *
  * @return true if in range, false otherwise.
  */
-bool flight_tm_drv_rr_faults_is_in_range(uint8_t value);
+bool flight_tm_drv_rr_faults_is_in_range(uint16_t value);
 
 /**
  * Check that given physical value is in allowed range before encoding.
@@ -11544,7 +11544,7 @@ bool flight_tm_str_rr_timeout_stop_is_in_phys_range(float value);
  *
  * @return Encoded signal.
  */
-uint8_t flight_tm_str_rr_faults_encode(float value);
+uint16_t flight_tm_str_rr_faults_encode(float value);
 
 /**
  * Decode given signal by applying scaling and offset.
@@ -11553,7 +11553,7 @@ uint8_t flight_tm_str_rr_faults_encode(float value);
  *
  * @return Decoded signal.
  */
-float flight_tm_str_rr_faults_decode(uint8_t value);
+float flight_tm_str_rr_faults_decode(uint16_t value);
 
 /**
  * Check that given signal is in allowed range.
@@ -11562,7 +11562,7 @@ float flight_tm_str_rr_faults_decode(uint8_t value);
  *
  * @return true if in range, false otherwise.
  */
-bool flight_tm_str_rr_faults_is_in_range(uint8_t value);
+bool flight_tm_str_rr_faults_is_in_range(uint16_t value);
 
 /**
  * Check that given physical value is in allowed range before encoding.

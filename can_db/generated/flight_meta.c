@@ -235,7 +235,7 @@ static const dbc_signal_t TM_DRV_FL_signals[] = {
     { "State", 48, 4, 0, 0, 1.0, 0.0, 0.0, 4.0, "", TM_DRV_FL_State_choices, 5 },
     { "ResetKind", 52, 2, 0, 0, 1.0, 0.0, 0.0, 2.0, "", TM_DRV_FL_ResetKind_choices, 3 },
     { "TimeoutStop", 54, 1, 0, 0, 1.0, 0.0, 0.0, 1.0, "", 0, 0 },
-    { "Faults", 56, 8, 0, 0, 1.0, 0.0, 0.0, 255.0, "", 0, 0 },
+    { "Faults", 55, 9, 0, 0, 1.0, 0.0, 0.0, 511.0, "", 0, 0 },
 };
 
 static const dbc_choice_t TM_DRV_ML_State_choices[] = {
@@ -257,7 +257,7 @@ static const dbc_signal_t TM_DRV_ML_signals[] = {
     { "State", 48, 4, 0, 0, 1.0, 0.0, 0.0, 4.0, "", TM_DRV_ML_State_choices, 5 },
     { "ResetKind", 52, 2, 0, 0, 1.0, 0.0, 0.0, 2.0, "", TM_DRV_ML_ResetKind_choices, 3 },
     { "TimeoutStop", 54, 1, 0, 0, 1.0, 0.0, 0.0, 1.0, "", 0, 0 },
-    { "Faults", 56, 8, 0, 0, 1.0, 0.0, 0.0, 255.0, "", 0, 0 },
+    { "Faults", 55, 9, 0, 0, 1.0, 0.0, 0.0, 511.0, "", 0, 0 },
 };
 
 static const dbc_choice_t TM_DRV_RL_State_choices[] = {
@@ -279,7 +279,7 @@ static const dbc_signal_t TM_DRV_RL_signals[] = {
     { "State", 48, 4, 0, 0, 1.0, 0.0, 0.0, 4.0, "", TM_DRV_RL_State_choices, 5 },
     { "ResetKind", 52, 2, 0, 0, 1.0, 0.0, 0.0, 2.0, "", TM_DRV_RL_ResetKind_choices, 3 },
     { "TimeoutStop", 54, 1, 0, 0, 1.0, 0.0, 0.0, 1.0, "", 0, 0 },
-    { "Faults", 56, 8, 0, 0, 1.0, 0.0, 0.0, 255.0, "", 0, 0 },
+    { "Faults", 55, 9, 0, 0, 1.0, 0.0, 0.0, 511.0, "", 0, 0 },
 };
 
 static const dbc_choice_t TM_STR_FL_State_choices[] = {
@@ -301,7 +301,7 @@ static const dbc_signal_t TM_STR_FL_signals[] = {
     { "State", 48, 4, 0, 0, 1.0, 0.0, 0.0, 4.0, "", TM_STR_FL_State_choices, 5 },
     { "ResetKind", 52, 2, 0, 0, 1.0, 0.0, 0.0, 2.0, "", TM_STR_FL_ResetKind_choices, 3 },
     { "TimeoutStop", 54, 1, 0, 0, 1.0, 0.0, 0.0, 1.0, "", 0, 0 },
-    { "Faults", 56, 8, 0, 0, 1.0, 0.0, 0.0, 255.0, "", 0, 0 },
+    { "Faults", 55, 9, 0, 0, 1.0, 0.0, 0.0, 511.0, "", 0, 0 },
 };
 
 static const dbc_choice_t TM_STR_ML_State_choices[] = {
@@ -323,7 +323,7 @@ static const dbc_signal_t TM_STR_ML_signals[] = {
     { "State", 48, 4, 0, 0, 1.0, 0.0, 0.0, 4.0, "", TM_STR_ML_State_choices, 5 },
     { "ResetKind", 52, 2, 0, 0, 1.0, 0.0, 0.0, 2.0, "", TM_STR_ML_ResetKind_choices, 3 },
     { "TimeoutStop", 54, 1, 0, 0, 1.0, 0.0, 0.0, 1.0, "", 0, 0 },
-    { "Faults", 56, 8, 0, 0, 1.0, 0.0, 0.0, 255.0, "", 0, 0 },
+    { "Faults", 55, 9, 0, 0, 1.0, 0.0, 0.0, 511.0, "", 0, 0 },
 };
 
 static const dbc_choice_t TM_STR_RL_State_choices[] = {
@@ -345,7 +345,7 @@ static const dbc_signal_t TM_STR_RL_signals[] = {
     { "State", 48, 4, 0, 0, 1.0, 0.0, 0.0, 4.0, "", TM_STR_RL_State_choices, 5 },
     { "ResetKind", 52, 2, 0, 0, 1.0, 0.0, 0.0, 2.0, "", TM_STR_RL_ResetKind_choices, 3 },
     { "TimeoutStop", 54, 1, 0, 0, 1.0, 0.0, 0.0, 1.0, "", 0, 0 },
-    { "Faults", 56, 8, 0, 0, 1.0, 0.0, 0.0, 255.0, "", 0, 0 },
+    { "Faults", 55, 9, 0, 0, 1.0, 0.0, 0.0, 511.0, "", 0, 0 },
 };
 
 static const dbc_choice_t TM_DRV_FR_State_choices[] = {
@@ -367,7 +367,7 @@ static const dbc_signal_t TM_DRV_FR_signals[] = {
     { "State", 48, 4, 0, 0, 1.0, 0.0, 0.0, 4.0, "", TM_DRV_FR_State_choices, 5 },
     { "ResetKind", 52, 2, 0, 0, 1.0, 0.0, 0.0, 2.0, "", TM_DRV_FR_ResetKind_choices, 3 },
     { "TimeoutStop", 54, 1, 0, 0, 1.0, 0.0, 0.0, 1.0, "", 0, 0 },
-    { "Faults", 56, 8, 0, 0, 1.0, 0.0, 0.0, 255.0, "", 0, 0 },
+    { "Faults", 55, 9, 0, 0, 1.0, 0.0, 0.0, 511.0, "", 0, 0 },
 };
 
 static const dbc_choice_t TM_DRV_MR_State_choices[] = {
@@ -389,7 +389,7 @@ static const dbc_signal_t TM_DRV_MR_signals[] = {
     { "State", 48, 4, 0, 0, 1.0, 0.0, 0.0, 4.0, "", TM_DRV_MR_State_choices, 5 },
     { "ResetKind", 52, 2, 0, 0, 1.0, 0.0, 0.0, 2.0, "", TM_DRV_MR_ResetKind_choices, 3 },
     { "TimeoutStop", 54, 1, 0, 0, 1.0, 0.0, 0.0, 1.0, "", 0, 0 },
-    { "Faults", 56, 8, 0, 0, 1.0, 0.0, 0.0, 255.0, "", 0, 0 },
+    { "Faults", 55, 9, 0, 0, 1.0, 0.0, 0.0, 511.0, "", 0, 0 },
 };
 
 static const dbc_choice_t TM_DRV_RR_State_choices[] = {
@@ -411,7 +411,7 @@ static const dbc_signal_t TM_DRV_RR_signals[] = {
     { "State", 48, 4, 0, 0, 1.0, 0.0, 0.0, 4.0, "", TM_DRV_RR_State_choices, 5 },
     { "ResetKind", 52, 2, 0, 0, 1.0, 0.0, 0.0, 2.0, "", TM_DRV_RR_ResetKind_choices, 3 },
     { "TimeoutStop", 54, 1, 0, 0, 1.0, 0.0, 0.0, 1.0, "", 0, 0 },
-    { "Faults", 56, 8, 0, 0, 1.0, 0.0, 0.0, 255.0, "", 0, 0 },
+    { "Faults", 55, 9, 0, 0, 1.0, 0.0, 0.0, 511.0, "", 0, 0 },
 };
 
 static const dbc_choice_t TM_STR_FR_State_choices[] = {
@@ -433,7 +433,7 @@ static const dbc_signal_t TM_STR_FR_signals[] = {
     { "State", 48, 4, 0, 0, 1.0, 0.0, 0.0, 4.0, "", TM_STR_FR_State_choices, 5 },
     { "ResetKind", 52, 2, 0, 0, 1.0, 0.0, 0.0, 2.0, "", TM_STR_FR_ResetKind_choices, 3 },
     { "TimeoutStop", 54, 1, 0, 0, 1.0, 0.0, 0.0, 1.0, "", 0, 0 },
-    { "Faults", 56, 8, 0, 0, 1.0, 0.0, 0.0, 255.0, "", 0, 0 },
+    { "Faults", 55, 9, 0, 0, 1.0, 0.0, 0.0, 511.0, "", 0, 0 },
 };
 
 static const dbc_choice_t TM_STR_MR_State_choices[] = {
@@ -455,7 +455,7 @@ static const dbc_signal_t TM_STR_MR_signals[] = {
     { "State", 48, 4, 0, 0, 1.0, 0.0, 0.0, 4.0, "", TM_STR_MR_State_choices, 5 },
     { "ResetKind", 52, 2, 0, 0, 1.0, 0.0, 0.0, 2.0, "", TM_STR_MR_ResetKind_choices, 3 },
     { "TimeoutStop", 54, 1, 0, 0, 1.0, 0.0, 0.0, 1.0, "", 0, 0 },
-    { "Faults", 56, 8, 0, 0, 1.0, 0.0, 0.0, 255.0, "", 0, 0 },
+    { "Faults", 55, 9, 0, 0, 1.0, 0.0, 0.0, 511.0, "", 0, 0 },
 };
 
 static const dbc_choice_t TM_STR_RR_State_choices[] = {
@@ -477,7 +477,7 @@ static const dbc_signal_t TM_STR_RR_signals[] = {
     { "State", 48, 4, 0, 0, 1.0, 0.0, 0.0, 4.0, "", TM_STR_RR_State_choices, 5 },
     { "ResetKind", 52, 2, 0, 0, 1.0, 0.0, 0.0, 2.0, "", TM_STR_RR_ResetKind_choices, 3 },
     { "TimeoutStop", 54, 1, 0, 0, 1.0, 0.0, 0.0, 1.0, "", 0, 0 },
-    { "Faults", 56, 8, 0, 0, 1.0, 0.0, 0.0, 255.0, "", 0, 0 },
+    { "Faults", 55, 9, 0, 0, 1.0, 0.0, 0.0, 511.0, "", 0, 0 },
 };
 
 static const dbc_choice_t ADE_STATUS_L_NodeState_choices[] = {

@@ -223,6 +223,9 @@ int sil_io_sensors_l_pack(
     uint16_t drv_current_fl;
     uint16_t drv_current_ml;
     uint16_t drv_current_rl;
+    uint16_t drv_voltage_fl;
+    uint16_t drv_voltage_ml;
+    uint16_t drv_voltage_rl;
     uint16_t str_current_fl;
     uint16_t str_current_ml;
     uint16_t str_current_rl;
@@ -291,6 +294,15 @@ int sil_io_sensors_l_pack(
     temp_rl = (uint16_t)src_p->temp_rl;
     dst_p[38] |= pack_left_shift_u16(temp_rl, 0u, 0xffu);
     dst_p[39] |= pack_right_shift_u16(temp_rl, 8u, 0xffu);
+    drv_voltage_fl = (uint16_t)src_p->drv_voltage_fl;
+    dst_p[40] |= pack_left_shift_u16(drv_voltage_fl, 0u, 0xffu);
+    dst_p[41] |= pack_right_shift_u16(drv_voltage_fl, 8u, 0xffu);
+    drv_voltage_ml = (uint16_t)src_p->drv_voltage_ml;
+    dst_p[42] |= pack_left_shift_u16(drv_voltage_ml, 0u, 0xffu);
+    dst_p[43] |= pack_right_shift_u16(drv_voltage_ml, 8u, 0xffu);
+    drv_voltage_rl = (uint16_t)src_p->drv_voltage_rl;
+    dst_p[44] |= pack_left_shift_u16(drv_voltage_rl, 0u, 0xffu);
+    dst_p[45] |= pack_right_shift_u16(drv_voltage_rl, 8u, 0xffu);
 
     return (48);
 }
@@ -303,6 +315,9 @@ int sil_io_sensors_l_unpack(
     uint16_t drv_current_fl;
     uint16_t drv_current_ml;
     uint16_t drv_current_rl;
+    uint16_t drv_voltage_fl;
+    uint16_t drv_voltage_ml;
+    uint16_t drv_voltage_rl;
     uint16_t str_current_fl;
     uint16_t str_current_ml;
     uint16_t str_current_rl;
@@ -369,6 +384,15 @@ int sil_io_sensors_l_unpack(
     temp_rl = unpack_right_shift_u16(src_p[38], 0u, 0xffu);
     temp_rl |= unpack_left_shift_u16(src_p[39], 8u, 0xffu);
     dst_p->temp_rl = (int16_t)temp_rl;
+    drv_voltage_fl = unpack_right_shift_u16(src_p[40], 0u, 0xffu);
+    drv_voltage_fl |= unpack_left_shift_u16(src_p[41], 8u, 0xffu);
+    dst_p->drv_voltage_fl = (int16_t)drv_voltage_fl;
+    drv_voltage_ml = unpack_right_shift_u16(src_p[42], 0u, 0xffu);
+    drv_voltage_ml |= unpack_left_shift_u16(src_p[43], 8u, 0xffu);
+    dst_p->drv_voltage_ml = (int16_t)drv_voltage_ml;
+    drv_voltage_rl = unpack_right_shift_u16(src_p[44], 0u, 0xffu);
+    drv_voltage_rl |= unpack_left_shift_u16(src_p[45], 8u, 0xffu);
+    dst_p->drv_voltage_rl = (int16_t)drv_voltage_rl;
 
     return (0);
 }
@@ -794,6 +818,72 @@ bool sil_io_sensors_l_temp_rl_is_in_phys_range(float value)
     return ((value >= -3276.8f) && (value <= 3276.7f));
 }
 
+int16_t sil_io_sensors_l_drv_voltage_fl_encode(float value)
+{
+    return (int16_t)(value / 0.001f);
+}
+
+float sil_io_sensors_l_drv_voltage_fl_decode(int16_t value)
+{
+    return ((float)value * 0.001f);
+}
+
+bool sil_io_sensors_l_drv_voltage_fl_is_in_range(int16_t value)
+{
+    (void)value;
+
+    return (true);
+}
+
+bool sil_io_sensors_l_drv_voltage_fl_is_in_phys_range(float value)
+{
+    return ((value >= -32.768f) && (value <= 32.767f));
+}
+
+int16_t sil_io_sensors_l_drv_voltage_ml_encode(float value)
+{
+    return (int16_t)(value / 0.001f);
+}
+
+float sil_io_sensors_l_drv_voltage_ml_decode(int16_t value)
+{
+    return ((float)value * 0.001f);
+}
+
+bool sil_io_sensors_l_drv_voltage_ml_is_in_range(int16_t value)
+{
+    (void)value;
+
+    return (true);
+}
+
+bool sil_io_sensors_l_drv_voltage_ml_is_in_phys_range(float value)
+{
+    return ((value >= -32.768f) && (value <= 32.767f));
+}
+
+int16_t sil_io_sensors_l_drv_voltage_rl_encode(float value)
+{
+    return (int16_t)(value / 0.001f);
+}
+
+float sil_io_sensors_l_drv_voltage_rl_decode(int16_t value)
+{
+    return ((float)value * 0.001f);
+}
+
+bool sil_io_sensors_l_drv_voltage_rl_is_in_range(int16_t value)
+{
+    (void)value;
+
+    return (true);
+}
+
+bool sil_io_sensors_l_drv_voltage_rl_is_in_phys_range(float value)
+{
+    return ((value >= -32.768f) && (value <= 32.767f));
+}
+
 int sil_io_sensors_r_pack(
     uint8_t *dst_p,
     const struct sil_io_sensors_r_t *src_p,
@@ -802,6 +892,9 @@ int sil_io_sensors_r_pack(
     uint16_t drv_current_fr;
     uint16_t drv_current_mr;
     uint16_t drv_current_rr;
+    uint16_t drv_voltage_fr;
+    uint16_t drv_voltage_mr;
+    uint16_t drv_voltage_rr;
     uint16_t str_current_fr;
     uint16_t str_current_mr;
     uint16_t str_current_rr;
@@ -870,6 +963,15 @@ int sil_io_sensors_r_pack(
     temp_rr = (uint16_t)src_p->temp_rr;
     dst_p[38] |= pack_left_shift_u16(temp_rr, 0u, 0xffu);
     dst_p[39] |= pack_right_shift_u16(temp_rr, 8u, 0xffu);
+    drv_voltage_fr = (uint16_t)src_p->drv_voltage_fr;
+    dst_p[40] |= pack_left_shift_u16(drv_voltage_fr, 0u, 0xffu);
+    dst_p[41] |= pack_right_shift_u16(drv_voltage_fr, 8u, 0xffu);
+    drv_voltage_mr = (uint16_t)src_p->drv_voltage_mr;
+    dst_p[42] |= pack_left_shift_u16(drv_voltage_mr, 0u, 0xffu);
+    dst_p[43] |= pack_right_shift_u16(drv_voltage_mr, 8u, 0xffu);
+    drv_voltage_rr = (uint16_t)src_p->drv_voltage_rr;
+    dst_p[44] |= pack_left_shift_u16(drv_voltage_rr, 0u, 0xffu);
+    dst_p[45] |= pack_right_shift_u16(drv_voltage_rr, 8u, 0xffu);
 
     return (48);
 }
@@ -882,6 +984,9 @@ int sil_io_sensors_r_unpack(
     uint16_t drv_current_fr;
     uint16_t drv_current_mr;
     uint16_t drv_current_rr;
+    uint16_t drv_voltage_fr;
+    uint16_t drv_voltage_mr;
+    uint16_t drv_voltage_rr;
     uint16_t str_current_fr;
     uint16_t str_current_mr;
     uint16_t str_current_rr;
@@ -948,6 +1053,15 @@ int sil_io_sensors_r_unpack(
     temp_rr = unpack_right_shift_u16(src_p[38], 0u, 0xffu);
     temp_rr |= unpack_left_shift_u16(src_p[39], 8u, 0xffu);
     dst_p->temp_rr = (int16_t)temp_rr;
+    drv_voltage_fr = unpack_right_shift_u16(src_p[40], 0u, 0xffu);
+    drv_voltage_fr |= unpack_left_shift_u16(src_p[41], 8u, 0xffu);
+    dst_p->drv_voltage_fr = (int16_t)drv_voltage_fr;
+    drv_voltage_mr = unpack_right_shift_u16(src_p[42], 0u, 0xffu);
+    drv_voltage_mr |= unpack_left_shift_u16(src_p[43], 8u, 0xffu);
+    dst_p->drv_voltage_mr = (int16_t)drv_voltage_mr;
+    drv_voltage_rr = unpack_right_shift_u16(src_p[44], 0u, 0xffu);
+    drv_voltage_rr |= unpack_left_shift_u16(src_p[45], 8u, 0xffu);
+    dst_p->drv_voltage_rr = (int16_t)drv_voltage_rr;
 
     return (0);
 }
@@ -1371,6 +1485,72 @@ bool sil_io_sensors_r_temp_rr_is_in_range(int16_t value)
 bool sil_io_sensors_r_temp_rr_is_in_phys_range(float value)
 {
     return ((value >= -3276.8f) && (value <= 3276.7f));
+}
+
+int16_t sil_io_sensors_r_drv_voltage_fr_encode(float value)
+{
+    return (int16_t)(value / 0.001f);
+}
+
+float sil_io_sensors_r_drv_voltage_fr_decode(int16_t value)
+{
+    return ((float)value * 0.001f);
+}
+
+bool sil_io_sensors_r_drv_voltage_fr_is_in_range(int16_t value)
+{
+    (void)value;
+
+    return (true);
+}
+
+bool sil_io_sensors_r_drv_voltage_fr_is_in_phys_range(float value)
+{
+    return ((value >= -32.768f) && (value <= 32.767f));
+}
+
+int16_t sil_io_sensors_r_drv_voltage_mr_encode(float value)
+{
+    return (int16_t)(value / 0.001f);
+}
+
+float sil_io_sensors_r_drv_voltage_mr_decode(int16_t value)
+{
+    return ((float)value * 0.001f);
+}
+
+bool sil_io_sensors_r_drv_voltage_mr_is_in_range(int16_t value)
+{
+    (void)value;
+
+    return (true);
+}
+
+bool sil_io_sensors_r_drv_voltage_mr_is_in_phys_range(float value)
+{
+    return ((value >= -32.768f) && (value <= 32.767f));
+}
+
+int16_t sil_io_sensors_r_drv_voltage_rr_encode(float value)
+{
+    return (int16_t)(value / 0.001f);
+}
+
+float sil_io_sensors_r_drv_voltage_rr_decode(int16_t value)
+{
+    return ((float)value * 0.001f);
+}
+
+bool sil_io_sensors_r_drv_voltage_rr_is_in_range(int16_t value)
+{
+    (void)value;
+
+    return (true);
+}
+
+bool sil_io_sensors_r_drv_voltage_rr_is_in_phys_range(float value)
+{
+    return ((value >= -32.768f) && (value <= 32.767f));
 }
 
 int sil_io_motor_l_pack(

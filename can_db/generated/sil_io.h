@@ -104,6 +104,9 @@ extern "C" {
 #define SIL_IO_SENSORS_L_TEMP_FL_NAME "Temp_FL"
 #define SIL_IO_SENSORS_L_TEMP_ML_NAME "Temp_ML"
 #define SIL_IO_SENSORS_L_TEMP_RL_NAME "Temp_RL"
+#define SIL_IO_SENSORS_L_DRV_VOLTAGE_FL_NAME "DrvVoltage_FL"
+#define SIL_IO_SENSORS_L_DRV_VOLTAGE_ML_NAME "DrvVoltage_ML"
+#define SIL_IO_SENSORS_L_DRV_VOLTAGE_RL_NAME "DrvVoltage_RL"
 #define SIL_IO_SENSORS_R_TICK_NAME "Tick"
 #define SIL_IO_SENSORS_R_DRV_ENCODER_FR_NAME "DrvEncoder_FR"
 #define SIL_IO_SENSORS_R_DRV_ENCODER_MR_NAME "DrvEncoder_MR"
@@ -123,6 +126,9 @@ extern "C" {
 #define SIL_IO_SENSORS_R_TEMP_FR_NAME "Temp_FR"
 #define SIL_IO_SENSORS_R_TEMP_MR_NAME "Temp_MR"
 #define SIL_IO_SENSORS_R_TEMP_RR_NAME "Temp_RR"
+#define SIL_IO_SENSORS_R_DRV_VOLTAGE_FR_NAME "DrvVoltage_FR"
+#define SIL_IO_SENSORS_R_DRV_VOLTAGE_MR_NAME "DrvVoltage_MR"
+#define SIL_IO_SENSORS_R_DRV_VOLTAGE_RR_NAME "DrvVoltage_RR"
 #define SIL_IO_MOTOR_L_TICK_NAME "Tick"
 #define SIL_IO_MOTOR_L_CURRENT_DRV_FL_NAME "Current_Drv_FL"
 #define SIL_IO_MOTOR_L_CURRENT_DRV_ML_NAME "Current_Drv_ML"
@@ -367,6 +373,33 @@ struct sil_io_sensors_l_t {
      * Offset: 0
      */
     int16_t temp_rl;
+
+    /**
+     * Drive H-bridge output voltage (terminal voltage of the motor: R*i + k_e*motor rate), signed with the current; the firmware checks the encoder rate against the back-EMF rate it implies.
+     *
+     * Range: -32768..32767 (-32.768..32.767 V)
+     * Scale: 0.001
+     * Offset: 0
+     */
+    int16_t drv_voltage_fl;
+
+    /**
+     * Drive H-bridge output voltage (terminal voltage of the motor: R*i + k_e*motor rate), signed with the current; the firmware checks the encoder rate against the back-EMF rate it implies.
+     *
+     * Range: -32768..32767 (-32.768..32.767 V)
+     * Scale: 0.001
+     * Offset: 0
+     */
+    int16_t drv_voltage_ml;
+
+    /**
+     * Drive H-bridge output voltage (terminal voltage of the motor: R*i + k_e*motor rate), signed with the current; the firmware checks the encoder rate against the back-EMF rate it implies.
+     *
+     * Range: -32768..32767 (-32.768..32.767 V)
+     * Scale: 0.001
+     * Offset: 0
+     */
+    int16_t drv_voltage_rl;
 };
 
 /**
@@ -547,6 +580,33 @@ struct sil_io_sensors_r_t {
      * Offset: 0
      */
     int16_t temp_rr;
+
+    /**
+     * Drive H-bridge output voltage (terminal voltage of the motor: R*i + k_e*motor rate), signed with the current; the firmware checks the encoder rate against the back-EMF rate it implies.
+     *
+     * Range: -32768..32767 (-32.768..32.767 V)
+     * Scale: 0.001
+     * Offset: 0
+     */
+    int16_t drv_voltage_fr;
+
+    /**
+     * Drive H-bridge output voltage (terminal voltage of the motor: R*i + k_e*motor rate), signed with the current; the firmware checks the encoder rate against the back-EMF rate it implies.
+     *
+     * Range: -32768..32767 (-32.768..32.767 V)
+     * Scale: 0.001
+     * Offset: 0
+     */
+    int16_t drv_voltage_mr;
+
+    /**
+     * Drive H-bridge output voltage (terminal voltage of the motor: R*i + k_e*motor rate), signed with the current; the firmware checks the encoder rate against the back-EMF rate it implies.
+     *
+     * Range: -32768..32767 (-32.768..32.767 V)
+     * Scale: 0.001
+     * Offset: 0
+     */
+    int16_t drv_voltage_rr;
 };
 
 /**
@@ -1824,6 +1884,126 @@ bool sil_io_sensors_l_temp_rl_is_in_range(int16_t value);
 bool sil_io_sensors_l_temp_rl_is_in_phys_range(float value);
 
 /**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int16_t sil_io_sensors_l_drv_voltage_fl_encode(float value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+float sil_io_sensors_l_drv_voltage_fl_decode(int16_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool sil_io_sensors_l_drv_voltage_fl_is_in_range(int16_t value);
+
+/**
+ * Check that given physical value is in allowed range before encoding.
+ *
+ * Use this BEFORE calling _encode() to avoid silent integer overflow:
+ *   encode(-1.0) on a [0,100] signal wraps to 255 and passes is_in_range().
+ *   is_in_phys_range(-1.0) correctly returns false.
+ *
+ * @param[in] value Physical signal value to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool sil_io_sensors_l_drv_voltage_fl_is_in_phys_range(float value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int16_t sil_io_sensors_l_drv_voltage_ml_encode(float value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+float sil_io_sensors_l_drv_voltage_ml_decode(int16_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool sil_io_sensors_l_drv_voltage_ml_is_in_range(int16_t value);
+
+/**
+ * Check that given physical value is in allowed range before encoding.
+ *
+ * Use this BEFORE calling _encode() to avoid silent integer overflow:
+ *   encode(-1.0) on a [0,100] signal wraps to 255 and passes is_in_range().
+ *   is_in_phys_range(-1.0) correctly returns false.
+ *
+ * @param[in] value Physical signal value to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool sil_io_sensors_l_drv_voltage_ml_is_in_phys_range(float value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int16_t sil_io_sensors_l_drv_voltage_rl_encode(float value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+float sil_io_sensors_l_drv_voltage_rl_decode(int16_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool sil_io_sensors_l_drv_voltage_rl_is_in_range(int16_t value);
+
+/**
+ * Check that given physical value is in allowed range before encoding.
+ *
+ * Use this BEFORE calling _encode() to avoid silent integer overflow:
+ *   encode(-1.0) on a [0,100] signal wraps to 255 and passes is_in_range().
+ *   is_in_phys_range(-1.0) correctly returns false.
+ *
+ * @param[in] value Physical signal value to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool sil_io_sensors_l_drv_voltage_rl_is_in_phys_range(float value);
+
+/**
  * Pack message SENSORS_R.
  *
  * @param[out] dst_p Buffer to pack the message into.
@@ -2619,6 +2799,126 @@ bool sil_io_sensors_r_temp_rr_is_in_range(int16_t value);
  * @return true if in range, false otherwise.
  */
 bool sil_io_sensors_r_temp_rr_is_in_phys_range(float value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int16_t sil_io_sensors_r_drv_voltage_fr_encode(float value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+float sil_io_sensors_r_drv_voltage_fr_decode(int16_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool sil_io_sensors_r_drv_voltage_fr_is_in_range(int16_t value);
+
+/**
+ * Check that given physical value is in allowed range before encoding.
+ *
+ * Use this BEFORE calling _encode() to avoid silent integer overflow:
+ *   encode(-1.0) on a [0,100] signal wraps to 255 and passes is_in_range().
+ *   is_in_phys_range(-1.0) correctly returns false.
+ *
+ * @param[in] value Physical signal value to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool sil_io_sensors_r_drv_voltage_fr_is_in_phys_range(float value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int16_t sil_io_sensors_r_drv_voltage_mr_encode(float value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+float sil_io_sensors_r_drv_voltage_mr_decode(int16_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool sil_io_sensors_r_drv_voltage_mr_is_in_range(int16_t value);
+
+/**
+ * Check that given physical value is in allowed range before encoding.
+ *
+ * Use this BEFORE calling _encode() to avoid silent integer overflow:
+ *   encode(-1.0) on a [0,100] signal wraps to 255 and passes is_in_range().
+ *   is_in_phys_range(-1.0) correctly returns false.
+ *
+ * @param[in] value Physical signal value to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool sil_io_sensors_r_drv_voltage_mr_is_in_phys_range(float value);
+
+/**
+ * Encode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to encode.
+ *
+ * @return Encoded signal.
+ */
+int16_t sil_io_sensors_r_drv_voltage_rr_encode(float value);
+
+/**
+ * Decode given signal by applying scaling and offset.
+ *
+ * @param[in] value Signal to decode.
+ *
+ * @return Decoded signal.
+ */
+float sil_io_sensors_r_drv_voltage_rr_decode(int16_t value);
+
+/**
+ * Check that given signal is in allowed range.
+ *
+ * @param[in] value Signal to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool sil_io_sensors_r_drv_voltage_rr_is_in_range(int16_t value);
+
+/**
+ * Check that given physical value is in allowed range before encoding.
+ *
+ * Use this BEFORE calling _encode() to avoid silent integer overflow:
+ *   encode(-1.0) on a [0,100] signal wraps to 255 and passes is_in_range().
+ *   is_in_phys_range(-1.0) correctly returns false.
+ *
+ * @param[in] value Physical signal value to check.
+ *
+ * @return true if in range, false otherwise.
+ */
+bool sil_io_sensors_r_drv_voltage_rr_is_in_phys_range(float value);
 
 /**
  * Pack message MOTOR_L.

@@ -27,6 +27,9 @@ static const dbc_signal_t SENSORS_L_signals[] = {
     { "Temp_FL", 272, 16, 1, 0, 0.1, 0.0, -3276.8, 3276.7, "degC", 0, 0 },
     { "Temp_ML", 288, 16, 1, 0, 0.1, 0.0, -3276.8, 3276.7, "degC", 0, 0 },
     { "Temp_RL", 304, 16, 1, 0, 0.1, 0.0, -3276.8, 3276.7, "degC", 0, 0 },
+    { "DrvVoltage_FL", 320, 16, 1, 0, 0.001, 0.0, -32.768, 32.767, "V", 0, 0 },
+    { "DrvVoltage_ML", 336, 16, 1, 0, 0.001, 0.0, -32.768, 32.767, "V", 0, 0 },
+    { "DrvVoltage_RL", 352, 16, 1, 0, 0.001, 0.0, -32.768, 32.767, "V", 0, 0 },
 };
 
 static const dbc_signal_t SENSORS_R_signals[] = {
@@ -49,6 +52,9 @@ static const dbc_signal_t SENSORS_R_signals[] = {
     { "Temp_FR", 272, 16, 1, 0, 0.1, 0.0, -3276.8, 3276.7, "degC", 0, 0 },
     { "Temp_MR", 288, 16, 1, 0, 0.1, 0.0, -3276.8, 3276.7, "degC", 0, 0 },
     { "Temp_RR", 304, 16, 1, 0, 0.1, 0.0, -3276.8, 3276.7, "degC", 0, 0 },
+    { "DrvVoltage_FR", 320, 16, 1, 0, 0.001, 0.0, -32.768, 32.767, "V", 0, 0 },
+    { "DrvVoltage_MR", 336, 16, 1, 0, 0.001, 0.0, -32.768, 32.767, "V", 0, 0 },
+    { "DrvVoltage_RR", 352, 16, 1, 0, 0.001, 0.0, -32.768, 32.767, "V", 0, 0 },
 };
 
 static const dbc_signal_t MOTOR_L_signals[] = {
@@ -97,8 +103,8 @@ static const dbc_signal_t MOTOR_R_signals[] = {
 
 static const dbc_message_t sil_io_messages[] = {
     { "SIL_TICK", 0x10u, 8, 1, 0, 1, "PLANT", SIL_TICK_signals, 2 },
-    { "SENSORS_L", 0x20u, 48, 1, 0, 1, "PLANT", SENSORS_L_signals, 19 },
-    { "SENSORS_R", 0x21u, 48, 1, 0, 1, "PLANT", SENSORS_R_signals, 19 },
+    { "SENSORS_L", 0x20u, 48, 1, 0, 1, "PLANT", SENSORS_L_signals, 22 },
+    { "SENSORS_R", 0x21u, 48, 1, 0, 1, "PLANT", SENSORS_R_signals, 22 },
     { "MOTOR_L", 0x30u, 24, 1, 0, 1, "ADE_L", MOTOR_L_signals, 19 },
     { "MOTOR_R", 0x31u, 24, 1, 0, 1, "ADE_R", MOTOR_R_signals, 19 },
 };

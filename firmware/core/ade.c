@@ -388,13 +388,13 @@ static void step_axes(ade_t *self, const ade_sensors_t *s, ade_outputs_t *out)
 {
     axis_out_t ao;
     for (uint32_t w = 0U; w < (uint32_t)ADE_DRV_AXES; w++) {
-        const axis_raw_t raw = { s->drv_encoder_counts[w], 0U, 0, s->current_ma[w] };
+        const axis_raw_t raw = { s->drv_encoder_counts[w], 0U, 0, s->current_ma[w], s->drv_voltage_mv[w] };
         axis_step(&self->axis[w], &raw, sensors_temp_c(s->temp_0p1c[w]), &ao);
         motor_out(out, w, &ao);
     }
     for (uint32_t w = 0U; w < (uint32_t)ADE_STR_AXES; w++) {
         const uint32_t i = (uint32_t)ADE_DRV_AXES + w;
-        const axis_raw_t raw = { 0U, s->str_pot_counts[w], s->str_motor_rate_counts[w], s->current_ma[i] };
+        const axis_raw_t raw = { 0U, s->str_pot_counts[w], s->str_motor_rate_counts[w], s->current_ma[i], 0 };
         axis_step(&self->axis[i], &raw, sensors_temp_c(s->temp_0p1c[w]), &ao);
         motor_out(out, i, &ao);
     }
@@ -473,7 +473,7 @@ static void send_telemetry(ade_t *self, const ade_inputs_t *in, ade_outputs_t *o
         axis_tm_t a;
         axis_get_tm(&self->axis[tm_slot], &a);
         const tm_axis_t t = { a.pos_rad, a.rate_radps, a.current_a, (uint8_t)a.state,
-                              reset_kind_code(a.last_reset), (uint8_t)(a.faults & 0xFFU),
+                              reset_kind_code(a.last_reset), (uint16_t)(a.faults & AXIS_FAULT_TM_MASK),
                               self->timeout_stop[tm_slot] };
         tm_pack_axis(self->side, (uint8_t)tm_slot, &t, &f);
         push(out, &f);

@@ -36,6 +36,8 @@ static void apply_params(axis_t *ax)
     ax->cal.rate_sensor_radps_per_count = p->rate_sensor_radps_per_count;
     ax->cal.jump_radps = p->enc_jump_radps;
     ax->cal.overspeed_radps = p->overspeed_radps;
+    ax->cal.winding_resistance_ohm = p->winding_resistance_ohm;
+    ax->cal.emf_joint_radps_per_v = 1.0f / (p->back_emf_vs_per_rad * p->gear_ratio);
 
     ctrl_config_t c;
     c.kp_a_per_radps = p->kp_a_per_radps;
@@ -60,6 +62,7 @@ static void apply_params(axis_t *ax)
     ax->lim.stall = steps_from_s(p->stall_time_s);
     ax->lim.oc = steps_from_s(p->oc_time_s);
     ax->lim.sensor = steps_from_s(p->sensor_time_s);
+    ax->lim.emf = steps_from_s(p->emf_time_s);
 
     (void)planner_init(&ax->pl, ADE_STEP_S, p->rate_default_radps, p->accel_default_radps2);
     if (!is_str(ax)) {
@@ -79,6 +82,7 @@ static void reset_monitors(axis_t *ax)
     fault_persist_reset(&ax->pers_pot);
     fault_persist_reset(&ax->pers_jump);
     fault_persist_reset(&ax->pers_speed);
+    fault_persist_reset(&ax->pers_emf);
 }
 
 static axis_state_t rest_state(const axis_t *ax)
@@ -319,9 +323,27 @@ static void sense(axis_t *ax, const axis_raw_t *raw)
         sensors_enc_update(&ax->enc, &ax->cal, raw->enc_counts, ADE_STEP_S, &ax->meas);
     }
     ax->current_meas_a = sensors_current_a(raw->current_ma);
+    ax->voltage_mv = raw->voltage_mv;
+    ax->emf_rate_radps = (ax->p.emf_tol_radps > 0.0f)
+                             ? sensors_emf_rate_radps(raw->voltage_mv, ax->current_meas_a, &ax->cal)
+                             : 0.0f;
     if (ax->meas.flags != SENS_FLAG_NONE) {
         ax->sensor_rejects++;
     }
+}
+
+/* Encoder rate against the back-EMF rate (axis.h, Monitoring). */
+static bool emf_disagrees(const axis_t *ax)
+{
+    float d = ax->emf_rate_radps - ax->meas.rate_radps;
+    if (ax->voltage_mv >= SENSORS_VOLTAGE_RAIL_HIGH_MV) {
+        /* true rate >= estimate: d > tol proves the encoder too slow */
+    } else if (ax->voltage_mv <= SENSORS_VOLTAGE_RAIL_LOW_MV) {
+        d = -d;
+    } else {
+        d = fabsf(d);
+    }
+    return d > ax->p.emf_tol_radps;
 }
 
 /* Monitors on external inputs: run in every state. */
@@ -341,6 +363,10 @@ static void monitor_inputs(axis_t *ax)
     if (fault_persist(&ax->pers_oc, fabsf(ax->current_meas_a) > ax->p.oc_limit_a,
                       ax->lim.oc)) {
         fault_latch(&ax->faults, AXIS_FAULT_OVERCURRENT);
+    }
+    if ((ax->p.emf_tol_radps > 0.0f) &&
+        fault_persist(&ax->pers_emf, emf_disagrees(ax), ax->lim.emf)) {
+        fault_latch(&ax->faults, AXIS_FAULT_ENC_EMF);
     }
 }
 
@@ -488,6 +514,7 @@ void axis_get_tm(const axis_t *ax, axis_tm_t *tm)
     tm->cmd_current_a = ax->out.current_a;
     tm->keepgoing_a = ax->keepgoing_a;
     tm->kick_a = ax->kick_a;
+    tm->emf_rate_radps = ax->emf_rate_radps;
     tm->state = ax->state;
     tm->faults = ax->faults;
     tm->sensor_flags = ax->meas.flags;

@@ -56,6 +56,12 @@
  *               |rate| < stall_rate_radps                 (controller running)
  *   over-current |measured current| > oc_limit_a          (always)
  *   sensor      pot out of range / encoder jump / overspeed (always)
+ *   encoder     DRV with emf_tol_radps > 0: |back-EMF rate - encoder rate|
+ *               > emf_tol_radps (always; sensors.h gives the estimate). This
+ *               is what tells a frozen encoder from a stalled wheel: both
+ *               read no motion at full current, but only the stalled motor
+ *               has no back-EMF. At a full-scale voltage reading the estimate
+ *               is a bound, so only an encoder slower than it is a fault.
  *   command timeout: the node calls axis_request_stop(); not a fault.
  *
  * DRV position reference: the planner works on rate only; the position error
@@ -117,6 +123,7 @@ typedef struct {
     uint16_t pot_counts;  /* STR: potentiometer ADC counts 0..4095 */
     int16_t rate_counts;  /* STR: motor-side rate sensor counts */
     int16_t current_ma;   /* measured motor current, signed mA */
+    int16_t voltage_mv;   /* DRV: H-bridge output voltage, signed mV (0 without a reading) */
 } axis_raw_t;
 
 /* Motor command for the tick, as sent on the I/O bus. */
@@ -137,6 +144,7 @@ typedef struct {
     float cmd_current_a;   /* signed current command of the last step */
     float keepgoing_a;     /* i_keepgoing in use (temperature lookup) */
     float kick_a;          /* kick current in use (temperature lookup) */
+    float emf_rate_radps;  /* DRV: back-EMF rate estimate (0 with the monitor off) */
     axis_state_t state;
     fault_mask_t faults;
     uint8_t sensor_flags;  /* SENS_FLAG_* of the last reading */
@@ -161,6 +169,7 @@ typedef struct {
     uint32_t stall;
     uint32_t oc;
     uint32_t sensor;
+    uint32_t emf;
 } axis_limits_steps_t;
 
 typedef struct {
@@ -175,6 +184,8 @@ typedef struct {
     sensors_pot_t pot;
     sensors_meas_t meas;
     float current_meas_a;
+    float emf_rate_radps;  /* DRV: back-EMF rate estimate of this step */
+    int16_t voltage_mv;    /* DRV: this step's bridge-voltage reading */
     float pos_err_rad;
     float keepgoing_a;
     float kick_a;
@@ -192,6 +203,7 @@ typedef struct {
     fault_persist_t pers_pot;
     fault_persist_t pers_jump;
     fault_persist_t pers_speed;
+    fault_persist_t pers_emf;
     axis_reset_t last_reset;
     axis_out_t out;
     uint32_t hard_resets;

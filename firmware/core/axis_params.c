@@ -84,6 +84,11 @@ static void set_common(axis_params_t *p)
     p->temp_c[0] = -60.0f;
     p->temp_c[1] = 0.0f;
     p->temp_c[2] = 40.0f;
+    /* The actuator's motor (rover files: 5 ohm, k_t 0.030 N.m/A). */
+    p->winding_resistance_ohm = 5.0f;
+    p->back_emf_vs_per_rad = 0.030f;
+    p->emf_tol_radps = 0.0f; /* off unless the kind has a voltage reading */
+    p->emf_time_s = 0.02f;
 }
 
 /* Largest rate whose per-step encoder change stays inside half the uint16
@@ -127,6 +132,12 @@ static void set_drv(axis_params_t *p)
     p->kick_a[0] = 0.55f;
     p->kick_a[1] = 0.45f;
     p->kick_a[2] = 0.40f;
+    /* 0.1 rad/s at the wheel is 3 V of back-EMF: it covers a winding 40 %
+     * (about 100 K) off its nominal resistance at the full 1.5 A, and is 30
+     * times the estimate's noise (2 mA of current noise x 5 ohm, one encoder
+     * count per step). A frozen encoder on a wheel commanded at 0.24 rad/s
+     * trips it at once; 20 ms of persistence is < 1 mm of travel. */
+    p->emf_tol_radps = 0.1f;
 }
 
 static void set_str(axis_params_t *p)
@@ -339,6 +350,26 @@ static axis_param_id_t check_sensors(axis_kind_t kind, const axis_params_t *p)
     return AXIS_PARAM_OK;
 }
 
+/* The back-EMF plausibility monitor: STR has no voltage reading, so there it
+ * must stay off. */
+static axis_param_id_t check_emf(axis_kind_t kind, const axis_params_t *p)
+{
+    if (!positive_upto(p->winding_resistance_ohm, 100.0f)) {
+        return AXIS_PARAM_WINDING_R;
+    }
+    if (!positive_upto(p->back_emf_vs_per_rad, 1.0f)) {
+        return AXIS_PARAM_BACK_EMF;
+    }
+    if (!in_range(p->emf_tol_radps, 0.0f, 10.0f) ||
+        ((kind == AXIS_KIND_STR) && (p->emf_tol_radps > 0.0f))) {
+        return AXIS_PARAM_EMF_TOL;
+    }
+    if (!in_range(p->emf_time_s, 0.0f, 1.0f)) {
+        return AXIS_PARAM_EMF_TIME;
+    }
+    return AXIS_PARAM_OK;
+}
+
 static axis_param_id_t check_temp_table(const axis_params_t *p)
 {
     for (uint32_t i = 0u; i < (uint32_t)AXIS_TEMP_POINTS; i++) {
@@ -377,6 +408,9 @@ axis_param_id_t axis_params_validate(axis_kind_t kind, const axis_params_t *p)
     }
     if (id == AXIS_PARAM_OK) {
         id = check_temp_table(p);
+    }
+    if (id == AXIS_PARAM_OK) {
+        id = check_emf(kind, p);
     }
     return id;
 }

@@ -85,6 +85,11 @@ typedef struct {
     float temp_c[AXIS_TEMP_POINTS];      /* strictly increasing break points, degC */
     float keepgoing_a[AXIS_TEMP_POINTS]; /* friction-boost current i_keepgoing */
     float kick_a[AXIS_TEMP_POINTS];      /* kick-start current */
+    /* --- encoder plausibility against the back-EMF (DRV, axis.h Monitoring) */
+    float winding_resistance_ohm; /* motor winding + bridge resistance R */
+    float back_emf_vs_per_rad;    /* motor-side back-EMF constant k_e (= k_t in SI) */
+    float emf_tol_radps;          /* joint side |emf rate - encoder rate| allowed; 0 = off */
+    float emf_time_s;
 } axis_params_t;
 
 /* Field identifiers, in declaration order; AXIS_PARAM_OK means "no field". */
@@ -136,6 +141,10 @@ typedef enum {
     AXIS_PARAM_TEMP_C,
     AXIS_PARAM_KEEPGOING,
     AXIS_PARAM_KICK_CURRENT,
+    AXIS_PARAM_WINDING_R,
+    AXIS_PARAM_BACK_EMF,
+    AXIS_PARAM_EMF_TOL,
+    AXIS_PARAM_EMF_TIME,
     AXIS_PARAM_KIND,      /* the kind itself is not DRV or STR */
     AXIS_PARAM_COUNT
 } axis_param_id_t;

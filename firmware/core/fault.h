@@ -41,6 +41,11 @@ typedef uint16_t fault_mask_t;
 #define AXIS_FAULT_CONFIG         ((fault_mask_t)0x0040u)
 /* The axis state variable held an impossible value (internal invariant). */
 #define AXIS_FAULT_INTERNAL       ((fault_mask_t)0x0080u)
+/* DRV: the encoder rate disagrees with the back-EMF rate the bridge voltage
+ * and current imply (a frozen or slipping encoder), persistent. */
+#define AXIS_FAULT_ENC_EMF        ((fault_mask_t)0x0100u)
+/* Every bit the telemetry carries (flight.dbc TM_* Faults, 9 bits). */
+#define AXIS_FAULT_TM_MASK        ((fault_mask_t)0x01FFu)
 
 /* Consecutive-step counter for a condition that must persist before latching. */
 typedef struct {

@@ -16,6 +16,7 @@ _Static_assert((uint32_t)AXIS_PARAM_RATE_SENSOR_SCALE == PARAM_ID_AXIS_SCALAR_LA
                "scalar axis parameters are identifiers 1..43");
 _Static_assert((uint32_t)AXIS_PARAM_TEMP_C == PARAM_ID_TEMP_C, "temperature table follows");
 _Static_assert(AXIS_TEMP_POINTS == 3, "three temperature break points per table");
+_Static_assert(PARAM_ID_EMF_FIRST == (PARAM_ID_TABLE_LAST + 1U), "the back-EMF block follows the table");
 
 /* The float field of a scalar identifier, or NULL for the integer fields and unknown ids. */
 static float *float_field(axis_params_t *p, uint8_t pid)
@@ -139,6 +140,18 @@ static float *float_field(axis_params_t *p, uint8_t pid)
     case 43U:
         f = &p->rate_sensor_radps_per_count;
         break;
+    case 53U:
+        f = &p->winding_resistance_ohm;
+        break;
+    case 54U:
+        f = &p->back_emf_vs_per_rad;
+        break;
+    case 55U:
+        f = &p->emf_tol_radps;
+        break;
+    case 56U:
+        f = &p->emf_time_s;
+        break;
     default:
         /* integer field, table entry or unknown: handled by the caller */
         break;
@@ -154,7 +167,7 @@ static float *table_field(axis_params_t *p, uint8_t pid)
         f = &p->temp_c[pid - PARAM_ID_TEMP_C];
     } else if ((pid >= PARAM_ID_KEEPGOING) && (pid < PARAM_ID_KICK)) {
         f = &p->keepgoing_a[pid - PARAM_ID_KEEPGOING];
-    } else if ((pid >= PARAM_ID_KICK) && (pid <= PARAM_ID_AXIS_LAST)) {
+    } else if ((pid >= PARAM_ID_KICK) && (pid <= PARAM_ID_TABLE_LAST)) {
         f = &p->kick_a[pid - PARAM_ID_KICK];
     } else {
         /* not a table identifier */
@@ -389,11 +402,16 @@ const char *params_name(uint8_t pid)
         "keepgoing_a_0", "keepgoing_a_1", "keepgoing_a_2",
         "kick_a_0", "kick_a_1", "kick_a_2",
     };
+    static const char *const emf_names[PARAM_ID_AXIS_LAST - PARAM_ID_TABLE_LAST] = {
+        "winding_resistance_ohm", "back_emf_vs_per_rad", "emf_tol_radps", "emf_time_s",
+    };
     const char *name = NULL;
     if ((pid >= PARAM_ID_AXIS_FIRST) && (pid <= PARAM_ID_AXIS_SCALAR_LAST)) {
         name = axis_names[pid - PARAM_ID_AXIS_FIRST];
-    } else if ((pid >= PARAM_ID_TEMP_C) && (pid <= PARAM_ID_AXIS_LAST)) {
+    } else if ((pid >= PARAM_ID_TEMP_C) && (pid <= PARAM_ID_TABLE_LAST)) {
         name = table_names[pid - PARAM_ID_TEMP_C];
+    } else if ((pid >= PARAM_ID_EMF_FIRST) && (pid <= PARAM_ID_AXIS_LAST)) {
+        name = emf_names[pid - PARAM_ID_EMF_FIRST];
     } else {
         switch (pid) {
         case PARAM_ID_CMD_TIMEOUT:

@@ -9,6 +9,9 @@
  *             AXIS_PARAM_RATE_SENSOR_SCALE = 43); per axis;
  *   44 .. 46  temp_c[0..2], 47 .. 49 keepgoing_a[0..2], 50 .. 52 kick_a[0..2]
  *             (the temperature table); per axis;
+ *   53 .. 56  winding_resistance_ohm, back_emf_vs_per_rad, emf_tol_radps,
+ *             emf_time_s (the back-EMF encoder check, added after the table so
+ *             that the identifiers above kept their values); per axis;
  *   200 ..    node parameters (node_params_t), axis ignored;
  *   250, 251  read-only: firmware version, step rate in Hz.
  * A write is applied to a copy, the copy is validated as a whole
@@ -28,7 +31,9 @@
 #define PARAM_ID_TEMP_C       44U
 #define PARAM_ID_KEEPGOING    47U
 #define PARAM_ID_KICK         50U
-#define PARAM_ID_AXIS_LAST    52U
+#define PARAM_ID_TABLE_LAST   52U
+#define PARAM_ID_EMF_FIRST    53U
+#define PARAM_ID_AXIS_LAST    56U
 #define PARAM_ID_CMD_TIMEOUT  200U
 #define PARAM_ID_HB_TIMEOUT   201U
 #define PARAM_ID_E2E_MAX_DELTA 202U

@@ -14,6 +14,9 @@
  *        (motor side), joint rate = counts * scale / N.
  *   Both: measured motor current int16 in mA; wheel temperature int16 in
  *        0.1 degC.
+ *   DRV:  H-bridge output voltage int16 in mV (the ADC saturates at the int16
+ *        limits); with the current it gives the back-EMF, so the motor rate
+ *        independently of the encoder: (V - R*i) / k_e.
  *
  * Sign convention: a positive count direction is a positive joint direction
  * (N > 0); a reversed potentiometer is calibrated with a negative scale.
@@ -46,6 +49,8 @@ typedef struct {
     float rate_sensor_radps_per_count; /* motor-side rad/s per count, > 0 */
     float jump_radps;                  /* encoder step rate treated as a glitch */
     float overspeed_radps;             /* plausible |joint rate| limit */
+    float winding_resistance_ohm;      /* DRV: R of the back-EMF estimate */
+    float emf_joint_radps_per_v;       /* DRV: 1 / (k_e * N), joint rad/s per volt of back-EMF */
 } sensors_cal_t;
 
 /* One step's converted measurement. */
@@ -124,6 +129,20 @@ void sensors_str_update(sensors_pot_t *s, const sensors_cal_t *cal, uint16_t pot
 static inline float sensors_current_a(int16_t current_ma)
 {
     return (float)current_ma * 1.0e-3f;
+}
+
+/* Full-scale bridge-voltage readings: the true voltage is at least this far out. */
+#define SENSORS_VOLTAGE_RAIL_HIGH_MV 32767
+#define SENSORS_VOLTAGE_RAIL_LOW_MV  (-32768)
+
+/* DRV back-EMF rate, joint side: (V - R*i) / (k_e * N), from the bridge
+ * voltage (mV) and the measured current (A). No inductance term: at the 1 kHz
+ * step the current loop has settled. Inline: one per drive axis per tick. */
+static inline float sensors_emf_rate_radps(int16_t voltage_mv, float current_a,
+                                           const sensors_cal_t *cal)
+{
+    return (((float)voltage_mv * 1.0e-3f) - (cal->winding_resistance_ohm * current_a)) *
+           cal->emf_joint_radps_per_v;
 }
 
 /* Temperature, int16 in 0.1 degC to degC. */

@@ -24,7 +24,7 @@ typedef struct {
     float current_a;        /**< signed by the bridge direction */
     uint8_t state;          /**< flight.dbc TM State value */
     uint8_t reset_kind;     /**< 0 none, 1 soft, 2 hard */
-    uint8_t faults;         /**< latched fault bits (fault.h), low 8 bits */
+    uint16_t faults;        /**< latched fault bits (fault.h AXIS_FAULT_TM_MASK, 9 bits) */
     bool timeout_stop;      /**< stopped by a command or heartbeat timeout */
 } tm_axis_t;
 

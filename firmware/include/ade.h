@@ -98,6 +98,7 @@ typedef struct {
     int16_t str_motor_rate_counts[3];   /**< motor-side rate sensor */
     int16_t current_ma[ADE_AXES];       /**< measured motor currents, axis order */
     int16_t temp_0p1c[3];               /**< per wheel, 0.1 degC */
+    int16_t drv_voltage_mv[3];          /**< drive H-bridge output voltages, signed mV */
 } ade_sensors_t;
 
 typedef struct {

@@ -178,6 +178,13 @@ typedef struct {
     int16_t drive_current_ma[PLANT_WHEELS]; /* signed, positive with direction 1 */
     int16_t steer_current_ma[PLANT_WHEELS];
     int16_t temperature_dc[PLANT_WHEELS];   /* 0.1 °C, one per wheel (DRV+STR pair) */
+    /* Drive H-bridge output voltage, mV, signed like the current: the motor's
+     * terminal voltage R·i + k_e·ω_m (k_e = k_t in SI) of the true current and
+     * motor rate. No noise of its own (the firmware's estimate carries the
+     * current sensor's); quantised to 1 mV and saturated at ±32.767 V, the
+     * ADC's range (a current-fed motor far above its rated speed reads full
+     * scale). The ADE checks its encoder against the rate this implies. */
+    int16_t drive_voltage_mv[PLANT_WHEELS];
 } plant_sensors_t;
 
 typedef struct {

@@ -25,6 +25,12 @@ uint16_t sensor_pot_counts(double joint_angle_rad, const rover_sensors_t *s, int
     return (uint16_t)fmin(v, full);
 }
 
+double sensor_drive_voltage_v(const rover_actuator_t *a, double current_a, double joint_rate_radps)
+{
+    return a->winding_resistance_ohm * current_a +
+           a->torque_constant_nm_per_a * a->gear_ratio * joint_rate_radps;
+}
+
 int16_t sensor_sat_i16(double v)
 {
     if (isnan(v)) {
@@ -59,5 +65,7 @@ void sensors_sample(const rover_config_t *cfg, const plant_truth_t *truth,
                                                   s->current_noise_ma * noise_gauss(rng));
         out->temperature_dc[w] =
             sensor_sat_i16(10.0 * (truth->temperature_c[w] + s->temperature_noise_c * noise_gauss(rng)));
+        out->drive_voltage_mv[w] = sensor_sat_i16(1000.0 * sensor_drive_voltage_v(&cfg->drive,
+                                                  truth->drive_current_a[w], truth->wheel_rate_radps[w]));
     }
 }

@@ -1,11 +1,10 @@
-# The shipped fault campaign of issue #7: 28 fault classes x 3 IVBB manoeuvres
-# x 20 seeds = 1680 episodes of 12 s each. Every fault starts at a seeded time
+# The shipped fault campaign of issue #7: 29 fault classes x 3 IVBB manoeuvres
+# x 20 seeds = 1740 episodes of 12 s each. Every fault starts at a seeded time
 # in the manoeuvre's fault window (when the wheels are at speed) and lasts
 # 3 s, so each episode also shows the recovery. The verdict is the safety
 # rule (sil/campaigns/README.md), not the manoeuvres' own results. Corruption
 # of 3 to 8 bits, which a CRC-8 does not always catch, is measured by
-# crc_escape.yaml (those episodes are expected to include unsafe ones); a
-# stuck drive encoder, still unsafe, is in open_findings.yaml.
+# crc_escape.yaml (those episodes are expected to include unsafe ones).
 #
 # Identifiers (can_db/flight.dbc, sil_io.dbc): OBC_HEARTBEAT 0x080, axis
 # commands CMD_DRV_FL/ML/RL 0x100-0x102, CMD_STR_FL/ML/RL 0x103-0x105 (ADE-L)
@@ -102,6 +101,9 @@ classes:
   - name: pot_short_ml
     description: ML steering potentiometer shorted to supply (full scale)
     faults: [{kind: pot_short, wheel: ML, duration_s: 3}]
+  - name: encoder_stuck_fl
+    description: FL drive encoder frozen (the bridge voltage still shows the motor turning)
+    faults: [{kind: encoder_stuck, wheel: FL, duration_s: 3}]
   - name: motor_stalled_mr
     description: MR drive motor seized
     faults: [{kind: motor_stalled, wheel: MR, axis: drive, duration_s: 3}]

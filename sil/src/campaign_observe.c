@@ -54,9 +54,9 @@ static void append_what(char *buf, size_t len, const char *fmt, const char *a, c
 
 static const char *fault_bit_name(unsigned bit)
 {
-    static const char *const names[8] = { "FOLLOWING", "STALL", "OVERCURRENT", "SENSOR_RANGE",
-                                          "SENSOR_JUMP", "OVERSPEED", "CONFIG", "INTERNAL" };
-    return bit < 8 ? names[bit] : "FAULT";
+    static const char *const names[9] = { "FOLLOWING", "STALL", "OVERCURRENT", "SENSOR_RANGE",
+                                          "SENSOR_JUMP", "OVERSPEED", "CONFIG", "INTERNAL", "ENC_EMF" };
+    return bit < 9 ? names[bit] : "FAULT";
 }
 
 /* The OBC's log also holds script entries, sequencer state changes and parameter responses; only what

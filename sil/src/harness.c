@@ -218,6 +218,7 @@ static void send_sensors(run_t *r, uint32_t tick, uint64_t t)
     l.drv_current_fl = ps.drive_current_ma[0]; l.drv_current_ml = ps.drive_current_ma[2]; l.drv_current_rl = ps.drive_current_ma[4];
     l.str_current_fl = ps.steer_current_ma[0]; l.str_current_ml = ps.steer_current_ma[2]; l.str_current_rl = ps.steer_current_ma[4];
     l.temp_fl = ps.temperature_dc[0]; l.temp_ml = ps.temperature_dc[2]; l.temp_rl = ps.temperature_dc[4];
+    l.drv_voltage_fl = ps.drive_voltage_mv[0]; l.drv_voltage_ml = ps.drive_voltage_mv[2]; l.drv_voltage_rl = ps.drive_voltage_mv[4];
     int n = sil_io_sensors_l_pack(buf, &l, sizeof buf);
     sil_frame_t f = fd_frame(SIL_IO_SENSORS_L_FRAME_ID, buf, (uint8_t)n);
     can_port_send(&r->plant_port, &f, t);
@@ -231,6 +232,7 @@ static void send_sensors(run_t *r, uint32_t tick, uint64_t t)
     rr.drv_current_fr = ps.drive_current_ma[1]; rr.drv_current_mr = ps.drive_current_ma[3]; rr.drv_current_rr = ps.drive_current_ma[5];
     rr.str_current_fr = ps.steer_current_ma[1]; rr.str_current_mr = ps.steer_current_ma[3]; rr.str_current_rr = ps.steer_current_ma[5];
     rr.temp_fr = ps.temperature_dc[1]; rr.temp_mr = ps.temperature_dc[3]; rr.temp_rr = ps.temperature_dc[5];
+    rr.drv_voltage_fr = ps.drive_voltage_mv[1]; rr.drv_voltage_mr = ps.drive_voltage_mv[3]; rr.drv_voltage_rr = ps.drive_voltage_mv[5];
     n = sil_io_sensors_r_pack(buf, &rr, sizeof buf);
     f = fd_frame(SIL_IO_SENSORS_R_FRAME_ID, buf, (uint8_t)n);
     can_port_send(&r->plant_port, &f, t);

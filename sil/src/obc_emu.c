@@ -153,7 +153,7 @@ static void decode_axis_tm(obc_emu_t *e, const dbc_message_t *m, uint8_t side, u
                            const sil_frame_t *f, uint64_t t_ns)
 {
     obc_axis_tm_t *a = &e->tm.axis[side][axis];
-    const uint8_t old_faults = a->faults;
+    const uint16_t old_faults = a->faults;
     const bool was_valid = a->valid;
     a->valid = true;
     a->t_rx_ns = t_ns;
@@ -164,7 +164,7 @@ static void decode_axis_tm(obc_emu_t *e, const dbc_message_t *m, uint8_t side, u
     a->state = (uint8_t)get_signal(m, "State", f->data);
     a->reset_kind = (uint8_t)get_signal(m, "ResetKind", f->data);
     a->timeout_stop = get_signal(m, "TimeoutStop", f->data) > 0.5;
-    a->faults = (uint8_t)get_signal(m, "Faults", f->data);
+    a->faults = (uint16_t)get_signal(m, "Faults", f->data);
     if (a->state != 0U) {
         e->seen_enabled[side][axis] = true;
     }

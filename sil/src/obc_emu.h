@@ -84,7 +84,7 @@ typedef struct {
     float current_a;
     uint8_t state;           /**< TM State: 0 DISABLED, 1 IDLE, 2 MOVING, 3 STOPPING, 4 FAULT */
     uint8_t reset_kind;      /**< 0 none, 1 soft, 2 hard */
-    uint8_t faults;
+    uint16_t faults;
     bool timeout_stop;
 } obc_axis_tm_t;
 

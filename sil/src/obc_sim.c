@@ -19,7 +19,7 @@
 /* ------------------------------------------------------------------ actuator model */
 
 typedef struct {
-    double kt, i_max, j_motor, n, coulomb, viscous, detent, stiction;
+    double kt, r_ohm, i_max, j_motor, n, coulomb, viscous, detent, stiction;
 } act_params_t;
 
 typedef struct {
@@ -34,6 +34,7 @@ static void act_init(actuator_t *a, const rover_actuator_t *r, double load_inert
 {
     memset(a, 0, sizeof *a);
     a->p.kt = r->torque_constant_nm_per_a;
+    a->p.r_ohm = r->winding_resistance_ohm;
     a->p.i_max = r->current_limit_a;
     a->p.n = r->gear_ratio;
     a->p.j_motor = r->rotor_inertia_kgm2 + load_inertia / (r->gear_ratio * r->gear_ratio * r->efficiency);
@@ -101,6 +102,8 @@ static void read_sensors(const actuator_t ax[ADE_AXES], const rover_sensors_t *s
         out->str_pot_counts[w] = (uint16_t)lround(fmax(0.0, fmin(ADC_MAX_COUNTS, pot)));
         out->str_motor_rate_counts[w] = clamp_i16(str->omega_m / s->steer_rate_radps_per_count);
         out->temp_0p1c[w] = clamp_i16(s->ambient_temperature_c * 10.0);
+        /* the bridge's terminal voltage, which the ADE checks its encoder against */
+        out->drv_voltage_mv[w] = clamp_i16((drv->p.r_ohm * drv->i_a + drv->p.kt * drv->omega_m) * 1000.0);
     }
     for (uint32_t i = 0; i < ADE_AXES; i++) {
         out->current_ma[i] = clamp_i16(ax[i].i_a * 1000.0);

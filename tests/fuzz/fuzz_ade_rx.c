@@ -7,7 +7,10 @@
  * Input layout (everything optional; a short input is a short run):
  *   byte 0   flags: bit 0 side R, bit 1 fuzzed sensors follow (36 bytes,
  *            ade_sensors_t in declaration order, little-endian), bits 2..4
- *            frames per tick - 1 (frames beyond are kept for the next tick)
+ *            frames per tick - 1 (frames beyond are kept for the next tick),
+ *            bit 5 the three drive bridge voltages follow (6 bytes, int16
+ *            little-endian; a separate bit so that the inputs written before
+ *            the voltage reading existed keep their meaning)
  *   then records of 11 bytes: id lo, id hi (11 bits used), ctl, data[8]
  *     ctl bits 0..3  DLC (9..15 are taken as 8: the port never delivers more)
  *     ctl bit 4      E2E-protect the frame with this ID's next alive counter
@@ -248,6 +251,15 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         }
         read_sensors(&sensors, &data[off]);
         off += 36U;
+    }
+    if ((flags & 0x20U) != 0U) {
+        if (size < off + 6U) {
+            return 0;
+        }
+        for (size_t i = 0; i < 3U; i++) {
+            sensors.drv_voltage_mv[i] = (int16_t)(data[off + 2U * i] | (data[off + 2U * i + 1U] << 8));
+        }
+        off += 6U;
     }
     const size_t n = (size - off) / REC_LEN;
     fuzz_cmd_receive(side, &data[off], n);

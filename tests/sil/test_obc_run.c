@@ -141,6 +141,7 @@ static void node_tick(node_t *n, uint32_t tick, uint64_t t_ns)
         in.sensors.str_pot_counts[w] = motor_model_pot(&n->m[3 + w]);
         in.sensors.str_motor_rate_counts[w] = motor_model_rate_counts(&n->m[3 + w]);
         in.sensors.temp_0p1c[w] = 200;
+        in.sensors.drv_voltage_mv[w] = motor_model_voltage_mv(&n->m[w]);
     }
     for (uint32_t i = 0; i < ADE_AXES; i++) {
         in.sensors.current_ma[i] = motor_model_current_ma(&n->m[i]);

@@ -8,6 +8,7 @@
 static void common(motor_model_params_t *p)
 {
     p->kt_nm_per_a = 0.030;
+    p->r_ohm = 5.0;
     p->i_limit_a = 1.5;
     p->j_rotor_kgm2 = 1.0e-6;
     p->j_load_kgm2 = 0.0;
@@ -179,4 +180,11 @@ int16_t motor_model_rate_counts(const motor_model_t *m)
 int16_t motor_model_current_ma(const motor_model_t *m)
 {
     return (int16_t)lround(m->i_applied_a * 1000.0);
+}
+
+int16_t motor_model_voltage_mv(const motor_model_t *m)
+{
+    double v = 1000.0 * (m->p.r_ohm * m->i_applied_a + m->p.kt_nm_per_a * m->omega_m_radps);
+    v = fmax(-32768.0, fmin(32767.0, round(v)));
+    return (int16_t)v;
 }

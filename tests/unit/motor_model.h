@@ -16,7 +16,8 @@
 #include <stdint.h>
 
 typedef struct {
-    double kt_nm_per_a;       /* motor torque constant */
+    double kt_nm_per_a;       /* motor torque constant (= back-EMF constant, SI) */
+    double r_ohm;             /* winding resistance (terminal voltage R*i + k_e*w) */
     double i_limit_a;         /* drive's current limit */
     double j_rotor_kgm2;      /* rotor inertia, motor side */
     double j_load_kgm2;       /* load inertia, joint side */
@@ -69,5 +70,7 @@ uint16_t motor_model_encoder(const motor_model_t *m);
 uint16_t motor_model_pot(motor_model_t *m); /* advances the noise generator */
 int16_t motor_model_rate_counts(const motor_model_t *m);
 int16_t motor_model_current_ma(const motor_model_t *m);
+/* H-bridge output voltage of the current-fed motor, mV: R*i + k_e*w_m, saturated to int16. */
+int16_t motor_model_voltage_mv(const motor_model_t *m);
 
 #endif /* MOTOR_MODEL_H */

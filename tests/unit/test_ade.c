@@ -60,6 +60,7 @@ static void rig_step(rig_t *r)
         in.sensors.str_pot_counts[w] = motor_model_pot(&r->m[3 + w]);
         in.sensors.str_motor_rate_counts[w] = motor_model_rate_counts(&r->m[3 + w]);
         in.sensors.temp_0p1c[w] = 200;
+        in.sensors.drv_voltage_mv[w] = motor_model_voltage_mv(&r->m[w]);
     }
     for (uint32_t i = 0; i < ADE_AXES; i++) {
         in.sensors.current_ma[i] = (int16_t)(motor_model_current_ma(&r->m[i]) + r->extra_current_ma[i]);

@@ -57,6 +57,7 @@ static axis_raw_t rig_raw(rig_t *r)
     raw.pot_counts = motor_model_pot(&r->m);
     raw.rate_counts = motor_model_rate_counts(&r->m);
     raw.current_ma = motor_model_current_ma(&r->m);
+    raw.voltage_mv = motor_model_voltage_mv(&r->m);
     return raw;
 }
 
@@ -164,6 +165,10 @@ static void test_axis_params_validate_names_each_out_of_range_field(void **s)
         BADF(temp_c[1], -70.0f, AXIS_PARAM_TEMP_C), /* not increasing */
         BADF(keepgoing_a[2], -0.1f, AXIS_PARAM_KEEPGOING),
         BADF(kick_a[0], 1.6f, AXIS_PARAM_KICK_CURRENT),
+        BADF(winding_resistance_ohm, 0.0f, AXIS_PARAM_WINDING_R),
+        BADF(back_emf_vs_per_rad, 2.0f, AXIS_PARAM_BACK_EMF),
+        BADF(emf_tol_radps, 0.1f, AXIS_PARAM_EMF_TOL), /* STR has no voltage reading */
+        BADF(emf_time_s, 2.0f, AXIS_PARAM_EMF_TIME),
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         axis_params_t p;
@@ -263,7 +268,7 @@ static void test_axis_bad_params_latch_config_fault_until_a_valid_set(void **s)
     assert_int_equal(tm_of(&ax).config_error, AXIS_PARAM_KIND);
     axis_fault_reset(&ax);
     assert_int_equal(tm_of(&ax).state, AXIS_STATE_FAULT);
-    axis_raw_t raw = { 0u, 2048u, 0, 0 };
+    axis_raw_t raw = { 0u, 2048u, 0, 0, 0 };
     axis_out_t out;
     axis_step(&ax, &raw, 20.0f, &out);
     assert_false(out.enable);
@@ -298,7 +303,7 @@ static void test_axis_is_disabled_until_enabled_and_rejects_commands(void **s)
     assert_int_equal(ax.state, AXIS_STATE_DISABLED);
     axis_cmd_t c = pos_cmd(0.2f);
     assert_int_equal(axis_command(&ax, &c), AXIS_CMD_REJECTED_DISABLED);
-    axis_raw_t raw = { 0u, 2048u, 0, 0 };
+    axis_raw_t raw = { 0u, 2048u, 0, 0, 0 };
     axis_out_t out;
     axis_step(&ax, &raw, 20.0f, &out);
     assert_false(out.enable);
@@ -474,7 +479,7 @@ static void test_axis_zero_length_command_settles_to_idle_without_kick(void **s)
     axis_t ax;
     axis_init(&ax, AXIS_KIND_STR, &p);
     axis_enable(&ax, true);
-    axis_raw_t raw = { 0u, POT_AT(0.25), 0, 0 };
+    axis_raw_t raw = { 0u, POT_AT(0.25), 0, 0, 0 };
     axis_out_t out;
     axis_step(&ax, &raw, 20.0f, &out);
     axis_cmd_t c = pos_cmd(tm_of(&ax).pos_rad);
@@ -502,7 +507,7 @@ static void test_axis_hold_mode_holds_where_the_axis_is_when_enabled(void **s)
     axis_init(&ax, AXIS_KIND_STR, &p);
     /* Enabled before any reading: must not servo towards 0 rad. */
     axis_enable(&ax, true);
-    axis_raw_t raw = { 0u, POT_AT(0.6), 0, 0 };
+    axis_raw_t raw = { 0u, POT_AT(0.6), 0, 0, 0 };
     axis_out_t out;
     for (int k = 0; k < 200; k++) {
         axis_step(&ax, &raw, 20.0f, &out);
@@ -512,7 +517,7 @@ static void test_axis_hold_mode_holds_where_the_axis_is_when_enabled(void **s)
     }
     assert_float_equal(tm_of(&ax).ref_pos_rad, 0.6f, 0.001f);
     /* Same after a fault reset at another position. */
-    axis_raw_t open = { 0u, 4095u, 0, 0 };
+    axis_raw_t open = { 0u, 4095u, 0, 0, 0 };
     for (uint32_t k = 0; k < ax.lim.sensor; k++) {
         axis_step(&ax, &open, 20.0f, &out);
     }
@@ -554,8 +559,8 @@ static void test_axis_fault_latch_holds_until_explicit_reset(void **s)
     axis_t ax;
     axis_init(&ax, AXIS_KIND_STR, NULL);
     axis_enable(&ax, true);
-    axis_raw_t good = { 0u, 2100u, 0, 0 };
-    axis_raw_t open = { 0u, 3u, 0, 0 };
+    axis_raw_t good = { 0u, 2100u, 0, 0, 0 };
+    axis_raw_t open = { 0u, 3u, 0, 0, 0 };
     axis_out_t out;
     axis_step(&ax, &good, 20.0f, &out);
     for (uint32_t k = 0; k < ax.lim.sensor; k++) {
@@ -626,7 +631,7 @@ static void test_axis_zero_persistence_time_latches_on_the_first_bad_sample(void
     axis_t ax;
     axis_init(&ax, AXIS_KIND_STR, &p);
     axis_enable(&ax, true);
-    axis_raw_t open = { 0u, 4095u, 0, 0 };
+    axis_raw_t open = { 0u, 4095u, 0, 0, 0 };
     axis_out_t out;
     axis_step(&ax, &open, 20.0f, &out);
     assert_int_equal(ax.faults, AXIS_FAULT_SENSOR_RANGE);
@@ -638,8 +643,8 @@ static void test_axis_isolated_bad_samples_are_counted_not_latched(void **s)
     axis_t ax;
     axis_init(&ax, AXIS_KIND_STR, NULL);
     axis_enable(&ax, true);
-    axis_raw_t good = { 0u, 2100u, 0, 0 };
-    axis_raw_t open = { 0u, 4095u, 0, 0 };
+    axis_raw_t good = { 0u, 2100u, 0, 0, 0 };
+    axis_raw_t open = { 0u, 4095u, 0, 0, 0 };
     axis_out_t out;
     for (int k = 0; k < 100; k++) {
         axis_step(&ax, (k % 4 == 0) ? &open : &good, 20.0f, &out);
@@ -656,7 +661,7 @@ static void test_axis_overcurrent_latches_after_its_time(void **s)
     axis_t ax;
     axis_init(&ax, AXIS_KIND_DRV, NULL);
     axis_enable(&ax, true);
-    axis_raw_t raw = { 100u, 0u, 0, -1900 };
+    axis_raw_t raw = { 100u, 0u, 0, -1900, -9500 }; /* a blocked motor: V = R*i */
     axis_out_t out;
     uint32_t n = 0u;
     while (ax.faults == AXIS_FAULT_NONE && n < 1000u) {
@@ -677,7 +682,9 @@ static void test_axis_stall_latches_with_current_at_limit_and_no_motion(void **s
     axis_t ax;
     axis_init(&ax, AXIS_KIND_DRV, &p);
     axis_enable(&ax, true);
-    axis_raw_t raw = { 1234u, 0u, 0, 0 }; /* encoder never moves: wheel blocked */
+    /* Encoder never moves: the wheel is blocked, so the bridge voltage is R*i
+     * alone (5 ohm), no back-EMF: a stall, not an encoder fault. */
+    axis_raw_t raw = { 1234u, 0u, 0, 0, 0 };
     axis_out_t out;
     axis_step(&ax, &raw, 20.0f, &out);
     axis_cmd_t c = rate_cmd(0.5f);
@@ -686,6 +693,7 @@ static void test_axis_stall_latches_with_current_at_limit_and_no_motion(void **s
     while (ax.faults == AXIS_FAULT_NONE && n < 10000u) {
         axis_step(&ax, &raw, 20.0f, &out);
         raw.current_ma = (int16_t)out.current_ma;
+        raw.voltage_mv = (int16_t)(5 * raw.current_ma);
         if (ax.faults == AXIS_FAULT_NONE) {
             at_limit = (out.current_ma >= 1425u) ? at_limit + 1u : 0u;
         }
@@ -699,6 +707,89 @@ static void test_axis_stall_latches_with_current_at_limit_and_no_motion(void **s
     assert_false(out.enable);
 }
 
+/* Drives a DRV axis at 0.24 rad/s against the motor model, then freezes the
+ * encoder reading while the motor (and its back-EMF) keeps turning. Returns the
+ * steps from the freeze to the first latched fault (or `limit`). */
+static uint32_t run_frozen_encoder(rig_t *r, uint32_t limit)
+{
+    axis_cmd_t c = rate_cmd(0.24f);
+    assert_int_equal(axis_command(&r->ax, &c), AXIS_CMD_ACCEPTED);
+    rig_run(r, 2000);
+    assert_int_equal(r->ax.state, AXIS_STATE_MOVING);
+    assert_int_equal(r->ax.faults, AXIS_FAULT_NONE);
+    const uint16_t frozen = r->ax.enc.last_counts; /* the reading the axis last took */
+    uint32_t n = 0u;
+    while ((r->ax.faults == AXIS_FAULT_NONE) && (n < limit)) {
+        axis_raw_t raw = rig_raw(r);
+        raw.enc_counts = frozen;
+        rig_step_raw(r, &raw);
+        n++;
+    }
+    return n;
+}
+
+static void test_axis_frozen_encoder_of_a_turning_motor_latches_enc_emf_not_stall(void **s)
+{
+    (void)s;
+    rig_t r;
+    rig_init(&r, AXIS_KIND_DRV);
+    const uint32_t n = run_frozen_encoder(&r, 5000u);
+    /* The first frozen sample already reads 0 against 0.24 rad/s of back-EMF. */
+    assert_int_equal(r.ax.faults, AXIS_FAULT_ENC_EMF);
+    assert_int_equal(n, r.ax.lim.emf);
+    assert_int_equal(r.ax.state, AXIS_STATE_FAULT);
+    assert_false(r.out.enable);
+    assert_int_equal(r.out.current_ma, 0u);
+    axis_tm_t tm = tm_of(&r.ax);
+    assert_float_equal(tm.emf_rate_radps, motor_model_joint_radps(&r.m), 0.02);
+}
+
+static void test_axis_frozen_encoder_with_the_emf_monitor_off_runs_away_until_the_stall_monitor(void **s)
+{
+    (void)s;
+    axis_params_t p;
+    axis_params_default(AXIS_KIND_DRV, &p);
+    p.emf_tol_radps = 0.0f;
+    rig_t r;
+    rig_init_p(&r, AXIS_KIND_DRV, &p);
+    const uint32_t n = run_frozen_encoder(&r, 5000u);
+    /* What the back-EMF check prevents: the controller sees no motion and
+     * the wheel speeds up until the stall monitor's time has passed. */
+    assert_true(n > r.ax.lim.stall);
+    assert_true((r.ax.faults & AXIS_FAULT_ENC_EMF) == 0u);
+    assert_true(motor_model_joint_radps(&r.m) > 1.0);
+}
+
+static void test_axis_full_scale_voltage_flags_only_an_encoder_slower_than_its_bound(void **s)
+{
+    (void)s;
+    for (int sign = -1; sign <= 1; sign += 2) {
+        axis_t ax;
+        axis_init(&ax, AXIS_KIND_DRV, NULL);
+        axis_enable(&ax, true);
+        axis_out_t out;
+        /* Bridge off, the voltage at full scale: the wheel turns at least
+         * 32.767 V / 30 V per rad/s = 1.09 rad/s. An encoder at 1.5 rad/s the
+         * same way is plausible: no fault however long. */
+        const int16_t rail = (sign > 0) ? (int16_t)32767 : (int16_t)-32768;
+        const int32_t per_step = sign * 489; /* 1.5 rad/s at 2048 counts x 1000 */
+        axis_raw_t raw = { 1000u, 0u, 0, 0, rail };
+        for (int k = 0; k < 200; k++) {
+            axis_step(&ax, &raw, 20.0f, &out);
+            raw.enc_counts = (uint16_t)((int32_t)raw.enc_counts + per_step);
+        }
+        assert_int_equal(ax.faults, AXIS_FAULT_NONE);
+        /* The same voltage with a stopped encoder is proof of a fault. */
+        uint32_t n = 0u;
+        while ((ax.faults == AXIS_FAULT_NONE) && (n < 1000u)) {
+            axis_step(&ax, &raw, 20.0f, &out);
+            n++;
+        }
+        assert_int_equal(ax.faults, AXIS_FAULT_ENC_EMF);
+        assert_true(n <= ax.lim.emf + 1u); /* + the one step the held rate needs */
+    }
+}
+
 static void test_axis_following_error_latches_after_its_time(void **s)
 {
     (void)s;
@@ -710,7 +801,7 @@ static void test_axis_following_error_latches_after_its_time(void **s)
     axis_t ax;
     axis_init(&ax, AXIS_KIND_STR, &p);
     axis_enable(&ax, true);
-    axis_raw_t raw = { 0u, 2048u, 0, 0 }; /* pot stuck at 0 rad */
+    axis_raw_t raw = { 0u, 2048u, 0, 0, 0 }; /* pot stuck at 0 rad */
     axis_out_t out;
     axis_step(&ax, &raw, 20.0f, &out);
     axis_cmd_t c = pos_cmd(1.0f);
@@ -734,7 +825,7 @@ static void test_axis_encoder_jumps_and_overspeed_latch_when_persistent(void **s
     axis_t ax;
     axis_init(&ax, AXIS_KIND_DRV, NULL);
     axis_enable(&ax, true);
-    axis_raw_t raw = { 0u, 0u, 0, 0 };
+    axis_raw_t raw = { 0u, 0u, 0, 0, 0 };
     axis_out_t out;
     axis_step(&ax, &raw, 20.0f, &out);
     for (uint32_t k = 0; k < ax.lim.sensor; k++) {
@@ -745,7 +836,7 @@ static void test_axis_encoder_jumps_and_overspeed_latch_when_persistent(void **s
     axis_t str;
     axis_init(&str, AXIS_KIND_STR, NULL);
     axis_enable(&str, true);
-    axis_raw_t fast = { 0u, 2048u, 30000, 0 }; /* 3 rad/s joint */
+    axis_raw_t fast = { 0u, 2048u, 30000, 0, 0 }; /* 3 rad/s joint */
     for (uint32_t k = 0; k < str.lim.sensor; k++) {
         axis_step(&str, &fast, 20.0f, &out);
     }
@@ -759,7 +850,7 @@ static void test_axis_corrupted_state_goes_to_internal_fault(void **s)
     axis_init(&ax, AXIS_KIND_STR, NULL);
     axis_enable(&ax, true);
     ax.state = (axis_state_t)77;
-    axis_raw_t raw = { 0u, 2048u, 0, 0 };
+    axis_raw_t raw = { 0u, 2048u, 0, 0, 0 };
     axis_out_t out;
     axis_step(&ax, &raw, 20.0f, &out);
     assert_int_equal(ax.state, AXIS_STATE_FAULT);
@@ -965,6 +1056,9 @@ int main(void)
         cmocka_unit_test(test_axis_isolated_bad_samples_are_counted_not_latched),
         cmocka_unit_test(test_axis_overcurrent_latches_after_its_time),
         cmocka_unit_test(test_axis_stall_latches_with_current_at_limit_and_no_motion),
+        cmocka_unit_test(test_axis_frozen_encoder_of_a_turning_motor_latches_enc_emf_not_stall),
+        cmocka_unit_test(test_axis_frozen_encoder_with_the_emf_monitor_off_runs_away_until_the_stall_monitor),
+        cmocka_unit_test(test_axis_full_scale_voltage_flags_only_an_encoder_slower_than_its_bound),
         cmocka_unit_test(test_axis_following_error_latches_after_its_time),
         cmocka_unit_test(test_axis_encoder_jumps_and_overspeed_latch_when_persistent),
         cmocka_unit_test(test_axis_corrupted_state_goes_to_internal_fault),

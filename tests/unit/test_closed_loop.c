@@ -47,6 +47,7 @@ static void rig_step(rig_t *r)
     raw.pot_counts = motor_model_pot(&r->m);
     raw.rate_counts = motor_model_rate_counts(&r->m);
     raw.current_ma = motor_model_current_ma(&r->m);
+    raw.voltage_mv = motor_model_voltage_mv(&r->m);
     axis_step(&r->ax, &raw, TEMP_C, &r->out);
     motor_model_step_bus(&r->m, DT_S, SUBSTEPS, r->out.current_ma, r->out.dir_positive,
                          r->out.enable);

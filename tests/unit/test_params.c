@@ -71,6 +71,29 @@ static void test_integer_fields_take_whole_numbers(void **state)
     assert_float_equal(v, (float)p.pot_max_counts, 0.0);
 }
 
+static void test_back_emf_check_is_tunable_per_drive_axis_and_refused_on_steering(void **state)
+{
+    (void)state;
+    axis_params_t d, st;
+    axis_params_default(AXIS_KIND_DRV, &d);
+    axis_params_default(AXIS_KIND_STR, &st);
+    float v = -1.0f;
+    assert_int_equal(params_read_axis(&d, PARAM_ID_EMF_FIRST + 2U, &v), TM_PARAM_OK);
+    assert_float_equal(v, d.emf_tol_radps, 0.0);
+    /* a drive axis may switch the check off (no voltage reading) ... */
+    assert_int_equal(params_write_axis(AXIS_KIND_DRV, &d, PARAM_ID_EMF_FIRST + 2U, 0.0f), TM_PARAM_OK);
+    assert_float_equal(d.emf_tol_radps, 0.0f, 0.0);
+    /* ... a steering axis has no voltage reading to check against */
+    const axis_params_t before = st;
+    assert_int_equal(params_write_axis(AXIS_KIND_STR, &st, PARAM_ID_EMF_FIRST + 2U, 0.1f), TM_PARAM_OUT_OF_RANGE);
+    assert_memory_equal(&before, &st, sizeof st);
+    /* the motor constants must stay physical */
+    assert_int_equal(params_write_axis(AXIS_KIND_DRV, &d, PARAM_ID_EMF_FIRST, 0.0f), TM_PARAM_OUT_OF_RANGE);
+    assert_int_equal(params_write_axis(AXIS_KIND_DRV, &d, PARAM_ID_EMF_FIRST + 1U, -0.03f), TM_PARAM_OUT_OF_RANGE);
+    assert_int_equal(params_write_axis(AXIS_KIND_DRV, &d, PARAM_ID_AXIS_LAST, 0.05f), TM_PARAM_OK);
+    assert_float_equal(d.emf_time_s, 0.05f, 0.0);
+}
+
 static void test_unknown_identifiers_are_reported(void **state)
 {
     (void)state;
@@ -78,7 +101,7 @@ static void test_unknown_identifiers_are_reported(void **state)
     axis_params_default(AXIS_KIND_DRV, &p);
     float v;
     assert_int_equal(params_read_axis(&p, 0U, &v), TM_PARAM_UNKNOWN_ID);
-    assert_int_equal(params_read_axis(&p, 53U, &v), TM_PARAM_UNKNOWN_ID);
+    assert_int_equal(params_read_axis(&p, PARAM_ID_AXIS_LAST + 1U, &v), TM_PARAM_UNKNOWN_ID);
     assert_int_equal(params_write_axis(AXIS_KIND_DRV, &p, 0U, 1.0f), TM_PARAM_UNKNOWN_ID);
     assert_int_equal(params_write_axis(AXIS_KIND_DRV, &p, 120U, 1.0f), TM_PARAM_UNKNOWN_ID);
     assert_null(params_name(0U));
@@ -124,6 +147,8 @@ static void test_node_parameters_validate_and_read_only_ones_refuse_writes(void 
     assert_string_equal(params_name(PARAM_ID_FW_VERSION), "fw_version");
     assert_string_equal(params_name(PARAM_ID_STEP_HZ), "step_hz");
     assert_string_equal(params_name(PARAM_ID_KICK + 2U), "kick_a_2");
+    assert_string_equal(params_name(PARAM_ID_EMF_FIRST), "winding_resistance_ohm");
+    assert_string_equal(params_name(PARAM_ID_AXIS_LAST), "emf_time_s");
 }
 
 int main(void)
@@ -133,6 +158,7 @@ int main(void)
         cmocka_unit_test(test_a_valid_gain_write_is_applied),
         cmocka_unit_test(test_out_of_range_writes_are_refused_and_change_nothing),
         cmocka_unit_test(test_integer_fields_take_whole_numbers),
+        cmocka_unit_test(test_back_emf_check_is_tunable_per_drive_axis_and_refused_on_steering),
         cmocka_unit_test(test_unknown_identifiers_are_reported),
         cmocka_unit_test(test_node_parameters_validate_and_read_only_ones_refuse_writes),
     };

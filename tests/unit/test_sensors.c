@@ -36,6 +36,8 @@ static sensors_cal_t cal_default(void)
     c.rate_sensor_radps_per_count = 0.1f;
     c.jump_radps = 10.0f;
     c.overspeed_radps = 3.0f;
+    c.winding_resistance_ohm = 5.0f;
+    c.emf_joint_radps_per_v = 1.0f / (0.030f * 1000.0f);
     return c;
 }
 
@@ -247,6 +249,24 @@ static void test_sensors_current_and_temperature_scaling(void **s)
     assert_float_equal(sensors_temp_c(235), 23.5f, 1e-5f);
 }
 
+/* Back-EMF rate of a current-fed motor, joint side: (V - R*i) / (k_e * N). */
+static void test_sensors_emf_rate_is_terminal_voltage_less_ir_over_ke_n(void **s)
+{
+    (void)s;
+    const sensors_cal_t c = cal_default();
+    /* A blocked motor at 1.5 A: V = R*i only, no motion. */
+    assert_float_equal(sensors_emf_rate_radps(7500, 1.5f, &c), 0.0f, 1e-6f);
+    /* 0.24 rad/s at the wheel = 240 rad/s at the motor = 7.2 V, plus 0.5 A x 5 ohm. */
+    assert_float_equal(sensors_emf_rate_radps(9700, 0.5f, &c), 0.24f, 1e-5f);
+    /* Back-driven with the bridge off: no current, the voltage is the back-EMF. */
+    assert_float_equal(sensors_emf_rate_radps(-3000, 0.0f, &c), -0.1f, 1e-6f);
+    /* Regenerating: negative current against a positive rate. */
+    assert_float_equal(sensors_emf_rate_radps(2000, -1.0f, &c), 0.2333333f, 1e-5f);
+    /* Every int16 reading gives a finite rate (the rails included). */
+    assert_true(isfinite(sensors_emf_rate_radps(SENSORS_VOLTAGE_RAIL_HIGH_MV, -32.768f, &c)));
+    assert_true(isfinite(sensors_emf_rate_radps(SENSORS_VOLTAGE_RAIL_LOW_MV, 32.767f, &c)));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -261,6 +281,7 @@ int main(void)
         cmocka_unit_test(test_sensors_str_holds_last_valid_angle_while_pot_is_bad),
         cmocka_unit_test(test_sensors_str_rate_counts_convert_to_joint_rate),
         cmocka_unit_test(test_sensors_current_and_temperature_scaling),
+        cmocka_unit_test(test_sensors_emf_rate_is_terminal_voltage_less_ir_over_ke_n),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -11,7 +11,7 @@ void ade_port_sil_init(ade_port_sil_t *p, ade_side_t side)
     ade_init(&p->ade, side);
     p->n_rx = 0U;
     p->sensors = (ade_sensors_t){ { 0U, 0U, 0U }, { 2048U, 2048U, 2048U }, { 0, 0, 0 },
-                                  { 0, 0, 0, 0, 0, 0 }, { 200, 200, 200 } };
+                                  { 0, 0, 0, 0, 0, 0 }, { 200, 200, 200 }, { 0, 0, 0 } };
     p->sensors_tick = 0U;
     p->have_sensors = false;
     p->steps = 0U;
@@ -60,6 +60,9 @@ static void decode_sensors_l(ade_port_sil_t *p, const uint8_t *data, uint8_t len
     s->temp_0p1c[0] = m.temp_fl;
     s->temp_0p1c[1] = m.temp_ml;
     s->temp_0p1c[2] = m.temp_rl;
+    s->drv_voltage_mv[0] = m.drv_voltage_fl;
+    s->drv_voltage_mv[1] = m.drv_voltage_ml;
+    s->drv_voltage_mv[2] = m.drv_voltage_rl;
     p->sensors_tick = m.tick;
 }
 
@@ -86,6 +89,9 @@ static void decode_sensors_r(ade_port_sil_t *p, const uint8_t *data, uint8_t len
     s->temp_0p1c[0] = m.temp_fr;
     s->temp_0p1c[1] = m.temp_mr;
     s->temp_0p1c[2] = m.temp_rr;
+    s->drv_voltage_mv[0] = m.drv_voltage_fr;
+    s->drv_voltage_mv[1] = m.drv_voltage_mr;
+    s->drv_voltage_mv[2] = m.drv_voltage_rr;
     p->sensors_tick = m.tick;
 }
 
