@@ -22,13 +22,13 @@ static int parse_rates(const ydoc_t *doc, const ydoc_node_t *m, scenario_t *sc, 
     static const char *const keys[] = { "obc_period_ms", "heartbeat_period_ms", "plant_step_ms",
                                         "record_period_ms", "quickstep_iterations" };
     long obc = 50, hb = 100, rec = 10, iters = default_quickstep_iterations();
-    double step_ms = 1.0;
+    double step_ms = SCENARIO_DEFAULT_PLANT_STEP_MS;
     int rc = ydoc_check_keys(doc, m, keys, 5, err, errlen);
     if (rc == 0) rc = ydoc_opt_long(doc, m, "obc_period_ms", 1, 1000, 50, &obc, err, errlen);
     if (rc == 0) rc = ydoc_opt_long(doc, m, "heartbeat_period_ms", 1, 1000, 100, &hb, err, errlen);
     if (rc == 0) rc = ydoc_opt_long(doc, m, "record_period_ms", 1, 10000, 10, &rec, err, errlen);
     if (rc == 0) rc = ydoc_opt_long(doc, m, "quickstep_iterations", 1, 1000, iters, &iters, err, errlen);
-    if (rc == 0) rc = ydoc_opt_double(doc, m, "plant_step_ms", 0.05, 2.0, 1.0, &step_ms, err, errlen);
+    if (rc == 0) rc = ydoc_opt_double(doc, m, "plant_step_ms", 0.05, 2.0, SCENARIO_DEFAULT_PLANT_STEP_MS, &step_ms, err, errlen);
     if (rc == 0) {
         /* 2 ms: one ODE step per two ticks, half-way samples between (plant.h) */
         const double sub = 1.0 / step_ms;
@@ -178,7 +178,7 @@ int scenario_load(const char *path, scenario_t *sc, char *err, size_t errlen)
     sc->heartbeat_period_ms = 100;
     sc->record_period_ms = 10;
     sc->quickstep_iterations = (int)default_quickstep_iterations();
-    sc->plant_step_s = 1e-3;
+    sc->plant_step_s = SCENARIO_DEFAULT_PLANT_STEP_MS * 1e-3;
     const ydoc_node_t *n;
     if (rc == 0 && (n = ydoc_find(root, "rates")) != NULL) rc = parse_rates(doc, n, sc, err, errlen);
     plant_terrain_flat(&sc->terrain, 0.8);

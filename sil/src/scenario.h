@@ -16,9 +16,11 @@
  *   rates:                          optional
  *     obc_period_ms: 50             OBC sequencer and axis command period
  *     heartbeat_period_ms: 100
- *     plant_step_ms: 1              ODE step; the plant runs 1 ms / plant_step_ms sub-steps,
- *                                   or 2: one ODE step per two ticks, the tick between sampled
- *                                   half-way (plant.h, half-step sampling)
+ *     plant_step_ms: 1              ODE step (default SCENARIO_DEFAULT_PLANT_STEP_MS, 1 ms; with
+ *                                   or without a rates: section); 1, 0.5, 0.25, ...: the plant
+ *                                   runs 1 ms / plant_step_ms sub-steps per tick; 2: one ODE
+ *                                   step per two ticks, the tick between sampled half-way
+ *                                   (plant.h, half-step sampling)
  *     record_period_ms: 10          signals.csv sample period (multiple of 1 ms)
  *     quickstep_iterations: 5        default: the plant's (plant_options_default)
  *   terrain:                        optional (default flat, mu 0.8)
@@ -53,6 +55,10 @@
 #include "rover_config.h"
 
 #define SCENARIO_TEXT_MAX 512
+/* rates.plant_step_ms when a scenario does not give it (ODE step, ms): the one
+ * place of that default, used with and without a rates: section. 2 is not the
+ * default yet (bench/README.md, "A 2 ms ODE step"). */
+#define SCENARIO_DEFAULT_PLANT_STEP_MS 1.0
 
 typedef struct {
     char path[SCENARIO_TEXT_MAX];
