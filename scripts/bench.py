@@ -61,8 +61,32 @@ ADE_MAX_CANDIDATES = 5000
 figures = []
 
 
+current_part = None  # the part (sil, vcan, fw, size, bus) whose figures are being measured
+
+
 def fig(name, value, unit, goal=None, met=None, note=""):
-    figures.append({"figure": name, "value": value, "unit": unit, "goal": goal, "met": met, "note": note})
+    figures.append({"figure": name, "value": value, "unit": unit, "goal": goal, "met": met, "note": note,
+                    "part": current_part})
+
+
+def merge_kept(path, parts, new_names):
+    """A partial run (--only) replaces only its own parts' figures in an existing
+    results file; the others are kept, each still stamped with the date and git
+    head it was measured at, so the file never loses figures a run did not redo.
+    A figure from before figures carried their part is replaced by name."""
+    try:
+        with open(path) as f:
+            old = json.load(f)
+    except (OSError, ValueError):
+        return []
+    old_meta = old.get("machine", {})
+    kept = []
+    for f in old.get("figures", []):
+        if f.get("part") in parts or f.get("figure") in new_names:
+            continue  # re-measured now
+        f.setdefault("measured", {"date": old_meta.get("date"), "git_head": old_meta.get("git_head")})
+        kept.append(f)
+    return kept
 
 
 def log(msg):
@@ -477,20 +501,26 @@ def main():
     os.makedirs(WORK, exist_ok=True)
     meta = machine()
     m1_out = None
-    if "sil" in parts:
-        bench_sil(a.runs)
-        bench_loop_instructions()
-    if "vcan" in parts:
-        bench_vcan()
-    if "fw" in parts:
-        m1_out = bench_fw()
-    if "size" in parts:
-        bench_size()
-    if "bus" in parts:
-        bench_bus(m1_out)
+    global current_part
+    for part in parts:
+        current_part = part
+        if part == "sil":
+            bench_sil(a.runs)
+            bench_loop_instructions()
+        elif part == "vcan":
+            bench_vcan()
+        elif part == "fw":
+            m1_out = bench_fw()
+        elif part == "size":
+            bench_size()
+        elif part == "bus":
+            bench_bus(m1_out)
     print_table(meta)
+    for f in figures:
+        f["measured"] = {"date": meta["date"], "git_head": meta["git_head"]}
+    kept = merge_kept(a.out, parts, {f["figure"] for f in figures}) if a.only else []
     with open(a.out, "w") as f:
-        json.dump({"machine": meta, "parts": parts, "runs": a.runs, "figures": figures}, f, indent=1)
+        json.dump({"machine": meta, "parts": parts, "runs": a.runs, "figures": figures + kept}, f, indent=1)
         f.write("\n")
     print("\nbench: wrote %s" % os.path.relpath(a.out, ROOT))
 
