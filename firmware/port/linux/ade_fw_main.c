@@ -372,6 +372,9 @@ int main(int argc, char **argv)
     (void)sigaction(SIGINT, &sa, NULL);
     (void)sigaction(SIGTERM, &sa, NULL);
     ade_port_sil_init(&n->port, n->opt.side);
+    if (n->opt.realtime) {
+        ade_port_sil_free_running(&n->port); /* the timer, not the plant, numbers the steps */
+    }
     if (open_sockets(n) != 0) {
         return 2;
     }

@@ -14,12 +14,19 @@ void ade_port_sil_init(ade_port_sil_t *p, ade_side_t side)
                                   { 0, 0, 0, 0, 0, 0 }, { 200, 200, 200 }, { 0, 0, 0 } };
     p->sensors_tick = 0U;
     p->have_sensors = false;
+    p->sensors_fresh = false;
+    p->free_running = false;
     p->steps = 0U;
     p->stale_sensor_ticks = 0U;
     p->flight_rx_dropped = 0U;
     p->io_rejected = 0U;
     p->overruns = 0U;
     p->worst_step_us = 0U;
+}
+
+void ade_port_sil_free_running(ade_port_sil_t *p)
+{
+    p->free_running = true;
 }
 
 bool ade_port_sil_wants_flight(const ade_port_sil_t *p, uint32_t id)
@@ -158,9 +165,11 @@ static void step(ade_port_sil_t *p, uint32_t tick, ade_port_sil_out_t *out)
 {
     ade_inputs_t in;
     ade_outputs_t o;
-    if (!p->have_sensors || (p->sensors_tick != tick)) {
+    const bool stale = p->free_running ? !p->sensors_fresh : (p->sensors_tick != tick);
+    if (!p->have_sensors || stale) {
         p->stale_sensor_ticks++;
     }
+    p->sensors_fresh = false;
     in.sensors = p->sensors;
     in.rx = p->rx;
     in.rx_count = p->n_rx;
@@ -190,6 +199,7 @@ bool ade_port_sil_io_rx(ade_port_sil_t *p, uint32_t id, const uint8_t *data, uin
         if (len == SIL_IO_SENSORS_L_LENGTH) {
             decode_sensors_l(p, data, len);
             p->have_sensors = true;
+            p->sensors_fresh = true;
         } else {
             p->io_rejected++;
         }
@@ -197,6 +207,7 @@ bool ade_port_sil_io_rx(ade_port_sil_t *p, uint32_t id, const uint8_t *data, uin
         if (len == SIL_IO_SENSORS_R_LENGTH) {
             decode_sensors_r(p, data, len);
             p->have_sensors = true;
+            p->sensors_fresh = true;
         } else {
             p->io_rejected++;
         }

@@ -12,6 +12,11 @@
  * frame — the "done" of that tick. A SIL_TICK whose sensors frame did not
  * carry the same tick index still steps (the readings are the latest known)
  * and is counted in stale_sensor_ticks.
+ *
+ * A free-running port (ade-fw --realtime: its own timer is the clock, the
+ * plant's tick numbers are not its own) calls ade_port_sil_free_running():
+ * there a step is stale when no SENSORS_* frame of its side arrived since the
+ * previous step, whatever tick the frame carries.
  */
 #ifndef ADE_PORT_SIL_H
 #define ADE_PORT_SIL_H
@@ -39,6 +44,8 @@ typedef struct {
     ade_sensors_t sensors;
     uint32_t sensors_tick;
     bool have_sensors;
+    bool sensors_fresh;                  /**< a SENSORS_* frame arrived since the last step */
+    bool free_running;                   /**< stale = not fresh, not a tick mismatch */
     uint32_t steps;
     uint32_t stale_sensor_ticks;         /**< SIL_TICK without the sensors of that tick */
     uint32_t flight_rx_dropped;          /**< more than ADE_RX_MAX frames between two steps */
@@ -48,6 +55,9 @@ typedef struct {
 } ade_port_sil_t;
 
 void ade_port_sil_init(ade_port_sil_t *p, ade_side_t side);
+
+/** Switches the stale-sensor count to the free-running rule (see above). */
+void ade_port_sil_free_running(ade_port_sil_t *p);
 
 /** Acceptance test for the flight bus (the core's filter). */
 bool ade_port_sil_wants_flight(const ade_port_sil_t *p, uint32_t id);
