@@ -384,10 +384,12 @@ static void motor_out(ade_outputs_t *out, uint32_t i, const axis_out_t *ao)
 }
 
 /* DRV axes first, then STR, in axis order; wheel w is axis w of each kind. */
-static void step_axes(ade_t *self, const ade_sensors_t *s, ade_outputs_t *out)
+static void step_axes(ade_t *self, const ade_inputs_t *in, ade_outputs_t *out)
 {
+    const ade_sensors_t *s = &in->sensors;
     axis_out_t ao;
     for (uint32_t w = 0U; w < (uint32_t)ADE_DRV_AXES; w++) {
+        axis_sample_stale(&self->axis[w], in->sensors_stale);
         const axis_raw_t raw = { s->drv_encoder_counts[w], 0U, 0, s->current_ma[w], s->drv_voltage_mv[w] };
         axis_step(&self->axis[w], &raw, sensors_temp_c(s->temp_0p1c[w]), &ao);
         motor_out(out, w, &ao);
@@ -504,7 +506,7 @@ void ade_step(ade_t *self, uint32_t tick, const ade_inputs_t *in, ade_outputs_t 
     rx_enqueue(self, in);
     rx_process(self);
     supervise_timeouts(self);
-    step_axes(self, &in->sensors, out);
+    step_axes(self, in, out);
     send_telemetry(self, in, out);
 }
 

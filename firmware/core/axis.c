@@ -83,6 +83,7 @@ static void reset_monitors(axis_t *ax)
     fault_persist_reset(&ax->pers_jump);
     fault_persist_reset(&ax->pers_speed);
     fault_persist_reset(&ax->pers_emf);
+    ax->emf_hold = 0u;
 }
 
 static axis_state_t rest_state(const axis_t *ax)
@@ -364,9 +365,20 @@ static void monitor_inputs(axis_t *ax)
                       ax->lim.oc)) {
         fault_latch(&ax->faults, AXIS_FAULT_OVERCURRENT);
     }
-    if ((ax->p.emf_tol_radps > 0.0f) &&
-        fault_persist(&ax->pers_emf, emf_disagrees(ax), ax->lim.emf)) {
+    if (ax->emf_hold > 0u) {
+        ax->emf_hold--;
+    } else if ((ax->p.emf_tol_radps > 0.0f) &&
+               fault_persist(&ax->pers_emf, emf_disagrees(ax), ax->lim.emf)) {
         fault_latch(&ax->faults, AXIS_FAULT_ENC_EMF);
+    } else {
+        /* check off, or on and not (yet) latched */
+    }
+}
+
+void axis_sample_stale(axis_t *ax, bool stale)
+{
+    if (stale) {
+        ax->emf_hold = 2u;
     }
 }
 

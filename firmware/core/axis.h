@@ -204,6 +204,7 @@ typedef struct {
     fault_persist_t pers_jump;
     fault_persist_t pers_speed;
     fault_persist_t pers_emf;
+    uint8_t emf_hold;      /* steps the encoder-against-back-EMF check is held (stale samples) */
     axis_reset_t last_reset;
     axis_out_t out;
     uint32_t hard_resets;
@@ -262,6 +263,13 @@ void axis_fault_reset(axis_t *ax);
  * the raw reading); non-finite values use the nominal table point.
  */
 void axis_step(axis_t *ax, const axis_raw_t *raw, float temp_c, axis_out_t *out);
+
+/* Tells the axis, before its axis_step, whether this step's reading is stale
+ * (the port has no new sample: the encoder reading repeats the last one).
+ * The encoder-against-back-EMF check is then held, neither counted nor
+ * restarted, for this step and the next, whose encoder difference spans both
+ * steps: both would disagree with the voltage without any encoder fault. */
+void axis_sample_stale(axis_t *ax, bool stale);
 
 /* Telemetry snapshot of the state after the last axis_step / call. */
 void axis_get_tm(const axis_t *ax, axis_tm_t *tm);

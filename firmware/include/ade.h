@@ -107,6 +107,9 @@ typedef struct {
     uint32_t rx_count;
     uint32_t port_overruns;             /**< cycle overruns the port counted */
     uint32_t port_worst_step_us;        /**< worst step time the port measured */
+    bool sensors_stale;                 /**< no new reading this step (SIL: a lost or late
+                                             SENSORS frame): the drives' encoder-against-back-EMF
+                                             check is held (axis_sample_stale) */
 } ade_inputs_t;
 
 /** Motor command of one axis, as the I/O bus (MOTOR_*) carries it. */

@@ -760,6 +760,44 @@ static void test_axis_frozen_encoder_with_the_emf_monitor_off_runs_away_until_th
     assert_true(motor_model_joint_radps(&r.m) > 1.0);
 }
 
+/* Every other SENSORS sample lost (the port repeats the last reading): the
+ * repeated sample reads no motion and the next one two steps of it, both
+ * against the voltage of a turning motor. Marked stale, the check is held
+ * and a healthy encoder is not a fault; unmarked, it would be. */
+static void test_axis_stale_samples_hold_the_emf_check(void **s)
+{
+    (void)s;
+    for (int marked = 0; marked <= 1; marked++) {
+        rig_t r;
+        rig_init(&r, AXIS_KIND_DRV);
+        axis_cmd_t c = rate_cmd(0.24f);
+        assert_int_equal(axis_command(&r.ax, &c), AXIS_CMD_ACCEPTED);
+        rig_run(&r, 2000);
+        axis_raw_t held = rig_raw(&r);
+        for (int k = 0; (k < 2000) && (r.ax.faults == AXIS_FAULT_NONE); k++) {
+            const bool stale = (k % 2) == 1;
+            if (!stale) {
+                held = rig_raw(&r);
+            }
+            axis_sample_stale(&r.ax, (marked != 0) && stale);
+            rig_step_raw(&r, &held);
+        }
+        if (marked != 0) {
+            assert_int_equal(r.ax.faults, AXIS_FAULT_NONE);
+            assert_int_equal(r.ax.state, AXIS_STATE_MOVING);
+        } else {
+            assert_int_equal(r.ax.faults, AXIS_FAULT_ENC_EMF);
+        }
+    }
+    /* A frozen encoder is still found once the samples are fresh again. */
+    rig_t r;
+    rig_init(&r, AXIS_KIND_DRV);
+    axis_sample_stale(&r.ax, true);
+    const uint32_t n = run_frozen_encoder(&r, 5000u);
+    assert_int_equal(r.ax.faults, AXIS_FAULT_ENC_EMF);
+    assert_int_equal(n, r.ax.lim.emf);
+}
+
 static void test_axis_full_scale_voltage_flags_only_an_encoder_slower_than_its_bound(void **s)
 {
     (void)s;
@@ -1059,6 +1097,7 @@ int main(void)
         cmocka_unit_test(test_axis_frozen_encoder_of_a_turning_motor_latches_enc_emf_not_stall),
         cmocka_unit_test(test_axis_frozen_encoder_with_the_emf_monitor_off_runs_away_until_the_stall_monitor),
         cmocka_unit_test(test_axis_full_scale_voltage_flags_only_an_encoder_slower_than_its_bound),
+        cmocka_unit_test(test_axis_stale_samples_hold_the_emf_check),
         cmocka_unit_test(test_axis_following_error_latches_after_its_time),
         cmocka_unit_test(test_axis_encoder_jumps_and_overspeed_latch_when_persistent),
         cmocka_unit_test(test_axis_corrupted_state_goes_to_internal_fault),

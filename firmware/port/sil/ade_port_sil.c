@@ -166,7 +166,8 @@ static void step(ade_port_sil_t *p, uint32_t tick, ade_port_sil_out_t *out)
     ade_inputs_t in;
     ade_outputs_t o;
     const bool stale = p->free_running ? !p->sensors_fresh : (p->sensors_tick != tick);
-    if (!p->have_sensors || stale) {
+    in.sensors_stale = !p->have_sensors || stale;
+    if (in.sensors_stale) {
         p->stale_sensor_ticks++;
     }
     p->sensors_fresh = false;
