@@ -112,6 +112,18 @@ static int run(const rover_config_t *cfg, const plant_terrain_t *t, const config
 
 int main(int argc, char **argv)
 {
+    if ((argc > 1) && ((strcmp(argv[1], "--help") == 0) || (strcmp(argv[1], "-h") == 0))) {
+        printf("usage: bench_plant [OUT.json]\n\n"
+               "Times the IVBB plant alone (no firmware, bus or logs) on flat ground and on a\n"
+               "height field for several solver settings, prints the table and writes it as\n"
+               "JSON to OUT.json (default bench/plant.json). Run by `make bench`.\n");
+        return 0;
+    }
+    if ((argc > 2) || ((argc > 1) && (argv[1][0] == '-'))) {
+        fprintf(stderr, "bench_plant: unexpected argument '%s' (usage: bench_plant [OUT.json])\n",
+                argv[argc - 1]);
+        return 2;
+    }
     const char *json = argc > 1 ? argv[1] : "bench/plant.json";
     rover_config_t cfg;
     char err[512];
