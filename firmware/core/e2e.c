@@ -58,6 +58,45 @@ void e2e_rx_init(e2e_rx_t *rx, uint8_t max_delta)
     rx->synced = false;
     rx->max_delta = (max_delta == 0U) ? 1U : max_delta;
     rx->lost_frames = 0U;
+    rx->candidate = 0U;
+    rx->has_candidate = false;
+}
+
+/* Counter step from 'from' to 'to', modulo the counter range. */
+static uint8_t counter_delta(uint8_t from, uint8_t to)
+{
+    return (uint8_t)(((to + E2E_COUNTER_MOD) - from) % E2E_COUNTER_MOD);
+}
+
+/* Accepts a frame whose counter is 'delta' (1 .. max_delta) after the reference. */
+static e2e_result_t accept(e2e_rx_t *rx, uint8_t counter, uint8_t delta)
+{
+    rx->last_counter = counter;
+    rx->lost_frames = (uint8_t)(delta - 1U);
+    rx->has_candidate = false;
+    return (delta == 1U) ? E2E_OK : E2E_OK_LOST;
+}
+
+/* The counter check of a frame with a good CRC, once synchronised (rule in e2e.h). */
+static e2e_result_t check_sequence(e2e_rx_t *rx, uint8_t counter)
+{
+    e2e_result_t result;
+    const uint8_t delta = counter_delta(rx->last_counter, counter);
+    if ((delta >= 1U) && (delta <= rx->max_delta)) {
+        result = accept(rx, counter, delta);
+    } else if (delta == 0U) {
+        result = E2E_REPEATED;
+    } else {
+        const uint8_t from_candidate = counter_delta(rx->candidate, counter);
+        if (rx->has_candidate && (from_candidate >= 1U) && (from_candidate <= rx->max_delta)) {
+            result = accept(rx, counter, from_candidate);
+        } else {
+            rx->candidate = counter;
+            rx->has_candidate = true;
+            result = E2E_WRONG_SEQUENCE;
+        }
+    }
+    return result;
 }
 
 e2e_result_t e2e_check(e2e_rx_t *rx, uint16_t data_id, const uint8_t *data, uint8_t len)
@@ -75,20 +114,10 @@ e2e_result_t e2e_check(e2e_rx_t *rx, uint16_t data_id, const uint8_t *data, uint
             rx->synced = true;
             rx->last_counter = counter;
             rx->lost_frames = 0U;
+            rx->has_candidate = false;
             result = E2E_OK;
         } else {
-            const uint8_t delta = (uint8_t)(((counter + E2E_COUNTER_MOD) - rx->last_counter) % E2E_COUNTER_MOD);
-            rx->last_counter = counter;
-            rx->lost_frames = (delta > 1U) ? (uint8_t)(delta - 1U) : 0U;
-            if (delta == 0U) {
-                result = E2E_REPEATED;
-            } else if (delta == 1U) {
-                result = E2E_OK;
-            } else if (delta <= rx->max_delta) {
-                result = E2E_OK_LOST;
-            } else {
-                result = E2E_WRONG_SEQUENCE;
-            }
+            result = check_sequence(rx, counter);
         }
     }
     return result;

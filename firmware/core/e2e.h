@@ -11,13 +11,21 @@
  *
  * Receiver rule, per data ID:
  *  - the first frame after e2e_rx_init() synchronises the counter and is accepted;
- *  - delta = (counter - last) mod 15:
- *      0                       -> E2E_REPEATED, rejected;
+ *  - delta = (counter - last) mod 15, where last is the counter of the last
+ *    accepted frame:
  *      1                       -> E2E_OK;
  *      2 .. max_delta          -> E2E_OK_LOST, accepted, (delta - 1) frames were lost;
- *      above max_delta         -> E2E_WRONG_SEQUENCE, rejected; the receiver
- *                                 re-synchronises on this counter, so the next
- *                                 in-sequence frame is accepted again.
+ *      0                       -> E2E_REPEATED, rejected;
+ *      above max_delta         -> E2E_WRONG_SEQUENCE, rejected.
+ *  - A rejected frame does not move last: a replayed old frame costs nothing
+ *    but itself, and the next genuine frame is still in sequence. A
+ *    WRONG_SEQUENCE counter is remembered as a candidate; when the next frame
+ *    that is out of sequence with last is in sequence with the candidate
+ *    (1 .. max_delta after it), the sender really moved on (it restarted, or
+ *    more than max_delta frames were lost): the receiver re-synchronises on it
+ *    and accepts it (E2E_OK or E2E_OK_LOST, by its step from the candidate).
+ *    So a genuine jump costs exactly one frame, a replay none. Any accepted
+ *    frame clears the candidate; a REPEATED frame leaves it.
  *  - a bad CRC or a counter of 15 is E2E_BAD_CRC / E2E_BAD_COUNTER and changes
  *    no state; a length other than E2E_FRAME_LEN is E2E_WRONG_LENGTH.
  * Both sides use this module: the ADE to check, the OBC emulator to protect.
@@ -45,10 +53,12 @@ typedef enum {
 
 /** Receiver state for one data ID. */
 typedef struct {
-    uint8_t last_counter;
+    uint8_t last_counter;  /**< counter of the last accepted frame */
     bool synced;
     uint8_t max_delta;     /**< largest accepted counter step (>= 1) */
     uint8_t lost_frames;   /**< frames lost according to the last accepted check */
+    uint8_t candidate;     /**< counter of the last WRONG_SEQUENCE frame */
+    bool has_candidate;    /**< candidate is valid (cleared by every accepted frame) */
 } e2e_rx_t;
 
 /** Sender state for one data ID. */

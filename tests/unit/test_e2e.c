@@ -2,6 +2,7 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <setjmp.h>
+#include <stdbool.h>
 #include <stdint.h>
 #include <string.h>
 #include <cmocka.h>
@@ -144,6 +145,164 @@ static void test_small_loss_is_accepted_and_reported_large_jump_rejected_then_re
     assert_int_equal(e2e_check(&rx, 0x100U, f, 8U), E2E_OK);
 }
 
+/* Sends frames with counters 0 .. n-1 through rx, keeping a copy of each. */
+static void send_in_sequence(e2e_tx_t *tx, e2e_rx_t *rx, uint8_t frames[][8], uint8_t n)
+{
+    for (uint8_t k = 0U; k < n; k++) {
+        make_frame(tx, 0x100U, frames[k], k);
+        assert_int_equal(e2e_check(rx, 0x100U, frames[k], 8U), E2E_OK);
+    }
+}
+
+static void test_replayed_old_frame_is_rejected_and_the_next_genuine_frame_is_accepted(void **state)
+{
+    (void)state;
+    e2e_tx_t tx;
+    e2e_rx_t rx;
+    e2e_tx_init(&tx);
+    e2e_rx_init(&rx, 2U);
+    uint8_t f[8][8];
+    send_in_sequence(&tx, &rx, f, 6U);
+    /* Four frames old: once this re-based the counter and cost the next genuine frame. */
+    assert_int_equal(e2e_check(&rx, 0x100U, f[2], 8U), E2E_WRONG_SEQUENCE);
+    make_frame(&tx, 0x100U, f[6], 6U);
+    assert_int_equal(e2e_check(&rx, 0x100U, f[6], 8U), E2E_OK);
+    assert_int_equal(rx.lost_frames, 0U);
+    /* One frame old: once this made the next genuine frame an E2E_OK_LOST. */
+    assert_int_equal(e2e_check(&rx, 0x100U, f[5], 8U), E2E_WRONG_SEQUENCE);
+    make_frame(&tx, 0x100U, f[7], 7U);
+    assert_int_equal(e2e_check(&rx, 0x100U, f[7], 8U), E2E_OK);
+    assert_int_equal(rx.last_counter, 7U);
+}
+
+static void test_sender_restart_costs_one_frame_then_resynchronises(void **state)
+{
+    (void)state;
+    e2e_tx_t tx;
+    e2e_rx_t rx;
+    e2e_tx_init(&tx);
+    e2e_rx_init(&rx, 2U);
+    uint8_t f[8][8];
+    send_in_sequence(&tx, &rx, f, 8U);
+    e2e_tx_init(&tx); /* the sender restarts: counter 0 after 7 */
+    uint8_t g[8];
+    make_frame(&tx, 0x100U, g, 20U);
+    assert_int_equal(e2e_check(&rx, 0x100U, g, 8U), E2E_WRONG_SEQUENCE);
+    make_frame(&tx, 0x100U, g, 21U);
+    assert_int_equal(e2e_check(&rx, 0x100U, g, 8U), E2E_OK);
+    assert_int_equal(rx.last_counter, 1U);
+    make_frame(&tx, 0x100U, g, 22U); /* lost */
+    make_frame(&tx, 0x100U, g, 23U);
+    assert_int_equal(e2e_check(&rx, 0x100U, g, 8U), E2E_OK_LOST);
+}
+
+static void test_resync_from_the_candidate_reports_its_own_loss(void **state)
+{
+    (void)state;
+    e2e_tx_t tx;
+    e2e_rx_t rx;
+    e2e_tx_init(&tx);
+    e2e_rx_init(&rx, 2U);
+    uint8_t f[8][8];
+    send_in_sequence(&tx, &rx, f, 2U);
+    tx.counter = 9U;
+    uint8_t g[8];
+    make_frame(&tx, 0x100U, g, 9U);
+    assert_int_equal(e2e_check(&rx, 0x100U, g, 8U), E2E_WRONG_SEQUENCE);
+    make_frame(&tx, 0x100U, g, 10U); /* lost */
+    make_frame(&tx, 0x100U, g, 11U);
+    assert_int_equal(e2e_check(&rx, 0x100U, g, 8U), E2E_OK_LOST);
+    assert_int_equal(rx.lost_frames, 1U);
+    assert_int_equal(rx.last_counter, 11U);
+}
+
+static void test_accepted_frame_clears_the_resync_candidate(void **state)
+{
+    (void)state;
+    e2e_tx_t tx;
+    e2e_rx_t rx;
+    e2e_tx_init(&tx);
+    e2e_rx_init(&rx, 2U);
+    uint8_t f[8][8];
+    send_in_sequence(&tx, &rx, f, 7U);
+    assert_int_equal(e2e_check(&rx, 0x100U, f[2], 8U), E2E_WRONG_SEQUENCE);
+    make_frame(&tx, 0x100U, f[7], 7U);
+    assert_int_equal(e2e_check(&rx, 0x100U, f[7], 8U), E2E_OK);
+    /* In sequence with the replay of frame 2, but that candidate is gone. */
+    assert_int_equal(e2e_check(&rx, 0x100U, f[3], 8U), E2E_WRONG_SEQUENCE);
+    assert_int_equal(rx.last_counter, 7U);
+}
+
+static void test_repeated_frame_keeps_the_resync_candidate(void **state)
+{
+    (void)state;
+    e2e_tx_t tx;
+    e2e_rx_t rx;
+    e2e_tx_init(&tx);
+    e2e_rx_init(&rx, 1U);
+    uint8_t f[8][8];
+    send_in_sequence(&tx, &rx, f, 4U);
+    tx.counter = 10U;
+    uint8_t g[8];
+    make_frame(&tx, 0x100U, g, 10U);
+    assert_int_equal(e2e_check(&rx, 0x100U, g, 8U), E2E_WRONG_SEQUENCE);
+    assert_int_equal(e2e_check(&rx, 0x100U, f[3], 8U), E2E_REPEATED);
+    make_frame(&tx, 0x100U, g, 11U);
+    assert_int_equal(e2e_check(&rx, 0x100U, g, 8U), E2E_OK);
+    assert_int_equal(rx.last_counter, 11U);
+}
+
+static void test_twice_the_same_jump_does_not_resynchronise(void **state)
+{
+    (void)state;
+    e2e_tx_t tx;
+    e2e_rx_t rx;
+    e2e_tx_init(&tx);
+    e2e_rx_init(&rx, 2U);
+    uint8_t f[8][8];
+    send_in_sequence(&tx, &rx, f, 6U);
+    assert_int_equal(e2e_check(&rx, 0x100U, f[1], 8U), E2E_WRONG_SEQUENCE);
+    assert_int_equal(e2e_check(&rx, 0x100U, f[1], 8U), E2E_WRONG_SEQUENCE);
+    assert_int_equal(rx.last_counter, 5U);
+}
+
+/* Property: genuine frames interleaved with single replays of any of the last
+ * 12 genuine frames (older ones alias forward through the 15-value counter),
+ * never two replays in a row. Every genuine frame is accepted as E2E_OK and
+ * every replay rejected, whatever the pattern. */
+static void test_single_replays_never_cost_a_genuine_frame(void **state)
+{
+    (void)state;
+    enum { HISTORY = 12, STEPS = 20000 };
+    e2e_tx_t tx;
+    e2e_rx_t rx;
+    e2e_tx_init(&tx);
+    e2e_rx_init(&rx, 2U);
+    uint8_t hist[HISTORY][8];
+    uint32_t sent = 0U;
+    uint32_t lcg = 12345U;
+    bool last_was_replay = true;
+    uint32_t replays = 0U;
+    for (uint32_t step = 0U; step < STEPS; step++) {
+        lcg = lcg * 1103515245U + 12345U;
+        const bool replay = !last_was_replay && (sent >= HISTORY) && (((lcg >> 16) & 3U) == 0U);
+        if (replay) {
+            const uint32_t age = (lcg >> 20) % HISTORY; /* 0 = the newest genuine frame */
+            const uint8_t *old = hist[(sent - 1U - age) % HISTORY];
+            const e2e_result_t r = e2e_check(&rx, 0x100U, old, 8U);
+            assert_true((r == E2E_REPEATED) || (r == E2E_WRONG_SEQUENCE));
+            replays++;
+        } else {
+            uint8_t *f = hist[sent % HISTORY];
+            make_frame(&tx, 0x100U, f, (uint8_t)sent);
+            assert_int_equal(e2e_check(&rx, 0x100U, f, 8U), E2E_OK);
+            sent++;
+        }
+        last_was_replay = replay;
+    }
+    assert_true(replays > STEPS / 8U);
+}
+
 static void test_counter_wraps_from_14_to_0(void **state)
 {
     (void)state;
@@ -196,6 +355,13 @@ int main(void)
         cmocka_unit_test(test_frame_built_for_another_id_fails_the_crc),
         cmocka_unit_test(test_repeated_counter_is_rejected),
         cmocka_unit_test(test_small_loss_is_accepted_and_reported_large_jump_rejected_then_resynced),
+        cmocka_unit_test(test_replayed_old_frame_is_rejected_and_the_next_genuine_frame_is_accepted),
+        cmocka_unit_test(test_sender_restart_costs_one_frame_then_resynchronises),
+        cmocka_unit_test(test_resync_from_the_candidate_reports_its_own_loss),
+        cmocka_unit_test(test_accepted_frame_clears_the_resync_candidate),
+        cmocka_unit_test(test_repeated_frame_keeps_the_resync_candidate),
+        cmocka_unit_test(test_twice_the_same_jump_does_not_resynchronise),
+        cmocka_unit_test(test_single_replays_never_cost_a_genuine_frame),
         cmocka_unit_test(test_counter_wraps_from_14_to_0),
         cmocka_unit_test(test_counter_15_and_wrong_length_are_rejected),
         cmocka_unit_test(test_protect_keeps_the_high_nibble_of_the_counter_byte),

@@ -230,14 +230,12 @@ def check_inject(d: Path) -> None:
         for kind, sig in ERROR_SIGNALS.items():
             record(f"inject-{scen}-ade-{s}-{kind}-counted", int(e[sig]) == n[(s, kind)],
                    f"ADE_ERRORS_{s}.{sig} {int(e[sig])}, injected {n[(s, kind)]}")
-        # Every replayed frame must be counted. A replay that reaches the ADE after a newer
-        # frame of its ID is out of sequence by more than one: it counts as a jump, re-bases
-        # the receiver's counter, and the next genuine frame is then counted as a jump too
-        # (an open finding of the E2E check, issue note of 2026-12-14), so up to one extra
-        # count per replay is accepted, and the numbers are reported.
+        # Every replayed frame is counted once: as a repeat when it reaches the ADE before
+        # the next frame of its ID, as a jump after it. A rejected replay does not move the
+        # receiver's counter (e2e.h), so the genuine frames after it are not counted.
         stale = int(e["CounterRepeats"]) + int(e["CounterJumps"])
         replayed = n[(s, "stale")]
-        record(f"inject-{scen}-ade-{s}-stale-counter-counted", 0 < replayed <= stale <= 2 * replayed,
+        record(f"inject-{scen}-ade-{s}-stale-counter-counted", 0 < replayed == stale,
                f"ADE_ERRORS_{s}.CounterRepeats {int(e['CounterRepeats'])} + CounterJumps "
                f"{int(e['CounterJumps'])}, replayed {replayed}")
         side = summ.get(f"ade_{s.lower()}", {})
