@@ -33,8 +33,14 @@ FW_INC  := -Ifirmware/include -Ifirmware/core -Ifirmware/locomotion -Ifirmware/p
 FW_CFLAGS   := -std=c11 $(OPT) $(WARN_FW) $(FW_INC) $(EXTRA_CFLAGS)
 # cantools output: same standard, its own code is not ours to rewrite (DEVIATIONS.md D-GEN).
 GEN_CFLAGS  := -std=c11 $(OPT) -Wall -Wextra -Werror -Ican_db/generated $(EXTRA_CFLAGS)
+# ODE: the one scripts/ode_build.sh built into .deps/ode (make deps), else the
+# packaged libode-dev. Same version and results; the local build is faster.
+ODE_PREFIX  := $(CURDIR)/.deps/ode
+ODE_LOCAL   := $(wildcard $(ODE_PREFIX)/lib/libode.a)
+ODE_CFLAGS  := $(if $(ODE_LOCAL),-isystem $(ODE_PREFIX)/include)
+ODE_LDLIBS  := $(if $(ODE_LOCAL),$(ODE_LOCAL) -lstdc++,$(shell pkg-config --libs ode 2>/dev/null || echo -lode))
 HOST_CFLAGS := -std=gnu11 $(OPT) $(WARN_HOST) $(FW_INC) -Iplant_ode/include -Isil/src \
-               $(EXTRA_CFLAGS)
+               $(ODE_CFLAGS) $(EXTRA_CFLAGS)
 TEST_CFLAGS := $(HOST_CFLAGS) -Itests/unit -Wno-unused-parameter
 LDFLAGS     := $(EXTRA_LDFLAGS)
 

@@ -12,7 +12,7 @@ PLANT_SRC     := $(sort $(wildcard plant_ode/src/*.c))
 ROVERCFG_SRC  := sil/src/yaml_doc.c sil/src/rover_config.c
 LIB_PLANT     := $(B)/lib/libplant.a
 LIB_ROVERCFG  := $(B)/lib/librovercfg.a
-PLANT_LDLIBS  := $(shell pkg-config --libs ode yaml-0.1 2>/dev/null || echo -lode -lyaml) -lm
+PLANT_LDLIBS  := $(ODE_LDLIBS) $(shell pkg-config --libs yaml-0.1 2>/dev/null || echo -lyaml) -lm
 
 $(LIB_PLANT): $(call obj,$(PLANT_SRC))
 $(LIB_ROVERCFG): $(call obj,$(ROVERCFG_SRC))

@@ -38,3 +38,7 @@ if [ ! -x .venv/bin/python ] || ! cmp -s requirements.txt "$stamp"; then
   .venv/bin/pip install -q --disable-pip-version-check -r requirements.txt
   cp requirements.txt "$stamp"
 fi
+
+# The plant's ODE, built from its source package with the solver's debug checks
+# and threading layer off (falls back to the packaged libode-dev on failure).
+scripts/ode_build.sh
