@@ -62,6 +62,7 @@ void ade_init(ade_t *self, ade_side_t side)
     self->rx_overflow = 0U;
     self->rxq_head = 0U;
     self->rxq_count = 0U;
+    self->temp_axis = 0U;
     self->status_alive = 0U;
     self->rsp_count = 0U;
 }
@@ -383,21 +384,37 @@ static void motor_out(ade_outputs_t *out, uint32_t i, const axis_out_t *ao)
     out->motor[i].enable = ao->enable;
 }
 
+/* One axis per step takes its wheel's temperature (axis_set_temperature):
+ * each axis every ADE_AXES steps, one table search per step instead of six.
+ * Both axes of wheel w (DRV w and STR w) read temperature w. */
+static void refresh_temperature(ade_t *self, const ade_sensors_t *s)
+{
+    const uint32_t i = self->temp_axis;
+    const uint32_t w = (i < (uint32_t)ADE_DRV_AXES) ? i : (i - (uint32_t)ADE_DRV_AXES);
+    axis_set_temperature(&self->axis[i], sensors_temp_c(s->temp_0p1c[w]));
+    uint32_t next = i + 1U;
+    if (next >= (uint32_t)ADE_AXES) {
+        next = 0U;
+    }
+    self->temp_axis = next;
+}
+
 /* DRV axes first, then STR, in axis order; wheel w is axis w of each kind. */
 static void step_axes(ade_t *self, const ade_inputs_t *in, ade_outputs_t *out)
 {
     const ade_sensors_t *s = &in->sensors;
     axis_out_t ao;
+    refresh_temperature(self, s);
     for (uint32_t w = 0U; w < (uint32_t)ADE_DRV_AXES; w++) {
         axis_sample_stale(&self->axis[w], in->sensors_stale);
         const axis_raw_t raw = { s->drv_encoder_counts[w], 0U, 0, s->current_ma[w], s->drv_voltage_mv[w] };
-        axis_step(&self->axis[w], &raw, sensors_temp_c(s->temp_0p1c[w]), &ao);
+        axis_step(&self->axis[w], &raw, &ao);
         motor_out(out, w, &ao);
     }
     for (uint32_t w = 0U; w < (uint32_t)ADE_STR_AXES; w++) {
         const uint32_t i = (uint32_t)ADE_DRV_AXES + w;
         const axis_raw_t raw = { 0U, s->str_pot_counts[w], s->str_motor_rate_counts[w], s->current_ma[i], 0 };
-        axis_step(&self->axis[i], &raw, sensors_temp_c(s->temp_0p1c[w]), &ao);
+        axis_step(&self->axis[i], &raw, &ao);
         motor_out(out, i, &ao);
     }
 }

@@ -496,11 +496,15 @@ static void write_out(axis_t *ax, axis_out_t *out)
     *out = ax->out;
 }
 
-void axis_step(axis_t *ax, const axis_raw_t *raw, float temp_c, axis_out_t *out)
+void axis_set_temperature(axis_t *ax, float temp_c)
+{
+    axis_params_temp_lookup(&ax->p, temp_c, &ax->keepgoing_a, &ax->kick_a);
+}
+
+void axis_step(axis_t *ax, const axis_raw_t *raw, axis_out_t *out)
 {
     sense(ax, raw);
     monitor_inputs(ax);
-    axis_params_temp_lookup(&ax->p, temp_c, &ax->keepgoing_a, &ax->kick_a);
     if (ax->faults != AXIS_FAULT_NONE) {
         ax->state = AXIS_STATE_FAULT;
     }

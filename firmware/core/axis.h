@@ -7,8 +7,9 @@
  *   1. axis_command() for every axis command received since the last tick,
  *      axis_enable() / axis_fault_reset() / axis_request_stop() as the node
  *      commands and its command-timeout supervision require;
- *   2. axis_step() with that tick's raw sensor counts and wheel temperature,
- *      which returns the motor command for the tick;
+ *   2. axis_set_temperature() when a new wheel temperature is to be taken (the
+ *      node refreshes one axis per tick), then axis_step() with that tick's
+ *      raw sensor counts, which returns the motor command for the tick;
  *   3. axis_get_tm() for telemetry.
  * All functions are reentrant per axis_t, never block, never read a clock.
  *
@@ -47,8 +48,9 @@
  *   the present reference rate (0 at rest, so the reference rate stays
  *   continuous), and the kick-start is armed in the direction of the new move.
  *   Otherwise SOFT reset: only the planner is re-targeted from its state.
- *   Temperature-dependent currents (i_keepgoing, kick) are looked up every
- *   step from the parameter table at the temp_c given to axis_step.
+ *   Temperature-dependent currents (i_keepgoing, kick) are looked up from the
+ *   parameter table at the temperature of the last axis_set_temperature()
+ *   (0 degC from axis_init until the first).
  *
  * Monitoring (each condition must persist for its time before it latches)
  *   following error |ref - meas position| > fe_limit_rad  (controller running)
@@ -257,12 +259,21 @@ void axis_request_stop(axis_t *ax);
 void axis_fault_reset(axis_t *ax);
 
 /*
+ * Takes a new wheel temperature, temp_c in degC (sensors_temp_c() converts the
+ * raw reading; non-finite values use the nominal table point), and looks up
+ * the temperature-dependent currents that axis_step uses from now on. The
+ * thermal time constants of a motor are minutes, so the node need not call
+ * this every tick: ade.c refreshes one axis per tick, each every six ticks,
+ * which keeps the table search out of five of every six axis steps.
+ */
+void axis_set_temperature(axis_t *ax, float temp_c);
+
+/*
  * One control tick: converts *raw, runs the monitors, then the state machine
  * (planner, controller, arrival detection) and writes the motor command to
- * *out. temp_c is the wheel temperature in degC (sensors_temp_c() converts
- * the raw reading); non-finite values use the nominal table point.
+ * *out.
  */
-void axis_step(axis_t *ax, const axis_raw_t *raw, float temp_c, axis_out_t *out);
+void axis_step(axis_t *ax, const axis_raw_t *raw, axis_out_t *out);
 
 /* Tells the axis, before its axis_step, whether this step's reading is stale
  * (the port has no new sample: the encoder reading repeats the last one).

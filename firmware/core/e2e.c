@@ -62,10 +62,11 @@ void e2e_rx_init(e2e_rx_t *rx, uint8_t max_delta)
     rx->has_candidate = false;
 }
 
-/* Counter step from 'from' to 'to', modulo the counter range. */
+/* Counter step from 'from' to 'to', modulo the counter range; both are below
+ * E2E_COUNTER_MOD, so one conditional add does what a division would. */
 static uint8_t counter_delta(uint8_t from, uint8_t to)
 {
-    return (uint8_t)(((to + E2E_COUNTER_MOD) - from) % E2E_COUNTER_MOD);
+    return (to >= from) ? (uint8_t)(to - from) : (uint8_t)((to + E2E_COUNTER_MOD) - from);
 }
 
 /* Accepts a frame whose counter is 'delta' (1 .. max_delta) after the reference. */

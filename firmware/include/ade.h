@@ -150,6 +150,7 @@ typedef struct {
     uint32_t rxq_head;                  /**< oldest queued frame */
     uint32_t rxq_count;
     uint8_t status_alive;
+    uint32_t temp_axis;                 /**< axis whose temperature this step refreshes */
     ade_can_frame_t rsp[ADE_PARAM_RSP_QUEUE];
     uint32_t rsp_count;
 } ade_t;

@@ -10,6 +10,7 @@
 #include <cmocka.h>
 
 #include "ade.h"
+#include "axis_params.h"
 #include "flight.h"
 #include "motor_model.h"
 
@@ -22,6 +23,7 @@ typedef struct {
     ade_outputs_t out;
     uint32_t tick;
     int16_t extra_current_ma[ADE_AXES]; /* added to the measured current (fault tests) */
+    int16_t temp_0p1c[3];               /* wheel temperatures, 0.1 degC */
 } rig_t;
 
 static rig_t *rig_new(ade_side_t side)
@@ -39,6 +41,9 @@ static rig_t *rig_new(ade_side_t side)
         }
         motor_model_init(&r->m[i], &p, 0.0);
         e2e_tx_init(&r->tx[i]);
+    }
+    for (uint32_t w = 0; w < 3; w++) {
+        r->temp_0p1c[w] = 200;
     }
     for (uint32_t i = 0; i < 0x800; i++) {
         e2e_tx_init(&r->tx[i]);
@@ -59,7 +64,7 @@ static void rig_step(rig_t *r)
         in.sensors.drv_encoder_counts[w] = motor_model_encoder(&r->m[w]);
         in.sensors.str_pot_counts[w] = motor_model_pot(&r->m[3 + w]);
         in.sensors.str_motor_rate_counts[w] = motor_model_rate_counts(&r->m[3 + w]);
-        in.sensors.temp_0p1c[w] = 200;
+        in.sensors.temp_0p1c[w] = r->temp_0p1c[w];
         in.sensors.drv_voltage_mv[w] = motor_model_voltage_mv(&r->m[w]);
     }
     for (uint32_t i = 0; i < ADE_AXES; i++) {
@@ -711,9 +716,49 @@ static void test_command_timeout_counts_from_arrival(void **s)
     free(r);
 }
 
+/* One table search per step: axis (tick mod 6) takes its wheel's temperature,
+ * DRV w and STR w both wheel w's; the others keep theirs until their turn. */
+static void test_each_axis_takes_its_wheel_temperature_once_every_six_steps(void **s)
+{
+    (void)s;
+    rig_t *r = rig_new(ADE_SIDE_L);
+    for (uint32_t k = 0; k < ADE_AXES; k++) {
+        rig_step(r); /* every axis at 20 degC */
+    }
+    const int16_t temps[3] = { -600, 400, 100 };
+    float want_kg[ADE_AXES];
+    float want_kick[ADE_AXES];
+    float old_kg[ADE_AXES];
+    for (uint32_t i = 0; i < ADE_AXES; i++) {
+        axis_params_t p;
+        assert_int_equal(axis_params_default(i < 3 ? AXIS_KIND_DRV : AXIS_KIND_STR, &p), AXIS_PARAM_OK);
+        axis_params_temp_lookup(&p, 0.1f * (float)temps[i % 3], &want_kg[i], &want_kick[i]);
+        axis_tm_t tm;
+        assert_true(ade_axis_tm(&r->ade, i, &tm));
+        old_kg[i] = tm.keepgoing_a;
+        assert_true(fabsf(old_kg[i] - want_kg[i]) > 1e-3f);
+    }
+    memcpy(r->temp_0p1c, temps, sizeof temps);
+    for (uint32_t k = 0; k < ADE_AXES; k++) {
+        rig_step(r);
+        for (uint32_t i = 0; i < ADE_AXES; i++) {
+            axis_tm_t tm;
+            assert_true(ade_axis_tm(&r->ade, i, &tm));
+            if (i <= k) {
+                assert_float_equal(tm.keepgoing_a, want_kg[i], 1e-6f);
+                assert_float_equal(tm.kick_a, want_kick[i], 1e-6f);
+            } else {
+                assert_float_equal(tm.keepgoing_a, old_kg[i], 0.0f);
+            }
+        }
+    }
+    free(r);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_each_axis_takes_its_wheel_temperature_once_every_six_steps),
         cmocka_unit_test(test_boots_in_standby_with_every_axis_disabled),
         cmocka_unit_test(test_enable_and_rate_command_drive_the_wheel),
         cmocka_unit_test(test_steering_command_reaches_its_target_on_the_right_ade),

@@ -14,6 +14,7 @@
 #include <cmocka.h>
 
 #include "axis.h"
+#include "axis_step_at.h"
 #include "fw_config.h"
 #include "motor_model.h"
 
@@ -63,7 +64,7 @@ static axis_raw_t rig_raw(rig_t *r)
 
 static void rig_step_raw(rig_t *r, const axis_raw_t *raw)
 {
-    axis_step(&r->ax, raw, r->temp_c, &r->out);
+    axis_step_at(&r->ax, raw, r->temp_c, &r->out);
     motor_model_step_bus(&r->m, DT_S, 20, r->out.current_ma, r->out.dir_positive,
                          r->out.enable);
 }
@@ -270,7 +271,7 @@ static void test_axis_bad_params_latch_config_fault_until_a_valid_set(void **s)
     assert_int_equal(tm_of(&ax).state, AXIS_STATE_FAULT);
     axis_raw_t raw = { 0u, 2048u, 0, 0, 0 };
     axis_out_t out;
-    axis_step(&ax, &raw, 20.0f, &out);
+    axis_step_at(&ax, &raw, 20.0f, &out);
     assert_false(out.enable);
 }
 
@@ -305,7 +306,7 @@ static void test_axis_is_disabled_until_enabled_and_rejects_commands(void **s)
     assert_int_equal(axis_command(&ax, &c), AXIS_CMD_REJECTED_DISABLED);
     axis_raw_t raw = { 0u, 2048u, 0, 0, 0 };
     axis_out_t out;
-    axis_step(&ax, &raw, 20.0f, &out);
+    axis_step_at(&ax, &raw, 20.0f, &out);
     assert_false(out.enable);
     assert_int_equal(out.current_ma, 0u);
     axis_enable(&ax, true);
@@ -316,7 +317,7 @@ static void test_axis_is_disabled_until_enabled_and_rejects_commands(void **s)
     assert_int_equal(ax.state, AXIS_STATE_MOVING);
     axis_enable(&ax, false);
     assert_int_equal(ax.state, AXIS_STATE_DISABLED);
-    axis_step(&ax, &raw, 20.0f, &out);
+    axis_step_at(&ax, &raw, 20.0f, &out);
     assert_false(out.enable);
     assert_int_equal(tm_of(&ax).cmd_rejected, 1u);
 }
@@ -481,14 +482,14 @@ static void test_axis_zero_length_command_settles_to_idle_without_kick(void **s)
     axis_enable(&ax, true);
     axis_raw_t raw = { 0u, POT_AT(0.25), 0, 0, 0 };
     axis_out_t out;
-    axis_step(&ax, &raw, 20.0f, &out);
+    axis_step_at(&ax, &raw, 20.0f, &out);
     axis_cmd_t c = pos_cmd(tm_of(&ax).pos_rad);
     assert_int_equal(axis_command(&ax, &c), AXIS_CMD_ACCEPTED);
     assert_int_equal(tm_of(&ax).last_reset, AXIS_RESET_HARD);
     assert_false(ax.ctrl.kick_armed);
     uint32_t n = 0u;
     while (ax.state != AXIS_STATE_IDLE && n < 1000u) {
-        axis_step(&ax, &raw, 20.0f, &out);
+        axis_step_at(&ax, &raw, 20.0f, &out);
         assert_int_equal(out.current_ma, 0u);
         n++;
     }
@@ -510,7 +511,7 @@ static void test_axis_hold_mode_holds_where_the_axis_is_when_enabled(void **s)
     axis_raw_t raw = { 0u, POT_AT(0.6), 0, 0, 0 };
     axis_out_t out;
     for (int k = 0; k < 200; k++) {
-        axis_step(&ax, &raw, 20.0f, &out);
+        axis_step_at(&ax, &raw, 20.0f, &out);
         assert_int_equal(ax.state, AXIS_STATE_IDLE);
         assert_true(out.enable);
         assert_true(out.current_ma < 20u);
@@ -519,14 +520,14 @@ static void test_axis_hold_mode_holds_where_the_axis_is_when_enabled(void **s)
     /* Same after a fault reset at another position. */
     axis_raw_t open = { 0u, 4095u, 0, 0, 0 };
     for (uint32_t k = 0; k < ax.lim.sensor; k++) {
-        axis_step(&ax, &open, 20.0f, &out);
+        axis_step_at(&ax, &open, 20.0f, &out);
     }
     assert_int_equal(ax.state, AXIS_STATE_FAULT);
     raw.pot_counts = POT_AT(-0.3);
-    axis_step(&ax, &raw, 20.0f, &out);
+    axis_step_at(&ax, &raw, 20.0f, &out);
     axis_fault_reset(&ax);
     raw.pot_counts = POT_AT(-0.31);
-    axis_step(&ax, &raw, 20.0f, &out);
+    axis_step_at(&ax, &raw, 20.0f, &out);
     assert_float_equal(tm_of(&ax).ref_pos_rad, -0.31f, 0.001f);
 }
 
@@ -562,10 +563,10 @@ static void test_axis_fault_latch_holds_until_explicit_reset(void **s)
     axis_raw_t good = { 0u, 2100u, 0, 0, 0 };
     axis_raw_t open = { 0u, 3u, 0, 0, 0 };
     axis_out_t out;
-    axis_step(&ax, &good, 20.0f, &out);
+    axis_step_at(&ax, &good, 20.0f, &out);
     for (uint32_t k = 0; k < ax.lim.sensor; k++) {
         assert_int_equal(ax.state, AXIS_STATE_IDLE);
-        axis_step(&ax, &open, 20.0f, &out);
+        axis_step_at(&ax, &open, 20.0f, &out);
     }
     axis_tm_t tm = tm_of(&ax);
     assert_int_equal(tm.state, AXIS_STATE_FAULT);
@@ -573,7 +574,7 @@ static void test_axis_fault_latch_holds_until_explicit_reset(void **s)
     assert_false(out.enable);
     assert_int_equal(out.current_ma, 0u);
     for (int k = 0; k < 2000; k++) {
-        axis_step(&ax, &good, 20.0f, &out);
+        axis_step_at(&ax, &good, 20.0f, &out);
         assert_int_equal(ax.state, AXIS_STATE_FAULT);
         assert_false(out.enable);
     }
@@ -585,11 +586,11 @@ static void test_axis_fault_latch_holds_until_explicit_reset(void **s)
     axis_fault_reset(&ax);
     assert_int_equal(ax.state, AXIS_STATE_IDLE);
     assert_int_equal(tm_of(&ax).faults, AXIS_FAULT_NONE);
-    axis_step(&ax, &good, 20.0f, &out);
+    axis_step_at(&ax, &good, 20.0f, &out);
     assert_int_equal(axis_command(&ax, &c), AXIS_CMD_ACCEPTED);
     /* Reset while disabled returns to DISABLED. */
     for (uint32_t k = 0; k <= ax.lim.sensor; k++) {
-        axis_step(&ax, &open, 20.0f, &out);
+        axis_step_at(&ax, &open, 20.0f, &out);
     }
     axis_enable(&ax, false);
     axis_fault_reset(&ax);
@@ -633,7 +634,7 @@ static void test_axis_zero_persistence_time_latches_on_the_first_bad_sample(void
     axis_enable(&ax, true);
     axis_raw_t open = { 0u, 4095u, 0, 0, 0 };
     axis_out_t out;
-    axis_step(&ax, &open, 20.0f, &out);
+    axis_step_at(&ax, &open, 20.0f, &out);
     assert_int_equal(ax.faults, AXIS_FAULT_SENSOR_RANGE);
 }
 
@@ -647,7 +648,7 @@ static void test_axis_isolated_bad_samples_are_counted_not_latched(void **s)
     axis_raw_t open = { 0u, 4095u, 0, 0, 0 };
     axis_out_t out;
     for (int k = 0; k < 100; k++) {
-        axis_step(&ax, (k % 4 == 0) ? &open : &good, 20.0f, &out);
+        axis_step_at(&ax, (k % 4 == 0) ? &open : &good, 20.0f, &out);
     }
     axis_tm_t tm = tm_of(&ax);
     assert_int_equal(tm.faults, AXIS_FAULT_NONE);
@@ -665,7 +666,7 @@ static void test_axis_overcurrent_latches_after_its_time(void **s)
     axis_out_t out;
     uint32_t n = 0u;
     while (ax.faults == AXIS_FAULT_NONE && n < 1000u) {
-        axis_step(&ax, &raw, 20.0f, &out);
+        axis_step_at(&ax, &raw, 20.0f, &out);
         n++;
     }
     assert_int_equal(ax.faults, AXIS_FAULT_OVERCURRENT);
@@ -686,12 +687,12 @@ static void test_axis_stall_latches_with_current_at_limit_and_no_motion(void **s
      * alone (5 ohm), no back-EMF: a stall, not an encoder fault. */
     axis_raw_t raw = { 1234u, 0u, 0, 0, 0 };
     axis_out_t out;
-    axis_step(&ax, &raw, 20.0f, &out);
+    axis_step_at(&ax, &raw, 20.0f, &out);
     axis_cmd_t c = rate_cmd(0.5f);
     assert_int_equal(axis_command(&ax, &c), AXIS_CMD_ACCEPTED);
     uint32_t n = 0u, at_limit = 0u;
     while (ax.faults == AXIS_FAULT_NONE && n < 10000u) {
-        axis_step(&ax, &raw, 20.0f, &out);
+        axis_step_at(&ax, &raw, 20.0f, &out);
         raw.current_ma = (int16_t)out.current_ma;
         raw.voltage_mv = (int16_t)(5 * raw.current_ma);
         if (ax.faults == AXIS_FAULT_NONE) {
@@ -813,14 +814,14 @@ static void test_axis_full_scale_voltage_flags_only_an_encoder_slower_than_its_b
         const int32_t per_step = sign * 489; /* 1.5 rad/s at 2048 counts x 1000 */
         axis_raw_t raw = { 1000u, 0u, 0, 0, rail };
         for (int k = 0; k < 200; k++) {
-            axis_step(&ax, &raw, 20.0f, &out);
+            axis_step_at(&ax, &raw, 20.0f, &out);
             raw.enc_counts = (uint16_t)((int32_t)raw.enc_counts + per_step);
         }
         assert_int_equal(ax.faults, AXIS_FAULT_NONE);
         /* The same voltage with a stopped encoder is proof of a fault. */
         uint32_t n = 0u;
         while ((ax.faults == AXIS_FAULT_NONE) && (n < 1000u)) {
-            axis_step(&ax, &raw, 20.0f, &out);
+            axis_step_at(&ax, &raw, 20.0f, &out);
             n++;
         }
         assert_int_equal(ax.faults, AXIS_FAULT_ENC_EMF);
@@ -841,12 +842,12 @@ static void test_axis_following_error_latches_after_its_time(void **s)
     axis_enable(&ax, true);
     axis_raw_t raw = { 0u, 2048u, 0, 0, 0 }; /* pot stuck at 0 rad */
     axis_out_t out;
-    axis_step(&ax, &raw, 20.0f, &out);
+    axis_step_at(&ax, &raw, 20.0f, &out);
     axis_cmd_t c = pos_cmd(1.0f);
     assert_int_equal(axis_command(&ax, &c), AXIS_CMD_ACCEPTED);
     uint32_t n = 0u, beyond = 0u;
     while (ax.faults == AXIS_FAULT_NONE && n < 20000u) {
-        axis_step(&ax, &raw, 20.0f, &out);
+        axis_step_at(&ax, &raw, 20.0f, &out);
         if (ax.faults == AXIS_FAULT_NONE) {
             beyond = (planner_pos_rad(&ax.pl) > 0.02f) ? beyond + 1u : 0u;
         }
@@ -865,10 +866,10 @@ static void test_axis_encoder_jumps_and_overspeed_latch_when_persistent(void **s
     axis_enable(&ax, true);
     axis_raw_t raw = { 0u, 0u, 0, 0, 0 };
     axis_out_t out;
-    axis_step(&ax, &raw, 20.0f, &out);
+    axis_step_at(&ax, &raw, 20.0f, &out);
     for (uint32_t k = 0; k < ax.lim.sensor; k++) {
         raw.enc_counts = (uint16_t)(raw.enc_counts + 20000u); /* garbage each step */
-        axis_step(&ax, &raw, 20.0f, &out);
+        axis_step_at(&ax, &raw, 20.0f, &out);
     }
     assert_true(fault_any(ax.faults, AXIS_FAULT_SENSOR_JUMP));
     axis_t str;
@@ -876,7 +877,7 @@ static void test_axis_encoder_jumps_and_overspeed_latch_when_persistent(void **s
     axis_enable(&str, true);
     axis_raw_t fast = { 0u, 2048u, 30000, 0, 0 }; /* 3 rad/s joint */
     for (uint32_t k = 0; k < str.lim.sensor; k++) {
-        axis_step(&str, &fast, 20.0f, &out);
+        axis_step_at(&str, &fast, 20.0f, &out);
     }
     assert_int_equal(str.faults, AXIS_FAULT_OVERSPEED);
 }
@@ -890,7 +891,7 @@ static void test_axis_corrupted_state_goes_to_internal_fault(void **s)
     ax.state = (axis_state_t)77;
     axis_raw_t raw = { 0u, 2048u, 0, 0, 0 };
     axis_out_t out;
-    axis_step(&ax, &raw, 20.0f, &out);
+    axis_step_at(&ax, &raw, 20.0f, &out);
     assert_int_equal(ax.state, AXIS_STATE_FAULT);
     assert_true(fault_any(ax.faults, AXIS_FAULT_INTERNAL));
     assert_false(out.enable);

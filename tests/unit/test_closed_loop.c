@@ -20,6 +20,7 @@
 #include <cmocka.h>
 
 #include "axis.h"
+#include "axis_step_at.h"
 #include "fw_config.h"
 #include "motor_model.h"
 
@@ -48,7 +49,7 @@ static void rig_step(rig_t *r)
     raw.rate_counts = motor_model_rate_counts(&r->m);
     raw.current_ma = motor_model_current_ma(&r->m);
     raw.voltage_mv = motor_model_voltage_mv(&r->m);
-    axis_step(&r->ax, &raw, TEMP_C, &r->out);
+    axis_step_at(&r->ax, &raw, TEMP_C, &r->out);
     motor_model_step_bus(&r->m, DT_S, SUBSTEPS, r->out.current_ma, r->out.dir_positive,
                          r->out.enable);
 }
