@@ -239,13 +239,44 @@ def bench_sil(n):
                     "one run; height field %.1fx; not the plant tests' settings" % c["heightfield_rtf"])
 
 
+def vcan_ratio_pairs():
+    """The (in-process, vcan) RTF pairs of make test-vcan's ratio test, or []."""
+    path = os.path.join(B, "vcan", "vm", "r", "ratio", "pairs.txt")
+    pairs = []
+    if os.path.exists(path):
+        with open(path) as f:
+            for line in f:
+                w = line.split()
+                try:
+                    a, b = float(w[1]), float(w[2])
+                except (IndexError, ValueError):
+                    continue
+                if a > 0 and b > 0:
+                    pairs.append((a, b))
+    return path, pairs
+
+
 def bench_vcan():
     """The multi-process lockstep over vcan runs only inside the microVM (this
     kernel has no CAN). make bench does not boot it (minutes under TCG); it
-    reads a pair of runs of one scenario (in-process, then --bus vcan, same VM)
-    that make test-vcan leaves behind: M4 when that pair exists, else the
-    newest pair."""
+    reads what make test-vcan leaves behind: the ratio test's five alternated
+    pairs of the 10 s straight (median of the per-pair ratios) when they are
+    there, else one pair of runs of one scenario (M4 when that pair exists,
+    else the newest), marked as a single pair."""
     name = "SIL multi-process lockstep over vcan (microVM), RTF ratio to in-process"
+    path, ratio_pairs = vcan_ratio_pairs()
+    if len(ratio_pairs) >= 3:
+        ratios = sorted(b / a for a, b in ratio_pairs)
+        med = statistics.median(ratios)
+        when = datetime.datetime.fromtimestamp(os.path.getmtime(path)).strftime("%Y-%m-%d %H:%M")
+        fig(name, round(med, 2), "ratio", ">= 0.25", med >= 0.25,
+            "median of %d alternated pairs (make test-vcan ratio test, %s, qemu TCG, 1 vCPU), "
+            "tests/vcan/inject_straight.yaml, 10 s: per-pair ratios %s; in-process %s x, vcan %s x real time "
+            "(TCG emulation: only the ratio means something); %s" % (
+                len(ratios), when, " ".join("%.3f" % r for r in ratios),
+                "/".join("%.2f" % a for a, _ in ratio_pairs), "/".join("%.2f" % b for _, b in ratio_pairs),
+                os.path.relpath(path, ROOT)))
+        return
     pairs = []
     for sim in glob.glob(os.path.join(B, "vcan", "**", "sim.summary.json"), recursive=True):
         vc = os.path.join(os.path.dirname(sim), "vcan.summary.json")
@@ -254,7 +285,7 @@ def bench_vcan():
             pairs.append((is_m4, os.path.getmtime(vc), sim, vc))
     if not pairs:
         help_text = "".join(run([ADE_SIL, "--help"], check=False)[1:3])
-        fig(name, "not measured", "", None, None,
+        fig(name, "not measured", "", ">= 0.25", None,
             "%s; run make test-vcan (microVM) and then make bench to fill this row" %
             ("ade-sil has --bus vcan but no microVM results are in %s/vcan" % os.path.relpath(B, ROOT)
              if "--bus" in help_text else "the vcan transport is not in this version yet"))
@@ -265,12 +296,14 @@ def bench_vcan():
     with open(vc) as f:
         b = json.load(f)
     if not (a.get("rtf") and b.get("rtf")):
-        fig(name, "not measured", "", None, None, "incomplete microVM results in " + os.path.dirname(sim))
+        fig(name, "not measured", "", ">= 0.25", None, "incomplete microVM results in " + os.path.dirname(sim))
         return
     when = datetime.datetime.fromtimestamp(os.path.getmtime(vc)).strftime("%Y-%m-%d %H:%M")
-    fig(name, round(b["rtf"] / a["rtf"], 2), "ratio", None, None,
-        "one pair from make test-vcan (%s, qemu TCG, 2 vCPUs), %s, %.0f s: in-process %.2fx, vcan %.2fx "
-        "real time (TCG emulation: only the ratio means something); %s" % (
+    ratio = b["rtf"] / a["rtf"]
+    fig(name, round(ratio, 2), "ratio", ">= 0.25", ratio >= 0.25,
+        "ONE pair from make test-vcan (%s, qemu TCG, 1 vCPU; no ratio test results), %s, %.0f s: in-process "
+        "%.2fx, vcan %.2fx real time (TCG emulation: only the ratio means something, and one pair varies by "
+        "a third from run to run); %s" % (
             when, os.path.basename(a.get("scenario", "?")), a.get("simulated_s", 0), a["rtf"], b["rtf"],
             os.path.relpath(os.path.dirname(sim), ROOT)))
 

@@ -37,27 +37,38 @@ static const char *err_class_name(uint32_t cls)
     }
 }
 
+/* The kernel frame of f, and its size on the wire of this socket; false (and
+ * counted) when the frame cannot go on this socket. */
+static bool to_kernel_frame(can_socketcan_t *s, const sil_frame_t *f, struct canfd_frame *cf, size_t *size)
+{
+    memset(cf, 0, sizeof *cf);
+    cf->can_id = f->id & ((f->flags & SIL_FRAME_EFF) ? CAN_EFF_MASK : CAN_SFF_MASK);
+    if (f->flags & SIL_FRAME_EFF) {
+        cf->can_id |= CAN_EFF_FLAG;
+    }
+    const bool fd = (f->flags & SIL_FRAME_FD) != 0;
+    if ((fd && !s->fd_mode) || !sil_frame_len_valid(f)) {
+        s->tx_errors++;
+        return false;
+    }
+    cf->len = f->len;
+    if (fd && (f->flags & SIL_FRAME_BRS)) {
+        cf->flags |= CANFD_BRS;
+    }
+    memcpy(cf->data, f->data, f->len);
+    *size = fd ? CANFD_MTU : CAN_MTU;
+    return true;
+}
+
 static int sc_send(void *ctx, const sil_frame_t *f, uint64_t t_ns)
 {
     can_socketcan_t *s = ctx;
     (void)t_ns; /* a real bus sends now; the frame's time is the kernel's */
     struct canfd_frame cf;
-    memset(&cf, 0, sizeof cf);
-    cf.can_id = f->id & ((f->flags & SIL_FRAME_EFF) ? CAN_EFF_MASK : CAN_SFF_MASK);
-    if (f->flags & SIL_FRAME_EFF) {
-        cf.can_id |= CAN_EFF_FLAG;
-    }
-    const bool fd = (f->flags & SIL_FRAME_FD) != 0;
-    if ((fd && !s->fd_mode) || !sil_frame_len_valid(f)) {
-        s->tx_errors++;
+    size_t size;
+    if (!to_kernel_frame(s, f, &cf, &size)) {
         return -1;
     }
-    cf.len = f->len;
-    if (fd && (f->flags & SIL_FRAME_BRS)) {
-        cf.flags |= CANFD_BRS;
-    }
-    memcpy(cf.data, f->data, f->len);
-    const size_t size = fd ? CANFD_MTU : CAN_MTU;
     ssize_t n;
     do {
         n = write(s->fd, &cf, size);
@@ -69,6 +80,46 @@ static int sc_send(void *ctx, const sil_frame_t *f, uint64_t t_ns)
     }
     s->frames_tx++;
     return 0;
+}
+
+size_t can_socketcan_send_many(can_socketcan_t *s, const sil_frame_t *frames, size_t n)
+{
+    struct canfd_frame cf[CAN_SOCKETCAN_BATCH_MAX];
+    struct iovec iov[CAN_SOCKETCAN_BATCH_MAX];
+    struct mmsghdr msg[CAN_SOCKETCAN_BATCH_MAX];
+    size_t sent = 0;
+    for (size_t base = 0; base < n; base += CAN_SOCKETCAN_BATCH_MAX) {
+        const size_t chunk = (n - base < CAN_SOCKETCAN_BATCH_MAX) ? n - base : CAN_SOCKETCAN_BATCH_MAX;
+        unsigned int m = 0;
+        for (size_t i = 0; i < chunk; i++) {
+            size_t size;
+            if (!to_kernel_frame(s, &frames[base + i], &cf[m], &size)) {
+                continue;
+            }
+            iov[m] = (struct iovec){ &cf[m], size };
+            memset(&msg[m], 0, sizeof msg[m]);
+            msg[m].msg_hdr.msg_iov = &iov[m];
+            msg[m].msg_hdr.msg_iovlen = 1;
+            m++;
+        }
+        /* sendmmsg stops at the first frame that fails: count it, go on after it. */
+        unsigned int done = 0;
+        while (done < m) {
+            const int r = sendmmsg(s->fd, &msg[done], m - done, 0);
+            if (r > 0) {
+                done += (unsigned int)r;
+                sent += (size_t)r;
+                s->frames_tx += (uint64_t)r;
+            } else if (r < 0 && errno == EINTR) {
+                continue;
+            } else {
+                s->tx_errors++;
+                s->last_errno = errno;
+                done++;
+            }
+        }
+    }
+    return sent;
 }
 
 static void note_error_frame(can_socketcan_t *s, const struct canfd_frame *cf)

@@ -65,6 +65,17 @@ void can_socketcan_attach(can_port_t *port, can_socketcan_t *s, int fd, const ch
  * kernel's timestamps too. 0, or -1 with one line in err. */
 int can_socketcan_recv_own(can_socketcan_t *s, bool on, char *err, size_t errlen);
 
+/* Largest batch can_socketcan_send_many() passes to one sendmmsg call. */
+#define CAN_SOCKETCAN_BATCH_MAX 32
+
+/* Sends frames[0..n-1] in order with as few system calls as possible (sendmmsg,
+ * CAN_SOCKETCAN_BATCH_MAX per call), counted as n sends would be: a frame the
+ * socket cannot carry or the kernel refuses is a tx error (last_errno set) and
+ * the rest still go. Returns the number sent. Why: the batch is queued in one
+ * system call, so a process waiting for these frames is normally scheduled
+ * once per batch, not once per frame (under the lockstep: once per tick). */
+size_t can_socketcan_send_many(can_socketcan_t *s, const sil_frame_t *frames, size_t n);
+
 /* Waits up to timeout_us for a frame to be readable: 1 readable, 0 timeout, -1 error (EINTR too). */
 int can_socketcan_wait(const can_socketcan_t *s, int64_t timeout_us);
 

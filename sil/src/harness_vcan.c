@@ -305,18 +305,15 @@ int harness_vcan_exchange(harness_vcan_t *h, uint32_t tick, const sil_frame_t *f
     }
     harness_vcan_side_t none[2] = { { .expected = false }, { .expected = false } };
     take_flight(h, none);
-    for (size_t i = 0; i < n_flight; i++) {
-        if (can_port_send(&h->flight, &flight[i], 0) != 0) {
-            h->st.tx_errors++;
-        }
-    }
-    for (size_t i = 0; i < n_io; i++) {
-        if (can_port_send(&h->io, &io[i], 0) != 0) {
-            h->st.tx_errors++;
-            if (h->io_sk.last_errno == ENETDOWN || h->io_sk.last_errno == ENODEV) {
-                snprintf(err, errlen, "%s: %s", h->opt.io_if, strerror(h->io_sk.last_errno));
-                return -1;
-            }
+    /* Each list in one system call: the ADEs, waiting on the I/O bus, are
+     * woken once for the tick's SENSORS_L, SENSORS_R and SIL_TICK. */
+    h->st.tx_errors += n_flight - can_socketcan_send_many(&h->flight_sk, flight, n_flight);
+    const size_t io_sent = can_socketcan_send_many(&h->io_sk, io, n_io);
+    if (io_sent != n_io) {
+        h->st.tx_errors += n_io - io_sent;
+        if (h->io_sk.last_errno == ENETDOWN || h->io_sk.last_errno == ENODEV) {
+            snprintf(err, errlen, "%s: %s", h->opt.io_if, strerror(h->io_sk.last_errno));
+            return -1;
         }
     }
     const uint64_t w0 = mono_ns();
@@ -354,11 +351,7 @@ int harness_vcan_exchange(harness_vcan_t *h, uint32_t tick, const sil_frame_t *f
 
 void harness_vcan_send_flight(harness_vcan_t *h, const sil_frame_t *flight, size_t n)
 {
-    for (size_t i = 0; i < n; i++) {
-        if (can_port_send(&h->flight, &flight[i], 0) != 0) {
-            h->st.tx_errors++;
-        }
-    }
+    h->st.tx_errors += n - can_socketcan_send_many(&h->flight_sk, flight, n);
 }
 
 const harness_vcan_stats_t *harness_vcan_stats(const harness_vcan_t *h)

@@ -321,11 +321,33 @@ def check_ext(d: Path) -> None:
     record("ext-ade-fw-reset-on-new-run", resets == ["1", "1"], f"resets L {resets[0]} R {resets[1]}")
 
 
+def ratio_pairs(d: Path) -> list[tuple[float, float]]:
+    """(in-process RTF, vcan RTF) of each pair of the ratio test; make bench reads this too."""
+    pairs = []
+    for line in read(d / "pairs.txt").splitlines():
+        f = line.split()
+        try:
+            pairs.append((float(f[1]), float(f[2])))
+        except (IndexError, ValueError):
+            pass
+    return pairs
+
+
+def check_ratio(d: Path) -> None:
+    # Only that the measurement is there and whole: its value is make bench's, not a test's.
+    pairs = ratio_pairs(d)
+    ok = len(pairs) == 5 and all(a > 0 and b > 0 for a, b in pairs)
+    ratios = sorted(b / a for a, b in pairs if a > 0)
+    record("ratio-five-pairs-measured", ok,
+           f"vcan / in-process per pair: {', '.join(f'{r:.3f}' for r in ratios)}"
+           + (f"; median {ratios[len(ratios) // 2]:.3f}" if ratios else ""))
+
+
 def main() -> int:
     base = Path(sys.argv[1])
     found = False
     for name, fn in (("errors", check_errors), ("smoke", check_smoke), ("inject", check_inject), ("rt", check_rt),
-                     ("hil", check_hil), ("ext", check_ext)):
+                     ("hil", check_hil), ("ext", check_ext), ("ratio", check_ratio)):
         if (base / name).is_dir():
             found = True
             fn(base / name)

@@ -9,6 +9,9 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <string.h>
+#include <errno.h>
+#include <fcntl.h>
+#include <pthread.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -131,6 +134,87 @@ static void test_wait_times_out_then_sees_a_frame(void **state)
     assert_int_equal(can_socketcan_wait(&f->sk, 1000000), 1);
 }
 
+static void test_send_many_sends_in_order_and_counts_a_refused_frame(void **state)
+{
+    fixture_t *f = *state; /* classic socket: the FD frame in the middle cannot go */
+    sil_frame_t fr[3] = {
+        { .id = 0x101, .len = 2, .data = { 1, 2 } },
+        { .id = 0x102, .len = 12, .flags = SIL_FRAME_FD, .data = { 3 } },
+        { .id = 0x103, .len = 1, .data = { 4 } },
+    };
+    assert_int_equal(can_socketcan_send_many(&f->sk, fr, 3), 2);
+    assert_int_equal(f->sk.frames_tx, 2);
+    assert_int_equal(f->sk.tx_errors, 1);
+    struct canfd_frame cf;
+    assert_int_equal(read(f->pair[1], &cf, sizeof cf), CAN_MTU);
+    assert_int_equal(cf.can_id, 0x101);
+    assert_int_equal(read(f->pair[1], &cf, sizeof cf), CAN_MTU);
+    assert_int_equal(cf.can_id, 0x103);
+    assert_int_equal(cf.data[0], 4);
+    assert_int_equal(can_socketcan_send_many(&f->sk, fr, 0), 0);
+}
+
+typedef struct {
+    int fd;
+    int n;
+    uint32_t ids[64];
+} reader_t;
+
+static void *read_frames(void *arg)
+{
+    reader_t *r = arg;
+    for (int i = 0; i < r->n; i++) {
+        struct canfd_frame cf;
+        if (read(r->fd, &cf, sizeof cf) <= 0) {
+            break;
+        }
+        r->ids[i] = cf.can_id;
+    }
+    return NULL;
+}
+
+static void test_send_many_splits_a_long_list_into_batches(void **state)
+{
+    fixture_t *f = *state;
+    enum { N = CAN_SOCKETCAN_BATCH_MAX + 9 };
+    sil_frame_t fr[N];
+    for (int i = 0; i < N; i++) {
+        fr[i] = (sil_frame_t){ .id = 0x200u + (uint32_t)i, .len = 1, .data = { (uint8_t)i } };
+    }
+    reader_t r = { .fd = f->pair[1], .n = N };
+    pthread_t t;
+    assert_int_equal(pthread_create(&t, NULL, read_frames, &r), 0);
+    assert_int_equal(can_socketcan_send_many(&f->sk, fr, N), N);
+    assert_int_equal(pthread_join(t, NULL), 0);
+    for (int i = 0; i < N; i++) {
+        assert_int_equal(r.ids[i], 0x200u + (uint32_t)i);
+    }
+    assert_int_equal(f->sk.frames_tx, N);
+    assert_int_equal(f->sk.tx_errors, 0);
+}
+
+static void test_send_many_counts_what_a_full_queue_refuses(void **state)
+{
+    fixture_t *f = *state;
+    const int fl = fcntl(f->pair[0], F_GETFL);
+    assert_int_equal(fcntl(f->pair[0], F_SETFL, fl | O_NONBLOCK), 0);
+    const int small = 1; /* the kernel's minimum send buffer: a few datagrams */
+    assert_int_equal(setsockopt(f->pair[0], SOL_SOCKET, SO_SNDBUF, &small, sizeof small), 0);
+    enum { N = 64 };
+    sil_frame_t fr[N];
+    for (int i = 0; i < N; i++) {
+        fr[i] = (sil_frame_t){ .id = 0x300u + (uint32_t)i, .len = 1 };
+    }
+    const size_t sent = can_socketcan_send_many(&f->sk, fr, N);
+    assert_true(sent > 0 && sent < N);
+    assert_int_equal(f->sk.frames_tx, sent);
+    assert_int_equal(f->sk.tx_errors, N - sent);
+    assert_int_equal(f->sk.last_errno, EAGAIN);
+    struct canfd_frame cf;
+    assert_int_equal(read(f->pair[1], &cf, sizeof cf), CAN_MTU);
+    assert_int_equal(cf.can_id, 0x300);
+}
+
 static void test_open_missing_interface_says_why(void **state)
 {
     (void)state;
@@ -152,6 +236,9 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test_setup_teardown(test_classic_send_is_a_can_frame, setup_classic, teardown),
+        cmocka_unit_test_setup_teardown(test_send_many_sends_in_order_and_counts_a_refused_frame, setup_classic, teardown),
+        cmocka_unit_test_setup_teardown(test_send_many_splits_a_long_list_into_batches, setup_classic, teardown),
+        cmocka_unit_test_setup_teardown(test_send_many_counts_what_a_full_queue_refuses, setup_classic, teardown),
         cmocka_unit_test_setup_teardown(test_fd_send_keeps_brs_and_length, setup_fd, teardown),
         cmocka_unit_test_setup_teardown(test_fd_frame_refused_on_classic_socket, setup_classic, teardown),
         cmocka_unit_test_setup_teardown(test_recv_decodes_and_skips_error_frames, setup_fd, teardown),

@@ -6,6 +6,9 @@
 #   short    a 10 s straight in-process and over vcan (as m4, m2 below)
 #   m4, m2   the validation run in-process and over vcan (ade-fw --lockstep
 #            processes), with candump -l of vcan0 during the vcan run
+#   ratio    the speed of the lockstep over vcan against in-process, for make
+#            bench: 5 pairs of the 10 s straight, the two runs of each pair in
+#            turn (the VM's speed drifts, so one pair is not a measurement)
 #   inject   the 10 s straight over vcan while cansend injects bad frames on vcan0
 #            into both ADEs' command blocks, during the motion (sim time read
 #            from SIL_TICK on vcan1)
@@ -32,7 +35,7 @@ MT="--motor-timeout-ms 10000"
 IP=ip; [ -x /usr/local/bin/ip ] && IP=/usr/local/bin/ip   # iproute2, not busybox's applet
 case $T in
   ci) T=errors,smoke,short,inject,rt,hil,ext ;;                # make test-vcan VCAN_TESTS=ci (a few minutes)
-  full|all) T=errors,smoke,short,inject-m4,rt,hil,ext,m4,m2 ;; # make test-vcan (the default)
+  full|all) T=errors,smoke,short,inject-m4,rt,hil,ext,m4,m2,ratio ;; # make test-vcan (the default)
 esac
 want() { echo ",$T," | grep -q ",$1,"; }
 now() { cut -d' ' -f1 /proc/uptime; }
@@ -118,6 +121,17 @@ if want probe; then # where the time goes in this VM (debugging, not in ci/full)
   echo "in-process 5 s: $(awk -v a=$t0 -v b=$t1 'BEGIN{print b-a}') s; plant alone 5 s: $(awk -v a=$t1 -v b=$t2 'BEGIN{print b-a}') s" >$d/times.txt
   cat $d/clocksource.txt $d/times.txt $d/sim.txt $d/hil.txt
   rm -rf $TMP/probe.sim $TMP/probe.hil
+fi
+rtf_of() { sed -n 's/^ *"rtf": *\([0-9.eE+-]*\).*/\1/p' $1 | head -1; }
+if want ratio; then
+  d=$RES/ratio; mkdir -p $d; : >$d/pairs.txt
+  for k in 1 2 3 4 5; do
+    ade-sil run $V/inject_straight.yaml --out $TMP/ratio.sim --no-report --quiet >$d/sim_$k.txt 2>&1
+    ade-sil run $V/inject_straight.yaml --bus vcan $MT --out $TMP/ratio.vcan --no-report --quiet >$d/vcan_$k.txt 2>&1
+    echo "$k $(rtf_of $TMP/ratio.sim/summary.json) $(rtf_of $TMP/ratio.vcan/summary.json)" >>$d/pairs.txt
+    rm -rf $TMP/ratio.sim $TMP/ratio.vcan
+  done
+  stamp "ratio done: $(tr '\n' ';' <$d/pairs.txt)"
 fi
 want short && run_pair short $V/inject_straight.yaml
 want m4 && run_pair m4 $S/ivbb_m4_straight.yaml

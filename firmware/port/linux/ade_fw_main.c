@@ -204,16 +204,17 @@ static void drain_flight(node_t *n, bool keep)
 
 static void send_outputs(node_t *n, const ade_port_sil_out_t *out)
 {
-    for (uint32_t k = 0U; k < out->n_flight; k++) {
-        sil_frame_t s;
-        (void)memset(&s, 0, sizeof s);
-        s.id = out->flight[k].id;
-        s.len = out->flight[k].len;
-        (void)memcpy(s.data, out->flight[k].data, s.len);
-        if (can_port_send(&n->flight, &s, 0U) != 0) {
-            n->tx_fail++;
-        }
+    /* The step's flight frames in one system call, before MOTOR (the harness
+     * takes them once it has the MOTOR frame). */
+    sil_frame_t fl[ADE_TX_MAX];
+    const uint32_t n_fl = (out->n_flight < (uint32_t)ADE_TX_MAX) ? out->n_flight : (uint32_t)ADE_TX_MAX;
+    for (uint32_t k = 0U; k < n_fl; k++) {
+        (void)memset(&fl[k], 0, sizeof fl[k]);
+        fl[k].id = out->flight[k].id;
+        fl[k].len = out->flight[k].len;
+        (void)memcpy(fl[k].data, out->flight[k].data, fl[k].len);
     }
+    n->tx_fail += (uint64_t)(n_fl - (uint32_t)can_socketcan_send_many(&n->flight_sk, fl, n_fl));
     sil_frame_t m;
     (void)memset(&m, 0, sizeof m);
     m.id = out->motor_id;
