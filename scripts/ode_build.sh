@@ -66,7 +66,7 @@ APT=(apt-get -q -o "Dir::Etc::SourceList=$work/apt/sources.list"
      -o "Dir::State::Lists=$work/apt/lists" -o "Dir::Cache=$work/apt/cache"
      -o "APT::Sandbox::User=root")
 
-echo "deps: building ODE $ODE_VERSION from its source package into .deps/ode (about 4 min)"
+echo "deps: building ODE $ODE_VERSION from its source package into .deps/ode (a minute or two, once)"
 "${APT[@]}" update > "$log" 2>&1 || fallback "apt-get update of the source index failed, see: $(tail -1 "$log")"
 (cd "$work/src" && "${APT[@]}" source --download-only "ode" >> "$log" 2>&1) \
   || fallback "apt-get source ode failed: $(tail -1 "$log")"

@@ -83,28 +83,40 @@ static int run(const rover_config_t *cfg, const plant_terrain_t *t, const config
     memset(&cmd, 0, sizeof cmd);
     const double dt = 1e-3; /* the harness tick */
     long n = (long)(sim_s / dt + 0.5);
+    /* Per tick the plant does what it does in the loop: one step and one sensor
+     * sample (the harness's SENSORS frames). The PI reads the wheel rate from the
+     * encoder difference, as the firmware does; the full truth (body pose, slip)
+     * is the signal logger's, at 100 Hz, and is taken here only at the end. */
+    const double rad_per_count = 2.0 * M_PI / ((double)cfg->sensors.encoder_counts_per_rev * cfg->drive.gear_ratio);
+    plant_sensors_t sens;
+    plant_sensors(p, &sens);
+    uint16_t last_enc[PLANT_WHEELS];
+    memcpy(last_enc, sens.drive_encoder, sizeof last_enc);
     double w0 = clock_s(CLOCK_MONOTONIC);
     double c0 = clock_s(CLOCK_PROCESS_CPUTIME_ID);
-    plant_truth_t tr;
-    plant_truth(p, &tr);
     for (long k = 0; k < n; k++) {
         for (int w = 0; w < PLANT_WHEELS; w++) {
-            double e = 0.24 - tr.wheel_rate_radps[w];
+            const int16_t d = (int16_t)(uint16_t)(sens.drive_encoder[w] - last_enc[w]);
+            const double rate = (double)d * rad_per_count / dt;
+            double e = 0.24 - rate;
             integ[w] += e * dt;
             double i = (20.0 * e + 100.0 * integ[w]) / nm_per_a;
             cmd.drive[w].current_a = fabs(i);
             cmd.drive[w].direction = i >= 0.0 ? 1U : 0U;
             cmd.drive[w].enable = 1U;
         }
+        memcpy(last_enc, sens.drive_encoder, sizeof last_enc);
         if (plant_step(p, &cmd, dt, err, sizeof err) != PLANT_OK) {
             fprintf(stderr, "bench: %s\n", err);
             plant_destroy(p);
             return -1;
         }
-        plant_truth(p, &tr);
+        plant_sensors(p, &sens);
     }
     out->rtf_wall = sim_s / (clock_s(CLOCK_MONOTONIC) - w0);
     out->rtf_cpu = sim_s / (clock_s(CLOCK_PROCESS_CPUTIME_ID) - c0);
+    plant_truth_t tr;
+    plant_truth(p, &tr);
     out->x_m = tr.body_pos_m[0];
     plant_destroy(p);
     return 0;
