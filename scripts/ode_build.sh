@@ -6,8 +6,9 @@
 #   --disable-threading-intf  no job lists and atomics around each solver stage
 #   -O3 -fno-math-errno       sqrt inlined; no -ffast-math, no -march: the
 #                             results stay bit-identical to the packaged libode
-#                             (checked by `make test-plant`'s repeatability test
-#                             and, when it was introduced, on every M1-M4 log)
+#                             (compared when it was introduced: the logs of
+#                             M1-M4, the height field, the step climb and the
+#                             side slope, byte for byte)
 # The packaged libode (Debian's libode-dev: asserts on, threading interface on,
 # a shared library) stays installed as the fallback: if the source cannot be
 # fetched or built, this script says why and exits 0, and the Makefile links

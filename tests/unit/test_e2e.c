@@ -145,125 +145,109 @@ static void test_small_loss_is_accepted_and_reported_large_jump_rejected_then_re
     assert_int_equal(e2e_check(&rx, 0x100U, f, 8U), E2E_OK);
 }
 
-/* Sends frames with counters 0 .. n-1 through rx, keeping a copy of each. */
-static void send_in_sequence(e2e_tx_t *tx, e2e_rx_t *rx, uint8_t frames[][8], uint8_t n)
+/* A receiver that has taken frames with counters 0 .. n-1 in order; f keeps them. */
+typedef struct {
+    e2e_tx_t tx;
+    e2e_rx_t rx;
+    uint8_t f[8][8];
+} seq_t;
+
+static void seq_start(seq_t *q, uint8_t max_delta, uint8_t n)
 {
+    e2e_tx_init(&q->tx);
+    e2e_rx_init(&q->rx, max_delta);
     for (uint8_t k = 0U; k < n; k++) {
-        make_frame(tx, 0x100U, frames[k], k);
-        assert_int_equal(e2e_check(rx, 0x100U, frames[k], 8U), E2E_OK);
+        make_frame(&q->tx, 0x100U, q->f[k], k);
+        assert_int_equal(e2e_check(&q->rx, 0x100U, q->f[k], 8U), E2E_OK);
     }
 }
 
 static void test_replayed_old_frame_is_rejected_and_the_next_genuine_frame_is_accepted(void **state)
 {
     (void)state;
-    e2e_tx_t tx;
-    e2e_rx_t rx;
-    e2e_tx_init(&tx);
-    e2e_rx_init(&rx, 2U);
-    uint8_t f[8][8];
-    send_in_sequence(&tx, &rx, f, 6U);
+    seq_t q;
+    seq_start(&q, 2U, 6U);
     /* Four frames old: once this re-based the counter and cost the next genuine frame. */
-    assert_int_equal(e2e_check(&rx, 0x100U, f[2], 8U), E2E_WRONG_SEQUENCE);
-    make_frame(&tx, 0x100U, f[6], 6U);
-    assert_int_equal(e2e_check(&rx, 0x100U, f[6], 8U), E2E_OK);
-    assert_int_equal(rx.lost_frames, 0U);
+    assert_int_equal(e2e_check(&q.rx, 0x100U, q.f[2], 8U), E2E_WRONG_SEQUENCE);
+    make_frame(&q.tx, 0x100U, q.f[6], 6U);
+    assert_int_equal(e2e_check(&q.rx, 0x100U, q.f[6], 8U), E2E_OK);
+    assert_int_equal(q.rx.lost_frames, 0U);
     /* One frame old: once this made the next genuine frame an E2E_OK_LOST. */
-    assert_int_equal(e2e_check(&rx, 0x100U, f[5], 8U), E2E_WRONG_SEQUENCE);
-    make_frame(&tx, 0x100U, f[7], 7U);
-    assert_int_equal(e2e_check(&rx, 0x100U, f[7], 8U), E2E_OK);
-    assert_int_equal(rx.last_counter, 7U);
+    assert_int_equal(e2e_check(&q.rx, 0x100U, q.f[5], 8U), E2E_WRONG_SEQUENCE);
+    make_frame(&q.tx, 0x100U, q.f[7], 7U);
+    assert_int_equal(e2e_check(&q.rx, 0x100U, q.f[7], 8U), E2E_OK);
+    assert_int_equal(q.rx.last_counter, 7U);
 }
 
 static void test_sender_restart_costs_one_frame_then_resynchronises(void **state)
 {
     (void)state;
-    e2e_tx_t tx;
-    e2e_rx_t rx;
-    e2e_tx_init(&tx);
-    e2e_rx_init(&rx, 2U);
-    uint8_t f[8][8];
-    send_in_sequence(&tx, &rx, f, 8U);
-    e2e_tx_init(&tx); /* the sender restarts: counter 0 after 7 */
+    seq_t q;
+    seq_start(&q, 2U, 8U);
+    e2e_tx_init(&q.tx); /* the sender restarts: counter 0 after 7 */
     uint8_t g[8];
-    make_frame(&tx, 0x100U, g, 20U);
-    assert_int_equal(e2e_check(&rx, 0x100U, g, 8U), E2E_WRONG_SEQUENCE);
-    make_frame(&tx, 0x100U, g, 21U);
-    assert_int_equal(e2e_check(&rx, 0x100U, g, 8U), E2E_OK);
-    assert_int_equal(rx.last_counter, 1U);
-    make_frame(&tx, 0x100U, g, 22U); /* lost */
-    make_frame(&tx, 0x100U, g, 23U);
-    assert_int_equal(e2e_check(&rx, 0x100U, g, 8U), E2E_OK_LOST);
+    make_frame(&q.tx, 0x100U, g, 20U);
+    assert_int_equal(e2e_check(&q.rx, 0x100U, g, 8U), E2E_WRONG_SEQUENCE);
+    make_frame(&q.tx, 0x100U, g, 21U);
+    assert_int_equal(e2e_check(&q.rx, 0x100U, g, 8U), E2E_OK);
+    assert_int_equal(q.rx.last_counter, 1U);
+    make_frame(&q.tx, 0x100U, g, 22U); /* lost */
+    make_frame(&q.tx, 0x100U, g, 23U);
+    assert_int_equal(e2e_check(&q.rx, 0x100U, g, 8U), E2E_OK_LOST);
 }
 
 static void test_resync_from_the_candidate_reports_its_own_loss(void **state)
 {
     (void)state;
-    e2e_tx_t tx;
-    e2e_rx_t rx;
-    e2e_tx_init(&tx);
-    e2e_rx_init(&rx, 2U);
-    uint8_t f[8][8];
-    send_in_sequence(&tx, &rx, f, 2U);
-    tx.counter = 9U;
+    seq_t q;
+    seq_start(&q, 2U, 2U);
+    q.tx.counter = 9U;
     uint8_t g[8];
-    make_frame(&tx, 0x100U, g, 9U);
-    assert_int_equal(e2e_check(&rx, 0x100U, g, 8U), E2E_WRONG_SEQUENCE);
-    make_frame(&tx, 0x100U, g, 10U); /* lost */
-    make_frame(&tx, 0x100U, g, 11U);
-    assert_int_equal(e2e_check(&rx, 0x100U, g, 8U), E2E_OK_LOST);
-    assert_int_equal(rx.lost_frames, 1U);
-    assert_int_equal(rx.last_counter, 11U);
+    make_frame(&q.tx, 0x100U, g, 9U);
+    assert_int_equal(e2e_check(&q.rx, 0x100U, g, 8U), E2E_WRONG_SEQUENCE);
+    make_frame(&q.tx, 0x100U, g, 10U); /* lost */
+    make_frame(&q.tx, 0x100U, g, 11U);
+    assert_int_equal(e2e_check(&q.rx, 0x100U, g, 8U), E2E_OK_LOST);
+    assert_int_equal(q.rx.lost_frames, 1U);
+    assert_int_equal(q.rx.last_counter, 11U);
 }
 
 static void test_accepted_frame_clears_the_resync_candidate(void **state)
 {
     (void)state;
-    e2e_tx_t tx;
-    e2e_rx_t rx;
-    e2e_tx_init(&tx);
-    e2e_rx_init(&rx, 2U);
-    uint8_t f[8][8];
-    send_in_sequence(&tx, &rx, f, 7U);
-    assert_int_equal(e2e_check(&rx, 0x100U, f[2], 8U), E2E_WRONG_SEQUENCE);
-    make_frame(&tx, 0x100U, f[7], 7U);
-    assert_int_equal(e2e_check(&rx, 0x100U, f[7], 8U), E2E_OK);
+    seq_t q;
+    seq_start(&q, 2U, 7U);
+    assert_int_equal(e2e_check(&q.rx, 0x100U, q.f[2], 8U), E2E_WRONG_SEQUENCE);
+    make_frame(&q.tx, 0x100U, q.f[7], 7U);
+    assert_int_equal(e2e_check(&q.rx, 0x100U, q.f[7], 8U), E2E_OK);
     /* In sequence with the replay of frame 2, but that candidate is gone. */
-    assert_int_equal(e2e_check(&rx, 0x100U, f[3], 8U), E2E_WRONG_SEQUENCE);
-    assert_int_equal(rx.last_counter, 7U);
+    assert_int_equal(e2e_check(&q.rx, 0x100U, q.f[3], 8U), E2E_WRONG_SEQUENCE);
+    assert_int_equal(q.rx.last_counter, 7U);
 }
 
 static void test_repeated_frame_keeps_the_resync_candidate(void **state)
 {
     (void)state;
-    e2e_tx_t tx;
-    e2e_rx_t rx;
-    e2e_tx_init(&tx);
-    e2e_rx_init(&rx, 1U);
-    uint8_t f[8][8];
-    send_in_sequence(&tx, &rx, f, 4U);
-    tx.counter = 10U;
+    seq_t q;
+    seq_start(&q, 1U, 4U);
+    q.tx.counter = 10U;
     uint8_t g[8];
-    make_frame(&tx, 0x100U, g, 10U);
-    assert_int_equal(e2e_check(&rx, 0x100U, g, 8U), E2E_WRONG_SEQUENCE);
-    assert_int_equal(e2e_check(&rx, 0x100U, f[3], 8U), E2E_REPEATED);
-    make_frame(&tx, 0x100U, g, 11U);
-    assert_int_equal(e2e_check(&rx, 0x100U, g, 8U), E2E_OK);
-    assert_int_equal(rx.last_counter, 11U);
+    make_frame(&q.tx, 0x100U, g, 10U);
+    assert_int_equal(e2e_check(&q.rx, 0x100U, g, 8U), E2E_WRONG_SEQUENCE);
+    assert_int_equal(e2e_check(&q.rx, 0x100U, q.f[3], 8U), E2E_REPEATED);
+    make_frame(&q.tx, 0x100U, g, 11U);
+    assert_int_equal(e2e_check(&q.rx, 0x100U, g, 8U), E2E_OK);
+    assert_int_equal(q.rx.last_counter, 11U);
 }
 
 static void test_twice_the_same_jump_does_not_resynchronise(void **state)
 {
     (void)state;
-    e2e_tx_t tx;
-    e2e_rx_t rx;
-    e2e_tx_init(&tx);
-    e2e_rx_init(&rx, 2U);
-    uint8_t f[8][8];
-    send_in_sequence(&tx, &rx, f, 6U);
-    assert_int_equal(e2e_check(&rx, 0x100U, f[1], 8U), E2E_WRONG_SEQUENCE);
-    assert_int_equal(e2e_check(&rx, 0x100U, f[1], 8U), E2E_WRONG_SEQUENCE);
-    assert_int_equal(rx.last_counter, 5U);
+    seq_t q;
+    seq_start(&q, 2U, 6U);
+    assert_int_equal(e2e_check(&q.rx, 0x100U, q.f[1], 8U), E2E_WRONG_SEQUENCE);
+    assert_int_equal(e2e_check(&q.rx, 0x100U, q.f[1], 8U), E2E_WRONG_SEQUENCE);
+    assert_int_equal(q.rx.last_counter, 5U);
 }
 
 /* Property: genuine frames interleaved with single replays of any of the last
