@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "data_dir.h"
 #include "yaml_doc.h"
 
 /* One numeric field of a section: its key, where it goes, its allowed range. */
@@ -362,8 +363,11 @@ int rover_load_named(const char *name_or_path, rover_model_t *cfg, char *err, si
         return ROVER_EARG;
     }
     char path[ROVER_PATH_MAX];
-    int n = snprintf(path, sizeof path, "%s/sil/rovers/%s.yaml", rover_root(), name_or_path);
-    if (n < 0 || (size_t)n >= sizeof path) {
+    char file[ROVER_NAME_MAX + 8];
+    data_dir_t dir;
+    data_dir_find(&dir);
+    (void)snprintf(file, sizeof file, "%s.yaml", name_or_path);
+    if (data_dir_path(&dir, DATA_ROVERS, file, path, sizeof path) != 0) {
         if (err != NULL && errlen > 0U) {
             (void)snprintf(err, errlen, "%s:0:0: rover path too long", name_or_path);
         }

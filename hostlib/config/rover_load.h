@@ -23,13 +23,16 @@
 /* Loads and validates the rover file at path. */
 int rover_load(const char *path, rover_model_t *cfg, char *err, size_t errlen);
 
-/* Loads "ivbb", "exomars" (any [a-z0-9_-] name) from <root>/sil/rovers/<name>.yaml,
- * where root is rover_root(); anything containing '/' or ending in ".yaml" is
- * taken as a path and passed to rover_load unchanged. */
+/* Loads "ivbb", "exomars" (any [a-z0-9_-] name) from <name>.yaml in the rover
+ * folder of the data folder (data_dir.h: sil/rovers/ of a source tree,
+ * rovers/ of an installed copy); anything containing '/' or ending in ".yaml"
+ * is taken as a path and passed to rover_load unchanged. */
 int rover_load_named(const char *name_or_path, rover_model_t *cfg, char *err, size_t errlen);
 
-/* Project root used by rover_load_named: $ADE_SIL_ROOT if set and non-empty,
- * else ".". Returns the string (environment storage or a literal). */
+/* The source tree named by the environment: $ADE_SIL_ROOT if set and
+ * non-empty, else ".". Returns the string (environment storage or a literal).
+ * The loaders find their files with data_dir.h, which also knows installed
+ * copies; this stays for the tests that build paths in a checkout. */
 const char *rover_root(void);
 
 #endif /* ROVER_LOAD_H */

@@ -6,7 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "rover_load.h"
+#include "data_dir.h"
 #include "yaml_doc.h"
 
 #define COUNT(a) (sizeof(a) / sizeof((a)[0]))
@@ -125,6 +125,8 @@ int soil_load(const char *path, const char *name, soil_model_t *out, char *err, 
 
 const char *soil_default_path(char *buf, size_t len)
 {
-    (void)snprintf(buf, len, "%s/sil/rovers/soils.yaml", rover_root());
+    data_dir_t dir;
+    data_dir_find(&dir);
+    (void)data_dir_path(&dir, DATA_ROVERS, "soils.yaml", buf, len);
     return buf;
 }

@@ -22,8 +22,8 @@
 /* Loads soil `name` from the file at path into *out (zeroed on failure). */
 int soil_load(const char *path, const char *name, soil_model_t *out, char *err, size_t errlen);
 
-/* The shipped soil file, <ADE_SIL_ROOT or .>/sil/rovers/soils.yaml, into buf;
- * returns buf. */
+/* The shipped soil file, soils.yaml in the rover folder of the data folder
+ * (data_dir.h), into buf; returns buf ("" if buf is too short). */
 const char *soil_default_path(char *buf, size_t len);
 
 #endif /* SOIL_LOAD_H */

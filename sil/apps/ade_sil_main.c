@@ -14,6 +14,7 @@
 #include "campaign_main.h"
 #include "cli_num.h"
 #include "cli_opt.h"
+#include "data_dir.h"
 #include "harness.h"
 #include "soil_main.h"
 
@@ -80,7 +81,10 @@ static void usage(FILE *fp)
           "Exit status: 0 every expectation held; 1 an expectation failed; 2 bad usage,\n"
           "bad scenario or a run that could not complete; 130 interrupted (outputs are\n"
           "complete up to that point). Scenario errors name file:line:column.\n"
-          "Set ADE_SIL_ROOT to the project folder when running from elsewhere.\n",
+          "Rover files, soils and the report tools come from the data folder that\n"
+          "--version names: $ADE_SIL_DATADIR (an installed layout), else $ADE_SIL_ROOT\n"
+          "(a source tree), else <prefix>/share/ade-sil of an installed copy, else the\n"
+          "checkout the program was built in.\n",
           fp);
 }
 
@@ -499,6 +503,14 @@ static const struct option TOP_OPTS[] = {
     { NULL, 0, NULL, 0 },
 };
 
+/* The version and the data folder this copy reads (data_dir.h), and why that one. */
+static void print_version(void)
+{
+    data_dir_t dir;
+    data_dir_find(&dir);
+    printf("ade-sil %s\ndata folder: %s (%s)\n", ADE_SIL_VERSION, dir.root, dir.how);
+}
+
 int main(int argc, char **argv)
 {
     if (argc < 2) {
@@ -514,7 +526,7 @@ int main(int argc, char **argv)
             return 0;
         }
         if (c == 'V') {
-            printf("ade-sil %s\n", ADE_SIL_VERSION);
+            print_version();
             return 0;
         }
         cli_opt_error("ade-sil", c, argc, argv, "ade-sil --help");

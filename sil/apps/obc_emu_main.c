@@ -80,8 +80,11 @@ static const char USAGE[] =
     "\n"
     "  -h, --help    this text\n"
     "\n"
-    "Script format: see sil/scripts/example.yaml and sil/obc/obc_script.h.\n"
-    "Rover names are looked up in $ADE_SIL_ROOT/sil/rovers/ (default ./sil/rovers/).\n"
+    "Script format: see sil/scripts/example.yaml (scripts/ of an installed copy) and\n"
+    "sil/obc/obc_script.h.\n"
+    "Rover names are looked up in the rover folder of the data folder that\n"
+    "'ade-sil --version' names ($ADE_SIL_DATADIR/rovers/, $ADE_SIL_ROOT/sil/rovers/,\n"
+    "or those of the installed copy or checkout the program is in).\n"
     "\n"
     "exit status: 0 ok, 1 bad input (one line 'file:line:col: message' on stderr),\n"
     "2 usage error.\n";

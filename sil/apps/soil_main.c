@@ -29,7 +29,7 @@ void soil_usage(FILE *fp)
           "  --width-m B     wheel width, (0, 10] m\n"
           "  --load-n W      vertical load on the wheel, (0, 1e7] N\n"
           "  --slip S        [-1, 1]: driving s = 1 - v/(r w) >= 0, skid s = r w/v - 1 < 0\n"
-          "  --soil NAME     a soil of FILE (default sil/rovers/soils.yaml under ADE_SIL_ROOT)\n"
+          "  --soil NAME     a soil of FILE (default soils.yaml of the data folder's rovers)\n"
           "  --n N           sinkage exponent, [0.1, 2]\n"
           "  --kc KC         cohesive modulus, [0, 1e9] N/m^(n+1)\n"
           "  --kphi KPHI     frictional modulus, [0, 1e10] N/m^(n+2)\n"

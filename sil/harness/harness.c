@@ -17,6 +17,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "data_dir.h"
 #include "harness_prof.h"
 #include "run_state.h"
 
@@ -27,7 +28,7 @@ void harness_options_default(harness_options_t *o)
 }
 
 /* Runs argv[0] (a path) with argv, its stdout to /dev/null, and waits for it:
- * 0 if it exited with status 0. No shell: the paths go to the program as
+ * its exit status, or -1 if it did not exit. No shell: the paths go to the program as
  * they are, whatever characters they hold. */
 static int run_quiet(char *const argv[])
 {
@@ -51,25 +52,35 @@ static int run_quiet(char *const argv[])
             return -1;
         }
     }
-    return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? 0 : -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+/* The Python tools of the data folder (data_dir.h): a source tree's .venv, or
+ * an installed copy's venv or the system's python3. -B: an installed copy's
+ * tools folder is not ours to write __pycache__ into. report.py exits 3 when
+ * the Python packages it needs are missing (it says which). */
 static void run_report(const run_t *r)
 {
-    const char *root = rover_root();
-    char py[1024], tool[1024];
-    snprintf(py, sizeof py, "%s/.venv/bin/python", root);
-    snprintf(tool, sizeof tool, "%s/sil/tools/report.py", root);
+    data_dir_t dir;
+    char py[DATA_DIR_MAX + 32], tool[DATA_DIR_MAX + 32];
+    data_dir_find(&dir);
+    data_dir_python(&dir, py, sizeof py);
+    (void)data_dir_path(&dir, DATA_TOOLS, "report.py", tool, sizeof tool);
     if (access(py, X_OK) != 0 || access(tool, R_OK) != 0) {
-        fprintf(stderr, "ade-sil: note: plots and report.html skipped (%s or %s missing; run 'make deps')\n",
-                py, tool);
+        fprintf(stderr, "ade-sil: note: plots and report.html skipped (%s or %s missing; %s)\n", py, tool,
+                dir.installed ? "see README, Installing" : "run 'make deps'");
         return;
     }
     char out_dir[PATH_MAX];
     snprintf(out_dir, sizeof out_dir, "%s", r->opt->out_dir);
-    char *const argv[] = { py, tool, out_dir, NULL };
-    if (run_quiet(argv) != 0) {
+    char *const argv[] = { py, "-B", tool, out_dir, NULL };
+    const int rc = run_quiet(argv);
+    if (rc == 3) {
+        fprintf(stderr, "ade-sil: note: plots and report.html skipped for %s\n", r->opt->out_dir);
+    } else if (rc != 0) {
         fprintf(stderr, "ade-sil: warning: %s failed for %s\n", tool, r->opt->out_dir);
+    } else {
+        /* report.html written */
     }
 }
 

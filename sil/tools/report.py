@@ -16,12 +16,31 @@ from __future__ import annotations
 
 import argparse
 import html
+import importlib.util
 import sys
 from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
 
 sys.dont_write_bytecode = True  # no __pycache__ left in the source tree
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+# Exit status of a run whose Python lacks the packages the report needs: the
+# harness (sil/harness/harness.c) then notes the report as skipped, not failed.
+EXIT_MISSING_PACKAGES = 3
+
+
+def missing_packages() -> list[str]:
+    """The packages of the report that this Python cannot import."""
+    return [name for name in ("numpy", "matplotlib") if importlib.util.find_spec(name) is None]
+
+
+# An installed copy may run on the system's python3 without them (README,
+# Installing): say what to install instead of a traceback.
+if __name__ == "__main__" and missing_packages():
+    print(f"report: plots and report.html skipped: {sys.executable} has no "
+          f"{' or '.join(missing_packages())} (install python3-numpy and python3-matplotlib, "
+          "or a virtual environment as README, Installing, says)", file=sys.stderr)
+    sys.exit(EXIT_MISSING_PACKAGES)
 from sil_run import (  # noqa: E402
     PLOT_FILES,
     RunError,
