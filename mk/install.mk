@@ -104,9 +104,9 @@ ADE_SIL_VERSION_STR := $(shell sed -n 's/^\#define ADE_SIL_VERSION "\(.*\)"/\1/p
 DEB_DIR := $(B)/deb
 
 deb:
-	@rm -rf $(DEB_DIR)/root
-	@$(MAKE) --no-print-directory install DESTDIR=$(CURDIR)/$(DEB_DIR)/root PREFIX=/usr
-	@scripts/make_deb.sh $(DEB_DIR)/root $(DEB_DIR) $(ADE_SIL_VERSION_STR)
+	@rm -rf $(DEB_DIR)
+	@$(MAKE) --no-print-directory install DESTDIR=$(CURDIR)/$(DEB_DIR)/debian/ade-sil PREFIX=/usr
+	@scripts/make_deb.sh $(DEB_DIR) $(ADE_SIL_VERSION_STR)
 
 # Install, run from elsewhere with a cleared environment under strace, the
 # package, lintian, uninstall (tests/install/run_install_tests.sh says how).

@@ -13,6 +13,8 @@ DEB_PACKAGES=(
   gcovr valgrind can-utils
   qemu-system-x86 busybox-static cpio iproute2 kmod
   python3 python3-venv
+  # issue 21, installable: make deb (dpkg-shlibdeps, dpkg-deb, fakeroot, lintian), make test-install (strace)
+  dpkg-dev fakeroot lintian strace
 )
 
 SUDO=""
