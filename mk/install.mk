@@ -110,7 +110,7 @@ deb:
 
 # Install, run from elsewhere with a cleared environment under strace, the
 # package, lintian, uninstall (tests/install/run_install_tests.sh says how).
-test-install: $(INSTALL_PROGRAMS)
-	@scripts/run_check.sh test-install tests/install/run_install_tests.sh $(B)/install-tests $(DEB_DIR)
+test-install:
+	@MAKE="$(MAKE)" tests/install/run_install_tests.sh $(B)/install-tests $(DEB_DIR)
 
 TEST_TARGETS += test-install

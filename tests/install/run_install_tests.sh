@@ -1,0 +1,118 @@
+#!/usr/bin/env bash
+# run_install_tests.sh OUTDIR DEBDIR — ade-sil installed like a Unix tool
+# (mk/install.mk, issue 21), as a new user would use it:
+#   - make install DESTDIR=<tmp> PREFIX=/usr, outside the source tree;
+#   - from another current folder, with a cleared environment (env -i), the
+#     installed ade-sil runs M4 and a fault scenario with their expectations
+#     holding and logs equal to the recorded sums, obc-emu check validates the
+#     shipped script, and strace -f -e trace=%file shows no file opened (or
+#     looked for) under the source tree;
+#   - make deb: the package unpacked into a clean root holds nothing outside
+#     /usr and finds its data there; lintian reports no error;
+#   - make uninstall DESTDIR=<tmp> PREFIX=/usr leaves the folder empty.
+# Each check is one test in $RESULTS. The temporary folders are removed on
+# any exit (trap); OUTDIR keeps the outputs and traces.
+set -uo pipefail
+out=$1
+debdir=$2
+top=$(cd "$(dirname "$0")/../.." && pwd)
+results=${RESULTS:-$top/build/test-results.tsv}
+make=${MAKE:-make}
+rm -rf "$out"; mkdir -p "$out"
+out=$(cd "$out" && pwd)
+tmp=$(mktemp -d /tmp/ade-sil-install.XXXXXX)
+trap 'rm -rf "$tmp"' EXIT
+dest=$tmp/dest run=$tmp/run clean=$tmp/clean
+mkdir -p "$dest" "$run" "$clean"
+pass=0; fail=0
+check() {  # check NAME COMMAND...
+  local name=$1; shift
+  if "$@" >"$out/$name.txt" 2>&1; then
+    pass=$((pass + 1)); printf '  %-6s %-10s %s\n' ok install "$name"
+    printf 'install\t%s\t1\t0\n' "$name" >>"$results"
+  else
+    fail=$((fail + 1)); printf '  %-6s %-10s %s (see %s)\n' FAIL install "$name" "$out/$name.txt"
+    sed 's/^/         /' "$out/$name.txt" | tail -8
+    printf 'install\t%s\t0\t1\n' "$name" >>"$results"
+  fi
+}
+
+bin=$dest/usr/bin
+share=$dest/usr/share/ade-sil
+strace_bin=$(command -v strace)
+# Runs an installed program from $run with nothing of this shell's
+# environment, its file calls traced into $out/<trace>.trace.
+traced() {  # traced TRACE PROGRAM ARGS...
+  local trace=$1; shift
+  (cd "$run" && env -i "$strace_bin" -f -e trace=%file -o "$out/$trace.trace" "$@")
+}
+
+installs() {
+  "$make" --no-print-directory -C "$top" install DESTDIR="$dest" PREFIX=/usr &&
+    for p in ade-sil obc-emu ade-fw; do test -x "$bin/$p" || return 1; done &&
+    test -f "$share/rovers/ivbb.yaml" && test -f "$share/can_db/flight.dbc"
+}
+check make_install_destdir_prefix_usr installs
+
+version_names_the_installed_data() {
+  (cd "$run" && env -i "$bin/ade-sil" --version) | tee /dev/stderr |
+    grep -qxF "data folder: $share (installed, next to the program)"
+}
+check version_names_the_installed_data version_names_the_installed_data
+datadir_overrides() {
+  (cd "$run" && env -i ADE_SIL_DATADIR=/srv/ade "$bin/ade-sil" --version) | grep -qxF \
+    "data folder: /srv/ade (ADE_SIL_DATADIR)"
+}
+check datadir_variable_overrides datadir_overrides
+
+# A run passes (exit 0, "PASS") and its logs have the sums the build tree's had.
+runs_and_matches() {  # runs_and_matches NAME SCENARIO
+  local name=$1 scenario=$2
+  traced "$name" "$bin/ade-sil" run "$share/scenarios/$scenario" --out "$name" | tee /dev/stderr |
+    grep -q ": PASS, " || return 1
+  (cd "$run" && grep " $name/" "$top/tests/sil/output_sums.sha256" | sha256sum -c -)
+}
+check installed_m4_passes_with_the_recorded_logs runs_and_matches ivbb_m4_straight validation/ivbb_m4_straight.yaml
+check installed_fault_scenario_passes_with_the_recorded_logs runs_and_matches heartbeat_loss_straight \
+  faults/heartbeat_loss_straight.yaml
+check installed_obc_emu_check_validates_the_script traced obc_check "$bin/obc-emu" check \
+  "$share/scripts/example.yaml"
+
+# The traces name the installed data (strace did trace) and nothing of the tree.
+nothing_from_the_source_tree() {
+  local t
+  for t in ivbb_m4_straight heartbeat_loss_straight obc_check; do
+    grep -q "$share/rovers/ivbb.yaml" "$out/$t.trace" || { echo "$t: the rover file is not in the trace"; return 1; }
+    if grep -F "$top" "$out/$t.trace"; then echo "$t: a file under $top"; return 1; fi
+  done
+}
+check strace_shows_no_file_under_the_source_tree nothing_from_the_source_tree
+
+deb=""
+builds_deb() {
+  "$make" --no-print-directory -C "$top" deb || return 1
+  deb=$(ls "$top/$debdir"/ade-sil_*.deb) && test -f "$deb"
+}
+check make_deb_builds_a_package builds_deb
+deb_only_under_usr() {
+  dpkg-deb -c "$deb" | awk '{print $6}' | tee "$out/deb_listing.txt" | grep -v '^\./$' | grep -v '^\./usr/' &&
+    return 1
+  dpkg -x "$deb" "$clean" && (cd "$clean" && find . -mindepth 1 -maxdepth 1) | grep -vx './usr' && return 1
+  (cd "$run" && env -i "$clean/usr/bin/ade-sil" --version) |
+    grep -qxF "data folder: $clean/usr/share/ade-sil (installed, next to the program)"
+}
+check deb_in_a_clean_root_holds_only_usr deb_only_under_usr
+lintian_no_error() {
+  lintian "$deb" 2>/dev/null | tee "$out/lintian.txt"
+  ! grep -q '^E:' "$out/lintian.txt"
+}
+check lintian_reports_no_error lintian_no_error
+
+uninstall_empties() {
+  "$make" --no-print-directory -C "$top" uninstall DESTDIR="$dest" PREFIX=/usr &&
+    find "$dest" -mindepth 1 | (! grep .)
+}
+check make_uninstall_leaves_the_folder_empty uninstall_empties
+
+echo "install: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]
