@@ -145,3 +145,22 @@ def test_harness_style_summary_renders_bounds_nested_metrics_and_event_keys(plot
     assert "seed rover: 246<br>truth: 300</td>" in page  # the empty reference is left out
     assert "<td>status</td><td>fail</td>" in page
     assert 'class="banner fail"' in page
+
+
+def test_missing_packages_names_what_this_python_lacks(monkeypatch):
+    real = report.importlib.util.find_spec
+    monkeypatch.setattr(report.importlib.util, "find_spec",
+                        lambda name, *a: None if name == "matplotlib" else real(name, *a))
+    assert report.missing_packages() == ["matplotlib"]
+
+
+def test_cli_without_numpy_says_what_to_install_and_exits_3(tmp_path):
+    # The system python3 of an installed copy may lack numpy: hide it, run the CLI.
+    hide = ("import importlib.util, runpy, sys; real = importlib.util.find_spec; "
+            "importlib.util.find_spec = lambda n, *a: None if n == 'numpy' else real(n, *a); "
+            f"sys.argv = ['report.py', {str(tmp_path)!r}]; "
+            f"runpy.run_path({report.__file__!r}, run_name='__main__')")
+    r = subprocess.run([sys.executable, "-c", hide], capture_output=True, text=True, timeout=120)
+    assert r.returncode == report.EXIT_MISSING_PACKAGES == 3
+    assert "has no numpy" in r.stderr and "python3-numpy" in r.stderr
+    assert not (tmp_path / "report.html").exists()
