@@ -4,7 +4,8 @@
 #   make install   [PREFIX=/usr/local] [DESTDIR=]  ade-sil, obc-emu, ade-fw into
 #                  $(bindir); the data into $(pkgdatadir) in the installed layout
 #                  of hostlib/config/data_dir.h, which the programs find from their
-#                  own path (<bindir>/../share/ade-sil), or at $ADE_SIL_DATADIR
+#                  own path (<bindir>/../share/ade-sil), or at $ADE_SIL_DATADIR;
+#                  their manual pages (docs/man) into $(man1dir)
 #   make uninstall [same variables]  removes what install put there; with a
 #                  DESTDIR also the folders it leaves empty, up to DESTDIR
 #   make deb       $(DEB_DIR)/ade-sil_<version>_<arch>.deb under /usr
@@ -21,6 +22,8 @@ bindir      ?= $(exec_prefix)/bin
 datarootdir ?= $(prefix)/share
 datadir     ?= $(datarootdir)
 pkgdatadir  ?= $(datadir)/ade-sil
+mandir      ?= $(datarootdir)/man
+man1dir     ?= $(mandir)/man1
 INSTALL         ?= install
 INSTALL_PROGRAM ?= $(INSTALL) -m 755
 INSTALL_DATA    ?= $(INSTALL) -m 644
@@ -35,7 +38,7 @@ INSTALL_PROGRAMS  = $(ADE_SIL_BIN) $(OBC_BIN) $(ADE_FW_BIN)
 #   INSTALL_TO_K     where they go (default $(pkgdatadir)/K)
 # Another fragment adds its own kind the same way (a PIL image, FMUs); a
 # built file is made by `make install` before it is copied.
-INSTALL_DATA_KINDS := rovers scenarios campaigns scripts tools can_db pyreq
+INSTALL_DATA_KINDS := rovers scenarios campaigns scripts tools can_db pyreq man
 
 INSTALL_FROM_rovers  := sil/rovers
 INSTALL_FILES_rovers := $(patsubst sil/rovers/%,%,$(wildcard sil/rovers/*.yaml))
@@ -63,6 +66,11 @@ INSTALL_FROM_pyreq  := .
 INSTALL_FILES_pyreq := requirements.txt
 INSTALL_TO_pyreq     = $(pkgdatadir)/tools
 
+# The manual pages of the three programs (make deb compresses them).
+INSTALL_FROM_man  := docs/man
+INSTALL_FILES_man := ade-sil.1 obc-emu.1 ade-fw.1
+INSTALL_TO_man     = $(man1dir)
+
 # Expanded when a recipe runs, so that kinds added by later fragments count.
 install_to    = $(or $(INSTALL_TO_$(1)),$(pkgdatadir)/$(1))
 install_srcs  = $(addprefix $(INSTALL_FROM_$(1))/,$(INSTALL_FILES_$(1)))
@@ -75,8 +83,10 @@ define install_kind
 
 endef
 
+# Each file, then the sub-folders it was in (if empty), then the kind's folder
+# if it is one of ours (under $(pkgdatadir)): nothing else of a shared folder.
 define uninstall_kind
-	@for f in $(INSTALL_FILES_$(1)); do rm -f "$(DESTDIR)$(call install_to,$(1))/$$f"; done
+	@to="$(DESTDIR)$(call install_to,$(1))"; for f in $(INSTALL_FILES_$(1)); do rm -f "$$to/$$f"; 	  d=$$(dirname "$$f"); while [ "$$d" != . ]; do rmdir "$$to/$$d" 2>/dev/null; d=$$(dirname "$$d"); done; 	done; case "$(call install_to,$(1))" in "$(pkgdatadir)"/*) rmdir "$$to" 2>/dev/null;; esac; true
 
 endef
 
@@ -90,10 +100,10 @@ install:
 
 # A tool run by hand from the installed folder may leave __pycache__ there.
 uninstall:
+	@rm -rf "$(DESTDIR)$(pkgdatadir)/tools/__pycache__"
 	@for p in $(INSTALL_PROGRAMS); do rm -f "$(DESTDIR)$(bindir)/$${p##*/}"; done
 	$(foreach k,$(INSTALL_DATA_KINDS),$(call uninstall_kind,$(k)))
-	@rm -rf "$(DESTDIR)$(pkgdatadir)/tools/__pycache__"
-	@for d in $(INSTALL_DIRS); do [ ! -d "$(DESTDIR)$$d" ] || find "$(DESTDIR)$$d" -depth -type d -empty -delete; done
+	@rmdir "$(DESTDIR)$(pkgdatadir)" 2>/dev/null || true
 	@if [ -n "$(DESTDIR)" ]; then for d in $(INSTALL_DIRS); do \
 	  while [ -n "$$d" ] && [ "$$d" != / ]; do \
 	    rmdir "$(DESTDIR)$$d" 2>/dev/null || [ ! -e "$(DESTDIR)$$d" ] || break; d=$${d%/*}; done; done; fi

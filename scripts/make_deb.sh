@@ -31,6 +31,11 @@ for p in "$root"/usr/bin/*; do
   strip --remove-section=.comment --remove-section=.note --strip-unneeded "$p"
 done
 
+# Manual pages compressed, as Debian policy asks.
+for m in "$root"/usr/share/man/man1/*.1; do
+  [ -f "$m" ] && gzip -9nf "$m"
+done
+
 doc="$root/usr/share/doc/ade-sil"
 install -d -m 755 "$doc"
 cat >"$doc/copyright" <<EOF
