@@ -126,8 +126,8 @@ const char *data_dir_subdir(const data_dir_t *d, data_kind_t kind)
 int data_dir_path(const data_dir_t *d, data_kind_t kind, const char *name, char *buf, size_t len)
 {
     const bool bare = name == NULL || name[0] == '\0';
-    const int n = snprintf(buf, len, "%s/%s%s%s", d->root, data_dir_subdir(d, kind), bare ? "" : "/",
-                           bare ? "" : name);
+    const int n =
+        snprintf(buf, len, "%s/%s%s%s", d->root, data_dir_subdir(d, kind), bare ? "" : "/", bare ? "" : name);
     if (n < 0 || (size_t)n >= len) {
         if (len > 0U) {
             buf[0] = '\0';
