@@ -6,7 +6,8 @@
 #     installed ade-sil runs M4 and a fault scenario with their expectations
 #     holding and logs equal to the recorded sums, obc-emu check validates the
 #     shipped script, and strace -f -e trace=%file shows no file opened (or
-#     looked for) under the source tree;
+#     looked for) under the source tree, nor the decoy rover files put in the
+#     current folder;
 #   - make deb: the package unpacked into a clean root holds nothing outside
 #     /usr and finds its data there; lintian reports no error;
 #   - make uninstall DESTDIR=<tmp> PREFIX=/usr leaves the folder empty.
@@ -24,6 +25,14 @@ tmp=$(mktemp -d /tmp/ade-sil-install.XXXXXX)
 trap 'rm -rf "$tmp"' EXIT
 dest=$tmp/dest run=$tmp/run clean=$tmp/clean
 mkdir -p "$dest" "$run" "$clean"
+# Decoys in the current folder: an installed copy that read them would fail.
+for d in sil/rovers rovers; do
+  mkdir -p "$run/$d"
+  for f in ivbb.yaml soils.yaml; do echo "not: [a rover" >"$run/$d/$f"; done
+done
+# The tree as written and as the kernel names it (a symlinked checkout or .deps).
+tree_paths=("$top" "$(cd "$top" && pwd -P)")
+[ -L "$top/.deps" ] && tree_paths+=("$(readlink -f "$top/.deps")")
 pass=0; fail=0
 check() {  # check NAME COMMAND...
   local name=$1; shift
@@ -83,7 +92,10 @@ nothing_from_the_source_tree() {
   local t
   for t in ivbb_m4_straight heartbeat_loss_straight obc_check; do
     grep -q "$share/rovers/ivbb.yaml" "$out/$t.trace" || { echo "$t: the rover file is not in the trace"; return 1; }
-    if grep -F "$top" "$out/$t.trace"; then echo "$t: a file under $top"; return 1; fi
+    for p in "${tree_paths[@]}"; do
+      if grep -F "$p" "$out/$t.trace"; then echo "$t: a file under $p"; return 1; fi
+    done
+    if grep -E '"(\./)?(sil/)?rovers/' "$out/$t.trace"; then echo "$t: a rover file of the current folder"; return 1; fi
   done
 }
 check strace_shows_no_file_under_the_source_tree nothing_from_the_source_tree
