@@ -8,8 +8,9 @@
 #     shipped script, and strace -f -e trace=%file shows no file opened (or
 #     looked for) under the source tree, nor the decoy rover files put in the
 #     current folder;
-#   - make deb: the package unpacked into a clean root holds nothing outside
-#     /usr and finds its data there; lintian reports no error;
+#   - make deb: the package unpacked into a clean root (dpkg -x) and installed
+#     into another with dpkg --root holds nothing outside /usr, finds its data
+#     there and is removed without a trace; lintian reports no error;
 #   - make uninstall DESTDIR=<tmp> PREFIX=/usr leaves the folder empty.
 # Each check is one test in $RESULTS. The temporary folders are removed on
 # any exit (trap); OUTDIR keeps the outputs and traces.
@@ -114,6 +115,18 @@ deb_only_under_usr() {
     grep -qxF "data folder: $clean/usr/share/ade-sil (installed, next to the program)"
 }
 check deb_in_a_clean_root_holds_only_usr deb_only_under_usr
+# dpkg itself, into an empty root of its own (only its database besides /usr).
+dpkg_root_installs() {
+  local r=$tmp/dpkgroot
+  mkdir -p "$r/var/lib/dpkg/info" "$r/var/lib/dpkg/updates" && : >"$r/var/lib/dpkg/status" &&
+    dpkg --root="$r" --force-depends --force-script-chrootless -i "$deb" || return 1
+  dpkg --root="$r" -L ade-sil | tee "$out/dpkg_root_listing.txt" | grep -vx '/\.' | grep -vE '^/usr(/|$)' &&
+    return 1
+  (cd "$run" && env -i "$r/usr/bin/ade-sil" --version) |
+    grep -qxF "data folder: $r/usr/share/ade-sil (installed, next to the program)" || return 1
+  dpkg --root="$r" -r ade-sil && test ! -e "$r/usr"
+}
+check deb_installs_and_removes_with_dpkg_root dpkg_root_installs
 lintian_no_error() {
   lintian "$deb" 2>/dev/null | tee "$out/lintian.txt"
   ! grep -q '^E:' "$out/lintian.txt"
