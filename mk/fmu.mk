@@ -1,0 +1,64 @@
+# mk/fmu.mk — FMI 2.0 Co-Simulation units (fmu/, issue 17; README "FMUs").
+#
+#   make fmu        build/fmu/plant.fmu (the ODE rover) and build/fmu/ade.fmu
+#                   (one ADE): modelDescription.xml written by fmu-xml from the
+#                   model's own variable table, binaries/linux64/<model>.so,
+#                   resources/ (the shipped rover files)
+#   make test-fmu   (in make test) fmpy validate of each FMU and the Python
+#                   masters of tests/fmu/ (fmpy and libcosimpy importers)
+#
+# An FMU is a shared object, so everything in it is compiled with -fPIC in a
+# build of its own: this Makefile re-entered with B=$(FMU_OBJ_B) (as unit-san
+# does with its B). ODE is linked as the packaged libode.so (the local
+# .deps/ode build is a non-PIC static library), hence ODE_PREFIX pointed
+# nowhere in that build. fmu/fmi2.map exports only the fmi2* functions.
+# The FMI 2.0 headers are the ones the pinned fmpy package ships
+# (requirements.txt), found in the venv at build time, never committed.
+
+FMU_OBJ_B   := build/fmu-obj
+FMU_OUT     := build/fmu
+FMPY_CCODE  := $(firstword $(wildcard $(VENV)/lib/python3*/site-packages/fmpy/c-code))
+FMU_INC     := -Ifmu -isystem $(FMPY_CCODE)
+FMU_CORE    := fmu/fmi2_cs.c fmu/fmi2_values.c fmu/fmu_var.c
+FMU_MODELS  := plant ade
+
+$(B)/obj/fmu/%.o: CFLAGS_X = $(HOST_CFLAGS) $(FMU_INC)
+
+FMU_CORE_OBJ  = $(call obj,$(FMU_CORE))
+FMU_plant_OBJ = $(call obj,fmu/plant_fmu.c)
+FMU_ade_OBJ   = $(call obj,fmu/ade_fmu.c fmu/ade_fmu_io.c fmu/ade_fmu_tx.c)
+FMU_plant_LIBS = $(LIB_PLANT) $(LIB_HOSTCFG)
+FMU_ade_LIBS   = $(LIB_PORT) $(LIB_HOSTCAN) $(FW_LIBS)
+FMU_plant_LDLIBS = -lode $(YAML_LDLIBS) -lm -lstdc++
+FMU_ade_LDLIBS   = -lm
+
+.SECONDEXPANSION:
+$(B)/fmu/%.so: $(FMU_CORE_OBJ) $$(FMU_$$*_OBJ) $$(FMU_$$*_LIBS) fmu/fmi2.map
+	@mkdir -p $(@D)
+	$(CC) -shared -o $@ $(FMU_CORE_OBJ) $(FMU_$*_OBJ) $(FMU_$*_LIBS) -Wl,--version-script=fmu/fmi2.map \
+	  -Wl,--no-undefined -Wl,-z,defs $(FMU_$*_LDLIBS)
+
+$(B)/fmu/fmu-xml-%: $(call obj,fmu/fmu_xml_main.c fmu/fmu_xml.c) $(FMU_CORE_OBJ) $$(FMU_$$*_OBJ) $$(FMU_$$*_LIBS)
+	@mkdir -p $(@D)
+	$(CC) -o $@ $(call obj,fmu/fmu_xml_main.c fmu/fmu_xml.c) $(FMU_CORE_OBJ) $(FMU_$*_OBJ) $(FMU_$*_LIBS) \
+	  $(FMU_$*_LDLIBS)
+
+.PHONY: fmu fmu-objs fmu-check-fmpy test-fmu
+fmu-objs: $(foreach m,$(FMU_MODELS),$(B)/fmu/$(m).so $(B)/fmu/fmu-xml-$(m))
+
+fmu-check-fmpy:
+	@test -n "$(FMPY_CCODE)" || { echo "fmu: fmpy (requirements.txt) is not installed in $(VENV)" >&2; exit 2; }
+
+fmu: fmu-check-fmpy
+	@$(MAKE) --no-print-directory B=$(FMU_OBJ_B) EXTRA_CFLAGS=-fPIC ODE_PREFIX=$(CURDIR)/$(FMU_OBJ_B)/no-local-ode \
+	  fmu-objs
+	@for m in $(FMU_MODELS); do \
+	  scripts/fmu_pack.sh $$m $(FMU_OBJ_B)/fmu $(FMU_OUT) sil/rovers/ivbb.yaml sil/rovers/exomars.yaml || exit 1; \
+	done
+
+test-fmu: fmu
+	@scripts/run_check.sh fmu-validate $(PY) tests/fmu/validate_fmus.py $(FMU_OUT)
+	@ADE_SIL_ROOT=$(CURDIR) scripts/run_check.sh fmu-cosim $(PY) tests/fmu/cosim_m4.py --fmu $(FMU_OUT) \
+	  --sil $(ADE_SIL_BIN) --work $(B)/fmu-tests
+
+TEST_TARGETS += test-fmu
