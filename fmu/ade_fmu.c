@@ -28,7 +28,7 @@
 #include "ade_port_sil.h"
 #include "fmu_model.h"
 
-enum { P_SIDE = 0, P_CMD_PERIOD, P_HB_PERIOD, IN_OBC_MODE, IN_HB_ON, AX0 };
+enum { P_SIDE = 0, P_CMD_PERIOD, P_HB_PERIOD, P_EXTRAPOLATE, IN_OBC_MODE, IN_HB_ON, AX0 };
 #define AX_FIELDS  5 /* mode, target, rate_limit, accel_limit, enable */
 #define SEN0       (AX0 + ADE_AXES * AX_FIELDS)
 #define SEN_FIELDS 7
@@ -50,6 +50,10 @@ typedef struct {
     ade_port_sil_t port;
     ade_fmu_tx_t tx;
     uint8_t enabled; /* enable inputs of the previous tick, bit per axis */
+    bool extrapolate;
+    bool have_prev;                    /* prev holds the readings of the previous step */
+    double prev[3 * SEN_FIELDS];       /* sensor inputs at the previous communication point */
+    unsigned prev_ms;                  /* length of the previous step */
     int side;
     uint32_t cmd_period_ms, hb_period_ms;
 } ade_fmu_t;
@@ -100,6 +104,8 @@ static void describe(fmu_var_t *v)
             "cmd_period_ms");
     fmu_var(&v[P_HB_PERIOD], FMU_INTEGER, FMU_PARAMETER, NULL, 100, "OBC_HEARTBEAT period, ms",
             "heartbeat_period_ms");
+    fmu_var(&v[P_EXTRAPOLATE], FMU_BOOLEAN, FMU_PARAMETER, NULL, 1,
+            "steps over 1 ms: readings extrapolated per tick from the last step's slope", "extrapolate_sensors");
     fmu_var(&v[IN_OBC_MODE], FMU_INTEGER, FMU_INPUT, NULL, 1, "OBC_HEARTBEAT ObcMode: 0 idle, 1 active, 2 safe",
             "obc_mode");
     fmu_var(&v[IN_HB_ON], FMU_BOOLEAN, FMU_INPUT, NULL, 1, "the OBC sends its heartbeat", "obc_heartbeat_on");
@@ -154,6 +160,7 @@ static int start(fmu_inst_t *fi, char *err, size_t errlen)
     s->side = (int)side;
     s->cmd_period_ms = (uint32_t)cp;
     s->hb_period_ms = (uint32_t)hp;
+    s->extrapolate = fi->val[P_EXTRAPOLATE] != 0.0;
     ade_port_sil_init(&s->port, s->side == 0 ? ADE_SIDE_L : ADE_SIDE_R);
     ade_fmu_tx_init(&s->tx, s->side);
     fi->state = s;
@@ -208,43 +215,83 @@ static void queue_flight(fmu_inst_t *fi, ade_fmu_t *s, uint32_t k)
     }
 }
 
-static void read_sensors(const fmu_inst_t *fi, ade_fmu_sensors_t *r)
+/* Sensor input f of position p at tick i of a step of ms ticks. At 1 ms, or
+ * without a previous step, the input itself (the in-process coupling). Longer
+ * steps: a plant outside the FMU holds its outputs for the whole step, which
+ * a 1 kHz controller would see as a motor that stops and jumps (the drives'
+ * encoder-against-back-EMF monitor latches on it). So the reading goes on at
+ * the previous step's slope, the first-order extrapolation FMI 2.0 itself
+ * offers for inputs (§4.2.2 input derivatives); the encoder's slope is taken
+ * across its 16-bit wrap. */
+static double reading(const fmu_inst_t *fi, const ade_fmu_t *s, unsigned idx, unsigned i)
+{
+    const double now = fi->val[SEN0 + idx];
+    if (!s->extrapolate || !s->have_prev || i == 0U) {
+        return now;
+    }
+    double d = now - s->prev[idx];
+    if (idx % SEN_FIELDS == 0U) {
+        d = remainder(d, 65536.0);
+    }
+    return now + d * (double)i / (double)s->prev_ms;
+}
+
+static int16_t sat16(double v)
+{
+    const double r = round(v);
+    return (int16_t)(r > 32767.0 ? 32767.0 : (r < -32768.0 ? -32768.0 : r));
+}
+
+static void read_sensors(const fmu_inst_t *fi, const ade_fmu_t *s, unsigned i, ade_fmu_sensors_t *r)
 {
     for (unsigned p = 0; p < 3U; p++) {
-        const double *b = &fi->val[SEN0 + p * SEN_FIELDS];
-        r->drv_encoder[p] = (uint16_t)((long)b[0] & 0xFFFF);
-        r->str_pot[p] = (uint16_t)((long)b[1] & 0xFFFF);
-        r->str_rate[p] = (int16_t)b[2];
-        r->drv_current_ma[p] = (int16_t)b[3];
-        r->str_current_ma[p] = (int16_t)b[4];
-        r->temp_dc[p] = (int16_t)b[5];
-        r->drv_voltage_mv[p] = (int16_t)b[6];
+        const unsigned b = p * SEN_FIELDS;
+        r->drv_encoder[p] = (uint16_t)((long)round(reading(fi, s, b + 0U, i)) & 0xFFFF);
+        const double pot = round(reading(fi, s, b + 1U, i));
+        r->str_pot[p] = (uint16_t)(pot < 0.0 ? 0.0 : (pot > 65535.0 ? 65535.0 : pot));
+        r->str_rate[p] = sat16(reading(fi, s, b + 2U, i));
+        r->drv_current_ma[p] = sat16(reading(fi, s, b + 3U, i));
+        r->str_current_ma[p] = sat16(reading(fi, s, b + 4U, i));
+        r->temp_dc[p] = sat16(reading(fi, s, b + 5U, i));
+        r->drv_voltage_mv[p] = sat16(reading(fi, s, b + 6U, i));
     }
+}
+
+/* One firmware tick: the OBC's frames, SENSORS_*, SIL_TICK through the port. */
+static int tick(fmu_inst_t *fi, ade_fmu_t *s, uint32_t k, const ade_fmu_sensors_t *sens, ade_motor_t motor[],
+                char *err, size_t errlen)
+{
+    queue_flight(fi, s, k);
+    uint8_t buf[64];
+    uint32_t id = 0;
+    uint8_t len = ade_fmu_pack_sensors(s->side, sens, k, buf, &id);
+    ade_port_sil_out_t out;
+    (void)ade_port_sil_io_rx(&s->port, id, buf, len, &out);
+    len = ade_fmu_pack_tick(k, buf, &id);
+    if (!ade_port_sil_io_rx(&s->port, id, buf, len, &out)) {
+        snprintf(err, errlen, "ade.fmu: the port did not step at tick %u", (unsigned)k);
+        return -1;
+    }
+    ade_fmu_unpack_motor(s->side, out.motor_data, out.motor_len, motor);
+    return 0;
 }
 
 static int step(fmu_inst_t *fi, unsigned ms, char *err, size_t errlen)
 {
     ade_fmu_t *s = fi->state;
-    ade_fmu_sensors_t sens;
-    read_sensors(fi, &sens);
     ade_motor_t motor[ADE_AXES];
     memset(motor, 0, sizeof motor);
     const uint32_t k0 = (uint32_t)llround(fi->time_s * 1e3);
     for (unsigned i = 0; i < ms; i++) {
-        const uint32_t k = k0 + i;
-        queue_flight(fi, s, k);
-        uint8_t buf[64];
-        uint32_t id = 0;
-        uint8_t len = ade_fmu_pack_sensors(s->side, &sens, k, buf, &id);
-        ade_port_sil_out_t out;
-        (void)ade_port_sil_io_rx(&s->port, id, buf, len, &out);
-        len = ade_fmu_pack_tick(k, buf, &id);
-        if (!ade_port_sil_io_rx(&s->port, id, buf, len, &out)) {
-            snprintf(err, errlen, "ade.fmu: the port did not step at tick %u", (unsigned)k);
+        ade_fmu_sensors_t sens;
+        read_sensors(fi, s, i, &sens);
+        if (tick(fi, s, k0 + i, &sens, motor, err, errlen) != 0) {
             return -1;
         }
-        ade_fmu_unpack_motor(s->side, out.motor_data, out.motor_len, motor);
     }
+    memcpy(s->prev, &fi->val[SEN0], sizeof s->prev);
+    s->prev_ms = ms;
+    s->have_prev = true;
     write_outputs(fi, motor);
     return 0;
 }

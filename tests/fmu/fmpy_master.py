@@ -1,0 +1,109 @@
+"""fmpy_master.py - a co-simulation master (fmpy as the importer) of plant.fmu
+and two ade.fmu (ADE-L, ADE-R), wired as the SIL I/O bus wires them:
+
+  at each communication point t: the plant's SENSORS_* outputs -> each ADE's
+  sensor inputs, the OBC's command inputs due by t -> each ADE, one ADE step
+  of h, its motor outputs -> the plant, one plant step of h.
+
+That is the harness's tick order (sil/harness/harness.h: sensors at t, ADE
+step k, MOTOR of tick k applied through the plant step of tick k), so at
+h = 1 ms the coupling is the in-process one.
+"""
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+WHEELS = ["FL", "FR", "ML", "MR", "RL", "RR"]
+SIDE_WHEELS = {0: ["FL", "ML", "RL"], 1: ["FR", "MR", "RR"]}
+POSITIONS = ["front", "middle", "rear"]
+SENSOR_FIELDS = ["drv_encoder", "str_pot", "str_rate", "drv_current_ma", "str_current_ma",
+                 "temp_dc", "drv_voltage_mv"]
+AXES = ["drv_front", "drv_middle", "drv_rear", "str_front", "str_middle", "str_rear"]
+
+
+class Unit:
+    """One instantiated FMU with its value references by name."""
+
+    def __init__(self, fmu_path, name, unzipdir=None, params=None):
+        self.md = read_model_description(fmu_path)
+        self.unzipdir = unzipdir or extract(fmu_path)
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.types = {v.name: v.type for v in self.md.modelVariables}
+        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.unzipdir,
+                             modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
+        self.fmu.instantiate()
+        self.fmu.setupExperiment(startTime=0.0)
+        self.fmu.enterInitializationMode()
+        self.set(params or {})
+        self.fmu.exitInitializationMode()
+
+    def set(self, values):
+        by_type = {}
+        for k, v in values.items():
+            by_type.setdefault(self.types[k], ([], []))
+            by_type[self.types[k]][0].append(self.vr[k])
+            by_type[self.types[k]][1].append(v)
+        for t, (vrs, vals) in by_type.items():
+            {"Real": self.fmu.setReal, "Integer": self.fmu.setInteger,
+             "Boolean": self.fmu.setBoolean, "String": self.fmu.setString}[t](vrs, vals)
+
+    def vrs(self, names):
+        return [self.vr[n] for n in names]
+
+    def close(self):
+        self.fmu.terminate()
+        self.fmu.freeInstance()
+
+
+class Rover:
+    """plant.fmu + ADE-L + ADE-R; step(h) advances all three by h."""
+
+    def __init__(self, fmu_dir, rover="ivbb", seed=1):
+        self.plant = Unit(f"{fmu_dir}/plant.fmu", "plant", params={"rover": rover, "seed": seed})
+        unz = extract(f"{fmu_dir}/ade.fmu")
+        self.ade = [Unit(f"{fmu_dir}/ade.fmu", f"ade{s}", unzipdir=unz, params={"side": s}) for s in (0, 1)]
+        self.ms = 0
+        self._wire()
+
+    def _wire(self):
+        p = self.plant
+        self.sens_vr = {s: p.vrs([f"sensors_{w}.{f}" for w in SIDE_WHEELS[s] for f in SENSOR_FIELDS])
+                        for s in (0, 1)}
+        ade_sens = [f"sensors_{pos}.{f}" for pos in POSITIONS for f in SENSOR_FIELDS]
+        self.ade_sens_vr = [a.vrs(ade_sens) for a in self.ade]
+        self.motor_cur_vr = [a.vrs([f"{ax}.motor_current" for ax in AXES]) for a in self.ade]
+        self.motor_bool_vr = [a.vrs([f"{ax}.motor_{b}" for ax in AXES for b in ("dir_positive", "enable")])
+                              for a in self.ade]
+        # Plant inputs of ADE side s, axis a: drv_<wheel> for a < 3, str_<wheel> for a >= 3.
+        names = lambda s, f: [f"{'drv' if a < 3 else 'str'}_{SIDE_WHEELS[s][a % 3]}.{f}" for a in range(6)]
+        self.plant_cur_vr = [p.vrs(names(s, "current")) for s in (0, 1)]
+        self.plant_bool_vr = [[vr for pair in zip(p.vrs(names(s, "dir_positive")), p.vrs(names(s, "enable")))
+                               for vr in pair] for s in (0, 1)]
+        self.truth_names = ["truth.x", "truth.y", "truth.yaw"] + [f"truth_{w}.wheel_rate" for w in WHEELS] + \
+            [f"truth_{w}.steer_angle" for w in WHEELS]
+        self.truth_vr = p.vrs(self.truth_names)
+
+    def command(self, side, values):
+        if values:
+            self.ade[side].set(values)
+
+    @property
+    def t(self):
+        return self.ms * 1e-3
+
+    def step(self, ms):
+        h, pf = ms * 1e-3, self.plant.fmu
+        for s, a in enumerate(self.ade):
+            a.fmu.setInteger(self.ade_sens_vr[s], pf.getInteger(self.sens_vr[s]))
+        for s, a in enumerate(self.ade):
+            a.fmu.doStep(currentCommunicationPoint=self.t, communicationStepSize=h)
+            pf.setReal(self.plant_cur_vr[s], a.fmu.getReal(self.motor_cur_vr[s]))
+            pf.setBoolean(self.plant_bool_vr[s], a.fmu.getBoolean(self.motor_bool_vr[s]))
+        pf.doStep(currentCommunicationPoint=self.t, communicationStepSize=h)
+        self.ms += ms
+
+    def truth(self):
+        return dict(zip(self.truth_names, self.plant.fmu.getReal(self.truth_vr)))
+
+    def close(self):
+        for u in [self.plant] + self.ade:
+            u.close()
