@@ -30,8 +30,18 @@ void fmu_log(const comp_t *c, fmi2Status st, const char *fmt, ...)
     va_start(ap, fmt);
     vsnprintf(buf, sizeof buf, fmt, ap);
     va_end(ap);
-    c->cb.logger(c->cb.componentEnvironment, c->name, st, st == fmi2OK ? "logAll" : "logStatusError", "%s",
-                 buf);
+    /* The message is passed as the format itself (importers written in other
+     * languages often read only that argument), its own '%' doubled. */
+    char fmt_safe[2 * sizeof buf];
+    size_t k = 0;
+    for (const char *p = buf; *p != '\0' && k + 2 < sizeof fmt_safe; p++) {
+        fmt_safe[k++] = *p;
+        if (*p == '%') {
+            fmt_safe[k++] = '%';
+        }
+    }
+    fmt_safe[k] = '\0';
+    c->cb.logger(c->cb.componentEnvironment, c->name, st, st == fmi2OK ? "logAll" : "logStatusError", fmt_safe);
 }
 
 /* "file:///a/b%20c/" or "file:/a/b" -> "/a/b c" (RFC 3986 percent-decoding). */

@@ -56,9 +56,18 @@ fmu: fmu-check-fmpy
 	  scripts/fmu_pack.sh $$m $(FMU_OBJ_B)/fmu $(FMU_OUT) sil/rovers/ivbb.yaml sil/rovers/exomars.yaml || exit 1; \
 	done
 
-test-fmu: fmu
-	@scripts/run_check.sh fmu-validate $(PY) tests/fmu/validate_fmus.py $(FMU_OUT)
-	@ADE_SIL_ROOT=$(CURDIR) scripts/run_check.sh fmu-cosim $(PY) tests/fmu/cosim_m4.py --fmu $(FMU_OUT) \
-	  --sil $(ADE_SIL_BIN) --work $(B)/fmu-tests
+# Four checks, one line each in the results: fmpy validate and the refusals;
+# the fmpy master against the in-process M4 (1 ms and 10 ms); two ADE
+# instances in one process; libcosim against fmpy.
+FMU_TEST_WORK := $(B)/fmu-tests
+test-fmu: fmu $(ADE_SIL_BIN)
+	@mkdir -p $(FMU_TEST_WORK); rc=0; \
+	  scripts/run_check.sh fmu-validate $(PY) tests/fmu/validate_fmus.py $(FMU_OUT) || rc=1; \
+	  ADE_SIL_ROOT=$(CURDIR) scripts/run_check.sh fmu-cosim-m4 $(PY) tests/fmu/cosim_m4.py --fmu $(FMU_OUT) \
+	    --sil $(ADE_SIL_BIN) --work $(FMU_TEST_WORK) || rc=1; \
+	  TWIN_WORK=$(FMU_TEST_WORK) scripts/run_check.sh fmu-twins $(PY) tests/fmu/twin_check.py \
+	    $(FMU_OUT)/ade.fmu || rc=1; \
+	  scripts/run_check.sh fmu-libcosim $(PY) tests/fmu/cosim_libcosim.py $(FMU_OUT) || rc=1; \
+	  exit $$rc
 
 TEST_TARGETS += test-fmu

@@ -9,6 +9,8 @@ That is the harness's tick order (sil/harness/harness.h: sensors at t, ADE
 step k, MOTOR of tick k applied through the plant step of tick k), so at
 h = 1 ms the coupling is the in-process one.
 """
+import shutil
+
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
@@ -25,6 +27,7 @@ class Unit:
 
     def __init__(self, fmu_path, name, unzipdir=None, params=None):
         self.md = read_model_description(fmu_path)
+        self.owns_dir = unzipdir is None
         self.unzipdir = unzipdir or extract(fmu_path)
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.types = {v.name: v.type for v in self.md.modelVariables}
@@ -52,6 +55,8 @@ class Unit:
     def close(self):
         self.fmu.terminate()
         self.fmu.freeInstance()
+        if self.owns_dir:
+            shutil.rmtree(self.unzipdir, ignore_errors=True)
 
 
 class Rover:
@@ -59,7 +64,7 @@ class Rover:
 
     def __init__(self, fmu_dir, rover="ivbb", seed=1):
         self.plant = Unit(f"{fmu_dir}/plant.fmu", "plant", params={"rover": rover, "seed": seed})
-        unz = extract(f"{fmu_dir}/ade.fmu")
+        unz = self.ade_dir = extract(f"{fmu_dir}/ade.fmu")
         self.ade = [Unit(f"{fmu_dir}/ade.fmu", f"ade{s}", unzipdir=unz, params={"side": s}) for s in (0, 1)]
         self.ms = 0
         self._wire()
@@ -107,3 +112,4 @@ class Rover:
     def close(self):
         for u in [self.plant] + self.ade:
             u.close()
+        shutil.rmtree(self.ade_dir, ignore_errors=True)
