@@ -67,7 +67,7 @@ typedef struct fmu_inst {
     void *state; /* the model's */
 } fmu_inst_t;
 
-/* The one model of this shared object (plant_fmu.c, ade_fmu.c). */
+/* The one model of this shared object (plant_fmu.c, ade_fmu.c, rover_fmu.c). */
 extern const fmu_model_t fmu_model;
 
 /* Writes one table entry (name printf-style). */
@@ -76,5 +76,9 @@ void fmu_var(fmu_var_t *v, fmu_type_t type, fmu_causality_t c, const char *unit,
 
 /* A String parameter, for a model's start: "" when unset. */
 const char *fmu_str(const fmu_inst_t *fi, size_t vr);
+
+/* The rover parameter as a file: a name is resources/rovers/<name>.yaml, a
+ * value with '/' or ending in ".yaml" the path itself. -1 when empty. */
+int fmu_rover_path(const fmu_inst_t *fi, const char *rover, char *path, size_t n);
 
 #endif /* FMU_MODEL_H */

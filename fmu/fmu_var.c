@@ -24,3 +24,17 @@ const char *fmu_str(const fmu_inst_t *fi, size_t vr)
 {
     return (vr < fi->model->n_vars && fi->str[vr] != NULL) ? fi->str[vr] : "";
 }
+
+int fmu_rover_path(const fmu_inst_t *fi, const char *rover, char *path, size_t n)
+{
+    if (rover[0] == '\0') {
+        return -1;
+    }
+    const size_t len = strlen(rover);
+    if (strchr(rover, '/') != NULL || (len > 5 && strcmp(rover + len - 5, ".yaml") == 0)) {
+        snprintf(path, n, "%s", rover);
+    } else {
+        snprintf(path, n, "%s/rovers/%s.yaml", fi->resources, rover);
+    }
+    return 0;
+}

@@ -104,21 +104,6 @@ static void describe(fmu_var_t *v)
     describe_truth(v);
 }
 
-/* The rover parameter as a file: a name under resources/rovers/, else the path itself. */
-static int rover_path(const fmu_inst_t *fi, const char *rover, char *path, size_t n)
-{
-    if (rover[0] == '\0') {
-        return -1;
-    }
-    const size_t len = strlen(rover);
-    if (strchr(rover, '/') != NULL || (len > 5 && strcmp(rover + len - 5, ".yaml") == 0)) {
-        snprintf(path, n, "%s", rover);
-    } else {
-        snprintf(path, n, "%s/rovers/%s.yaml", fi->resources, rover);
-    }
-    return 0;
-}
-
 static void write_outputs(fmu_inst_t *fi)
 {
     const plant_t *p = fi->state;
@@ -152,7 +137,7 @@ static int start(fmu_inst_t *fi, char *err, size_t errlen)
 {
     char path[FMU_STR_MAX + 32], lerr[512];
     rover_model_t rover;
-    if (rover_path(fi, fmu_str(fi, P_ROVER), path, sizeof path) != 0 ||
+    if (fmu_rover_path(fi, fmu_str(fi, P_ROVER), path, sizeof path) != 0 ||
         rover_load(path, &rover, lerr, sizeof lerr) != 0) {
         snprintf(err, errlen, "plant.fmu: parameter rover \"%s\": %s", fmu_str(fi, P_ROVER),
                  fmu_str(fi, P_ROVER)[0] ? lerr : "empty");

@@ -20,14 +20,17 @@ FMU_OUT     := build/fmu
 FMPY_CCODE  := $(firstword $(wildcard $(VENV)/lib/python3*/site-packages/fmpy/c-code))
 FMU_INC     := -Ifmu -isystem $(FMPY_CCODE)
 FMU_CORE    := fmu/fmi2_cs.c fmu/fmi2_values.c fmu/fmu_var.c
-FMU_MODELS  := plant ade
+FMU_MODELS  := plant ade rover
 
 $(B)/obj/fmu/%.o: CFLAGS_X = $(HOST_CFLAGS) $(FMU_INC)
 
 FMU_CORE_OBJ  = $(call obj,$(FMU_CORE))
 FMU_plant_OBJ = $(call obj,fmu/plant_fmu.c)
 FMU_ade_OBJ   = $(call obj,fmu/ade_fmu.c fmu/ade_fmu_io.c fmu/ade_fmu_tx.c)
+FMU_rover_OBJ = $(call obj,fmu/rover_fmu.c)
 FMU_plant_LIBS = $(LIB_PLANT) $(LIB_HOSTCFG)
+FMU_rover_LIBS = $(LIB_HARNESS) $(LIB_SCENARIO) $(LIB_OBC) $(LIB_PORT) $(LIB_PLANT) $(HOSTLIB_LIBS) $(FW_LIBS)
+FMU_rover_LDLIBS = -lode $(YAML_LDLIBS) -lm -lstdc++
 FMU_ade_LIBS   = $(LIB_PORT) $(LIB_HOSTCAN) $(FW_LIBS)
 FMU_plant_LDLIBS = -lode $(YAML_LDLIBS) -lm -lstdc++
 FMU_ade_LDLIBS   = -lm

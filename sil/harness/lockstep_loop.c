@@ -41,7 +41,7 @@ static int step_plant(run_t *r, uint64_t k, uint64_t t, bool *plant_failed, char
     return 0;
 }
 
-static int one_tick(run_t *r, uint64_t k, bool *plant_failed, char *err, size_t errlen)
+int run_one_tick(run_t *r, uint64_t k, bool *plant_failed, char *err, size_t errlen)
 {
     node_transport_t *tp = r->tp;
     const node_transport_ops_t *ops = tp->ops;
@@ -93,7 +93,7 @@ harness_status_t run_ticks(run_t *r, uint64_t n_ticks, double wall0, bool *inter
             *interrupted = true;
             break;
         }
-        if (one_tick(r, k, plant_failed, err, errlen) != 0) {
+        if (run_one_tick(r, k, plant_failed, err, errlen) != 0) {
             return HARNESS_ERROR;
         }
         harness_prof_switch(PROF_OTHER);

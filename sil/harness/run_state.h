@@ -54,6 +54,10 @@ void run_record(run_t *r, double t_s);
 /* The per-tick observer's call for tick k (harness.h harness_tick_view_t). */
 void run_observe(run_t *r, uint64_t k);
 
+/* Tick k alone (harness.h's tick sequence); run_ticks calls it for every k,
+ * harness_session.c one at a time. 0, or -1 with one line in err. */
+int run_one_tick(run_t *r, uint64_t k, bool *plant_failed, char *err, size_t errlen);
+
 /* The ticks of the run, until n_ticks, an error or *opt->stop (then *interrupted). */
 harness_status_t run_ticks(run_t *r, uint64_t n_ticks, double wall0, bool *interrupted, bool *plant_failed,
                            char *err, size_t errlen);

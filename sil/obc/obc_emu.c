@@ -793,3 +793,22 @@ int obc_emu_write_events_csv(const obc_emu_t *e, FILE *fp)
     }
     return bad ? -1 : 0;
 }
+
+/* ------------------------------------------------------------------ commands from outside (rover.fmu) */
+
+/* An entry appended while the run goes on (issue 17, rover.fmu): it is then
+ * applied by obc_emu_step exactly as a script entry of that time would be,
+ * at the same place in the step. No shipped scenario calls it. */
+int obc_emu_append(obc_emu_t *e, const obc_cmd_t *c)
+{
+    if (e->n_cmds > 0 && c->at_ns < e->cmds[e->n_cmds - 1].at_ns) {
+        return -1;
+    }
+    obc_cmd_t *grown = realloc(e->cmds, (e->n_cmds + 1) * sizeof *grown);
+    if (grown == NULL) {
+        return -1;
+    }
+    e->cmds = grown;
+    e->cmds[e->n_cmds++] = *c;
+    return 0;
+}

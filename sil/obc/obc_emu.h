@@ -194,6 +194,12 @@ const obc_event_t *obc_emu_events(const obc_emu_t *emu, size_t *n);
 /** Writes the event log as CSV: header "time_s,source,event,detail". 0 or -1 (write error). */
 int obc_emu_write_events_csv(const obc_emu_t *emu, FILE *fp);
 
+/** Appends an entry to the script while the run goes on (a master that decides
+ *  the commands as it goes: rover.fmu, issue 17); obc_emu_step applies it as
+ *  any script entry, at the first step at or after c->at_ns. 0, or -1 when
+ *  c->at_ns is before the last entry's or out of memory. */
+int obc_emu_append(obc_emu_t *emu, const obc_cmd_t *c);
+
 /** ADE side (0 = L, 1 = R) and position (0 front, 1 middle, 2 rear) of a wheel (0..5). */
 uint8_t obc_wheel_side(uint32_t wheel);
 uint8_t obc_wheel_position(uint32_t wheel);
