@@ -31,15 +31,13 @@ enum { P_ROVER = 0, P_MU, P_SEED, P_LOG, IN_ENABLE, IN_MAN, IN_SPEED, IN_HEADING
 #define STAT0      (WHL0 + ROVER_WHEELS * 2)
 #define STAT_N     6 /* seq_state seq_reason node_state_L/R fault_axes_L/R */
 #define ROVER_NV   (STAT0 + STAT_N)
-#define N_MAN_IN   (IN_DISTANCE - IN_MAN + 1)
 
 typedef struct {
     scenario_t sc;
     harness_options_t opt;
     char log_dir[FMU_STR_MAX];
     harness_session_t *session;
-    double applied[N_MAN_IN]; /* manoeuvre inputs last handed to the OBC */
-    bool have_applied;
+    loco_manoeuvre_t applied; /* the manoeuvre last handed to the OBC */
     bool enabled;
     double heading, last_yaw;
 } rover_fmu_t;
@@ -220,16 +218,18 @@ static int queue_inputs(fmu_inst_t *fi, rover_fmu_t *s, uint64_t k, char *err, s
         rc |= obc_emu_append(obc, &c);
         s->enabled = en;
     }
+    /* Compared as the OBC takes it (floats): an importer's interpolation of a
+     * constant input may move it by a rounding step, which is no new command. */
     const double *in = &fi->val[IN_MAN];
-    if (memcmp(in, s->applied, sizeof s->applied) != 0) {
-        if (!(in[0] >= 0.0 && in[0] <= 6.0 && in[0] == floor(in[0]))) {
-            snprintf(err, errlen, "rover.fmu: manoeuvre %g is not one of 0..6", in[0]);
-            return -1;
-        }
+    if (!(in[0] >= 0.0 && in[0] <= 6.0 && in[0] == floor(in[0]))) {
+        snprintf(err, errlen, "rover.fmu: manoeuvre %g is not one of 0..6", in[0]);
+        return -1;
+    }
+    manoeuvre_of(in, &c.manoeuvre);
+    if (memcmp(&c.manoeuvre, &s->applied, sizeof s->applied) != 0) {
         c.kind = OBC_CMD_MANOEUVRE;
-        manoeuvre_of(in, &c.manoeuvre);
         rc |= obc_emu_append(obc, &c);
-        memcpy(s->applied, in, sizeof s->applied);
+        s->applied = c.manoeuvre;
     }
     if (rc != 0) {
         snprintf(err, errlen, "rover.fmu: the OBC refused a command at t = %.3f s", c.at_s);

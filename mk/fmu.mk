@@ -1,7 +1,8 @@
 # mk/fmu.mk — FMI 2.0 Co-Simulation units (fmu/, issue 17; README "FMUs").
 #
-#   make fmu        build/fmu/plant.fmu (the ODE rover) and build/fmu/ade.fmu
-#                   (one ADE): modelDescription.xml written by fmu-xml from the
+#   make fmu        build/fmu/plant.fmu (the ODE rover), build/fmu/ade.fmu
+#                   (one ADE), build/fmu/rover.fmu (two ADEs, the OBC's
+#                   locomotion, the plant: the SIL run): modelDescription.xml written by fmu-xml from the
 #                   model's own variable table, binaries/linux64/<model>.so,
 #                   resources/ (the shipped rover files)
 #   make test-fmu   (in make test) fmpy validate of each FMU and the Python
@@ -59,9 +60,10 @@ fmu: fmu-check-fmpy
 	  scripts/fmu_pack.sh $$m $(FMU_OBJ_B)/fmu $(FMU_OUT) sil/rovers/ivbb.yaml sil/rovers/exomars.yaml || exit 1; \
 	done
 
-# Four checks, one line each in the results: fmpy validate and the refusals;
+# Five checks, one line each in the results: fmpy validate and the refusals;
 # the fmpy master against the in-process M4 (1 ms and 10 ms); two ADE
-# instances in one process; libcosim against fmpy.
+# instances in one process; libcosim against fmpy; rover.fmu (fmpy
+# simulate) against the in-process M1, M2, M4.
 FMU_TEST_WORK := $(B)/fmu-tests
 test-fmu: fmu $(ADE_SIL_BIN)
 	@mkdir -p $(FMU_TEST_WORK); rc=0; \
@@ -71,6 +73,8 @@ test-fmu: fmu $(ADE_SIL_BIN)
 	  TWIN_WORK=$(FMU_TEST_WORK) scripts/run_check.sh fmu-twins $(PY) tests/fmu/twin_check.py \
 	    $(FMU_OUT)/ade.fmu || rc=1; \
 	  scripts/run_check.sh fmu-libcosim $(PY) tests/fmu/cosim_libcosim.py $(FMU_OUT) || rc=1; \
+	  ADE_SIL_ROOT=$(CURDIR) scripts/run_check.sh fmu-rover $(PY) tests/fmu/rover_validation.py $(FMU_OUT) \
+	    $(ADE_SIL_BIN) $(FMU_TEST_WORK) || rc=1; \
 	  exit $$rc
 
 TEST_TARGETS += test-fmu

@@ -13,7 +13,7 @@ from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, 
     fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, calloc, free
 from fmpy.validation import validate_fmu
 
-MODELS = ["plant", "ade"]
+MODELS = ["plant", "ade", "rover"]
 messages = []
 unzipped = []
 
@@ -84,7 +84,9 @@ def main():
               ("ade.fmu without resources/", bad_resources(os.path.join(d, "ade.fmu"))),
               ("plant.fmu rover=nosuch", bad_parameter(os.path.join(d, "plant.fmu"), "rover", "nosuch")),
               ("plant.fmu terrain=mars", bad_parameter(os.path.join(d, "plant.fmu"), "terrain", "mars")),
-              ("ade.fmu side=7", bad_parameter(os.path.join(d, "ade.fmu"), "side", 7))]
+              ("ade.fmu side=7", bad_parameter(os.path.join(d, "ade.fmu"), "side", 7)),
+              ("rover.fmu without resources/", bad_resources(os.path.join(d, "rover.fmu"))),
+              ("rover.fmu rover=nosuch", bad_parameter(os.path.join(d, "rover.fmu"), "rover", "nosuch"))]
     for what, (good, msg) in checks:
         print(f"fmu-validate: {what}: {'refused, logged' if good else 'NOT refused'}: {msg}")
         ok = ok and good
