@@ -41,9 +41,18 @@ enum { P_SIDE = 0, P_CMD_PERIOD, P_HB_PERIOD, P_EXTRAPOLATE, IN_OBC_MODE, IN_HB_
 static const char *const axis_names[ADE_AXES] = { "drv_front", "drv_middle", "drv_rear",
                                                   "str_front", "str_middle", "str_rear" };
 static const char *const pos_names[3] = { "front", "middle", "rear" };
-static const char *const cnt_names[CNT_N] = { "crc",     "counter_repeat", "counter_jump",     "length",
-                                              "range",   "mode",           "unknown_id",       "timeout",
-                                              "accepted", "node_state",    "stale_heartbeats", "rx_overflow",
+static const char *const cnt_names[CNT_N] = { "crc",
+                                              "counter_repeat",
+                                              "counter_jump",
+                                              "length",
+                                              "range",
+                                              "mode",
+                                              "unknown_id",
+                                              "timeout",
+                                              "accepted",
+                                              "node_state",
+                                              "stale_heartbeats",
+                                              "rx_overflow",
                                               "stale_sensor_ticks" };
 
 typedef struct {
@@ -51,9 +60,9 @@ typedef struct {
     ade_fmu_tx_t tx;
     uint8_t enabled; /* enable inputs of the previous tick, bit per axis */
     bool extrapolate;
-    bool have_prev;                    /* prev holds the readings of the previous step */
-    double prev[3 * SEN_FIELDS];       /* sensor inputs at the previous communication point */
-    unsigned prev_ms;                  /* length of the previous step */
+    bool have_prev;              /* prev holds the readings of the previous step */
+    double prev[3 * SEN_FIELDS]; /* sensor inputs at the previous communication point */
+    unsigned prev_ms;            /* length of the previous step */
     int side;
     uint32_t cmd_period_ms, hb_period_ms;
 } ade_fmu_t;
@@ -64,10 +73,11 @@ static void describe_axes(fmu_var_t *v)
         fmu_var_t *b = &v[AX0 + a * AX_FIELDS];
         const char *n = axis_names[a];
         const char *tu = a < 3U ? "rad/s" : "rad";
-        fmu_var(&b[0], FMU_INTEGER, FMU_INPUT, NULL, 0, "CMD_* Mode: 0 stop, 1 position, 2 rate", "%s.cmd_mode", n);
+        fmu_var(&b[0], FMU_INTEGER, FMU_INPUT, NULL, 0, "CMD_* Mode: 0 stop, 1 position, 2 rate",
+                "%s.cmd_mode", n);
         fmu_var(&b[1], FMU_REAL, FMU_INPUT, tu, 0, "CMD_* Target", "%s.cmd_target", n);
-        fmu_var(&b[2], FMU_REAL, FMU_INPUT, "rad/s", 0, "CMD_* RateLimit (0 = axis default)", "%s.cmd_rate_limit",
-                n);
+        fmu_var(&b[2], FMU_REAL, FMU_INPUT, "rad/s", 0, "CMD_* RateLimit (0 = axis default)",
+                "%s.cmd_rate_limit", n);
         fmu_var(&b[3], FMU_REAL, FMU_INPUT, "rad/s2", 0, "CMD_* AccelLimit (0 = axis default)",
                 "%s.cmd_accel_limit", n);
         fmu_var(&b[4], FMU_BOOLEAN, FMU_INPUT, NULL, 0, "axis enabled (NODE_CMD ENABLE / DISABLE on an edge)",
@@ -92,7 +102,8 @@ static void describe_sensors(fmu_var_t *v)
     for (unsigned p = 0; p < 3U; p++) {
         for (unsigned k = 0; k < SEN_FIELDS; k++) {
             fmu_var(&v[SEN0 + p * SEN_FIELDS + k], FMU_INTEGER, FMU_INPUT, NULL, k == 1 ? 2048 : 0,
-                    "SENSORS_* reading (raw counts, as the bus carries it)", "sensors_%s.%s", pos_names[p], f[k]);
+                    "SENSORS_* reading (raw counts, as the bus carries it)", "sensors_%s.%s", pos_names[p],
+                    f[k]);
         }
     }
 }
@@ -100,20 +111,21 @@ static void describe_sensors(fmu_var_t *v)
 static void describe(fmu_var_t *v)
 {
     fmu_var(&v[P_SIDE], FMU_INTEGER, FMU_PARAMETER, NULL, 0, "0 = ADE-L, 1 = ADE-R", "side");
-    fmu_var(&v[P_CMD_PERIOD], FMU_INTEGER, FMU_PARAMETER, NULL, 50, "repeat period of unchanged axis commands, ms",
-            "cmd_period_ms");
+    fmu_var(&v[P_CMD_PERIOD], FMU_INTEGER, FMU_PARAMETER, NULL, 50,
+            "repeat period of unchanged axis commands, ms", "cmd_period_ms");
     fmu_var(&v[P_HB_PERIOD], FMU_INTEGER, FMU_PARAMETER, NULL, 100, "OBC_HEARTBEAT period, ms",
             "heartbeat_period_ms");
     fmu_var(&v[P_EXTRAPOLATE], FMU_BOOLEAN, FMU_PARAMETER, NULL, 1,
-            "steps over 1 ms: readings extrapolated per tick from the last step's slope", "extrapolate_sensors");
-    fmu_var(&v[IN_OBC_MODE], FMU_INTEGER, FMU_INPUT, NULL, 1, "OBC_HEARTBEAT ObcMode: 0 idle, 1 active, 2 safe",
-            "obc_mode");
+            "steps over 1 ms: readings extrapolated per tick from the last step's slope",
+            "extrapolate_sensors");
+    fmu_var(&v[IN_OBC_MODE], FMU_INTEGER, FMU_INPUT, NULL, 1,
+            "OBC_HEARTBEAT ObcMode: 0 idle, 1 active, 2 safe", "obc_mode");
     fmu_var(&v[IN_HB_ON], FMU_BOOLEAN, FMU_INPUT, NULL, 1, "the OBC sends its heartbeat", "obc_heartbeat_on");
     describe_axes(v);
     describe_sensors(v);
     for (unsigned k = 0; k < CNT_N; k++) {
-        fmu_var(&v[CNT0 + k], FMU_INTEGER, FMU_OUTPUT, NULL, 0, "ADE_ERRORS / ADE_STATUS counter", "errors.%s",
-                cnt_names[k]);
+        fmu_var(&v[CNT0 + k], FMU_INTEGER, FMU_OUTPUT, NULL, 0, "ADE_ERRORS / ADE_STATUS counter",
+                "errors.%s", cnt_names[k]);
     }
 }
 
@@ -137,9 +149,18 @@ static void write_outputs(fmu_inst_t *fi, const ade_motor_t motor[ADE_AXES])
         o[8] = ade->timeout_stop[a] ? 1.0 : 0.0;
     }
     const cmd_counters_t *c = ade_counters(ade);
-    const double cnt[CNT_N] = { c->crc,      c->counter_repeat, c->counter_jump,        c->length,
-                                c->range,    c->mode,           c->unknown_id,          c->timeout,
-                                c->accepted, ade_node_state(ade), ade->stale_heartbeats, ade->rx_overflow,
+    const double cnt[CNT_N] = { c->crc,
+                                c->counter_repeat,
+                                c->counter_jump,
+                                c->length,
+                                c->range,
+                                c->mode,
+                                c->unknown_id,
+                                c->timeout,
+                                c->accepted,
+                                ade_node_state(ade),
+                                ade->stale_heartbeats,
+                                ade->rx_overflow,
                                 s->port.stale_sensor_ticks };
     memcpy(&fi->val[CNT0], cnt, sizeof cnt);
 }
@@ -148,8 +169,10 @@ static int start(fmu_inst_t *fi, char *err, size_t errlen)
 {
     const double side = fi->val[P_SIDE], cp = fi->val[P_CMD_PERIOD], hp = fi->val[P_HB_PERIOD];
     if ((side != 0.0 && side != 1.0) || !(cp >= 1.0 && cp <= 1000.0) || !(hp >= 1.0 && hp <= 1000.0)) {
-        snprintf(err, errlen, "ade.fmu: side %g (0 or 1), cmd_period_ms %g or heartbeat_period_ms %g (1..1000) "
-                              "out of range", side, cp, hp);
+        snprintf(err, errlen,
+                 "ade.fmu: side %g (0 or 1), cmd_period_ms %g or heartbeat_period_ms %g (1..1000) "
+                 "out of range",
+                 side, cp, hp);
         return -1;
     }
     ade_fmu_t *s = calloc(1, sizeof *s);

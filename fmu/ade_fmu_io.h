@@ -23,7 +23,8 @@ typedef struct {
 } ade_fmu_sensors_t;
 
 /* SENSORS_L (side 0) or SENSORS_R of tick into buf (64 bytes); returns the length, *id the frame ID. */
-uint8_t ade_fmu_pack_sensors(int side, const ade_fmu_sensors_t *s, uint32_t tick, uint8_t buf[64], uint32_t *id);
+uint8_t ade_fmu_pack_sensors(int side, const ade_fmu_sensors_t *s, uint32_t tick, uint8_t buf[64],
+                             uint32_t *id);
 
 /* SIL_TICK of tick into buf; returns the length, *id the frame ID. */
 uint8_t ade_fmu_pack_tick(uint32_t tick, uint8_t buf[64], uint32_t *id);

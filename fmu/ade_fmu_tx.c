@@ -51,7 +51,8 @@ void ade_fmu_tx_node(ade_fmu_tx_t *tx, unsigned command, unsigned axis, ade_can_
     e2e_protect(&tx->node, (uint16_t)f->id, f->data);
 }
 
-bool ade_fmu_tx_axis(ade_fmu_tx_t *tx, unsigned axis, const ade_fmu_axis_cmd_t *c, bool due, ade_can_frame_t *f)
+bool ade_fmu_tx_axis(ade_fmu_tx_t *tx, unsigned axis, const ade_fmu_axis_cmd_t *c, bool due,
+                     ade_can_frame_t *f)
 {
     const dbc_message_t *m = start(f, ADE_ID_AXIS_CMD_BASE + ADE_ID_SIDE_STRIDE * (uint32_t)tx->side + axis);
     put(m, "Mode", f->data, (double)c->mode);

@@ -37,6 +37,7 @@ void ade_fmu_tx_node(ade_fmu_tx_t *tx, unsigned command, unsigned axis, ade_can_
 
 /* CMD_* of axis when its content differs from the last one sent or when due;
  * true when *f was written. */
-bool ade_fmu_tx_axis(ade_fmu_tx_t *tx, unsigned axis, const ade_fmu_axis_cmd_t *c, bool due, ade_can_frame_t *f);
+bool ade_fmu_tx_axis(ade_fmu_tx_t *tx, unsigned axis, const ade_fmu_axis_cmd_t *c, bool due,
+                     ade_can_frame_t *f);
 
 #endif /* ADE_FMU_TX_H */

@@ -7,7 +7,7 @@
 
 #include <stdbool.h>
 
-#include "fmi2Functions.h"
+#include <fmi2Functions.h>
 #include "fmu_model.h"
 
 typedef enum { PH_INSTANTIATED = 0, PH_INIT, PH_STEP, PH_TERMINATED, PH_ERROR } phase_t;

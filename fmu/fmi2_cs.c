@@ -41,7 +41,8 @@ void fmu_log(const comp_t *c, fmi2Status st, const char *fmt, ...)
         }
     }
     fmt_safe[k] = '\0';
-    c->cb.logger(c->cb.componentEnvironment, c->name, st, st == fmi2OK ? "logAll" : "logStatusError", fmt_safe);
+    c->cb.logger(c->cb.componentEnvironment, c->name, st, st == fmi2OK ? "logAll" : "logStatusError",
+                 fmt_safe);
 }
 
 /* "file:///a/b%20c/" or "file:/a/b" -> "/a/b c" (RFC 3986 percent-decoding). */

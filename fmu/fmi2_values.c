@@ -123,7 +123,8 @@ fmi2Status fmi2SetBoolean(fmi2Component comp, const fmi2ValueReference vr[], siz
     return c != NULL ? fmi2OK : fmi2Error;
 }
 
-fmi2Status fmi2SetString(fmi2Component comp, const fmi2ValueReference vr[], size_t n, const fmi2String value[])
+fmi2Status fmi2SetString(fmi2Component comp, const fmi2ValueReference vr[], size_t n,
+                         const fmi2String value[])
 {
     comp_t *c = comp;
     for (size_t i = 0; c != NULL && i < n; i++) {

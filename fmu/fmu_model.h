@@ -31,9 +31,9 @@ typedef struct {
     char name[FMU_NAME_MAX];
     fmu_type_t type;
     fmu_causality_t causality;
-    const char *unit;        /* Real only; NULL = none */
-    double start;            /* parameters and inputs: start value; outputs: the value before start */
-    const char *start_str;   /* String parameters */
+    const char *unit;      /* Real only; NULL = none */
+    double start;          /* parameters and inputs: start value; outputs: the value before start */
+    const char *start_str; /* String parameters */
     const char *description;
 } fmu_var_t;
 
@@ -59,9 +59,9 @@ typedef struct {
 /* One instance: the values, the resource folder, the model's own state. */
 typedef struct fmu_inst {
     const fmu_model_t *model;
-    fmu_var_t *vars; /* the instance's copy of the table */
-    double *val;     /* n_vars */
-    char **str;      /* n_vars; NULL for non-strings */
+    fmu_var_t *vars;             /* the instance's copy of the table */
+    double *val;                 /* n_vars */
+    char **str;                  /* n_vars; NULL for non-strings */
     char resources[FMU_STR_MAX]; /* resources/ folder of the unzipped FMU, a plain path */
     double time_s;
     void *state; /* the model's */

@@ -14,13 +14,17 @@ static const struct {
     const char *name;
     const char *base;
 } units[] = {
-    { "A", "A=\"1\"" },         { "V", "kg=\"1\" m=\"2\" s=\"-3\" A=\"-1\"" },
-    { "m", "m=\"1\"" },         { "m/s", "m=\"1\" s=\"-1\"" },
-    { "rad", "rad=\"1\"" },     { "rad/s", "rad=\"1\" s=\"-1\"" },
+    { "A", "A=\"1\"" },
+    { "V", "kg=\"1\" m=\"2\" s=\"-3\" A=\"-1\"" },
+    { "m", "m=\"1\"" },
+    { "m/s", "m=\"1\" s=\"-1\"" },
+    { "rad", "rad=\"1\"" },
+    { "rad/s", "rad=\"1\" s=\"-1\"" },
     { "rad/s2", "rad=\"1\" s=\"-2\"" },
     { "N", "kg=\"1\" m=\"1\" s=\"-2\"" },
     { "N.m", "kg=\"1\" m=\"2\" s=\"-2\"" },
-    { "s", "s=\"1\"" },         { "degC", "K=\"1\" offset=\"273.15\"" },
+    { "s", "s=\"1\"" },
+    { "degC", "K=\"1\" offset=\"273.15\"" },
 };
 
 static bool unit_used(const fmu_var_t *v, size_t n, const char *u)
@@ -81,11 +85,14 @@ static void write_start(FILE *fp, const fmu_var_t *v)
 static void write_variable(FILE *fp, const fmu_var_t *v, size_t vr)
 {
     static const char *const caus[] = { "parameter", "input", "output" };
-    const char *var = v->causality == FMU_PARAMETER ? "fixed" : (v->type == FMU_REAL ? "continuous" : "discrete");
-    fprintf(fp, "    <!-- %zu -->\n    <ScalarVariable name=\"%s\" valueReference=\"%zu\" causality=\"%s\" "
-                "variability=\"%s\"%s",
+    const char *var =
+        v->causality == FMU_PARAMETER ? "fixed" : (v->type == FMU_REAL ? "continuous" : "discrete");
+    fprintf(fp,
+            "    <!-- %zu -->\n    <ScalarVariable name=\"%s\" valueReference=\"%zu\" causality=\"%s\" "
+            "variability=\"%s\"%s",
             vr + 1, v->name, vr, caus[v->causality], var,
-            v->causality == FMU_PARAMETER ? " initial=\"exact\"" : (v->causality == FMU_OUTPUT ? " initial=\"calculated\"" : ""));
+            v->causality == FMU_PARAMETER ? " initial=\"exact\""
+                                          : (v->causality == FMU_OUTPUT ? " initial=\"calculated\"" : ""));
     if (v->description != NULL) {
         fprintf(fp, " description=\"%s\"", v->description);
     }
@@ -118,14 +125,15 @@ static void write_structure(FILE *fp, const fmu_var_t *v, size_t n)
 
 int fmu_write_xml(const fmu_model_t *m, const fmu_var_t *vars, double stop_s, FILE *fp)
 {
-    fprintf(fp, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-                "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"%s\" guid=\"%s\"\n"
-                "  description=\"%s\" generationTool=\"ade-sil fmu-xml\" variableNamingConvention=\"flat\"\n"
-                "  numberOfEventIndicators=\"0\">\n"
-                "  <CoSimulation modelIdentifier=\"%s\" canHandleVariableCommunicationStepSize=\"true\"\n"
-                "    canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\"\n"
-                "    canGetAndSetFMUstate=\"false\" canSerializeFMUstate=\"false\"\n"
-                "    providesDirectionalDerivative=\"false\"/>\n",
+    fprintf(fp,
+            "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+            "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"%s\" guid=\"%s\"\n"
+            "  description=\"%s\" generationTool=\"ade-sil fmu-xml\" variableNamingConvention=\"flat\"\n"
+            "  numberOfEventIndicators=\"0\">\n"
+            "  <CoSimulation modelIdentifier=\"%s\" canHandleVariableCommunicationStepSize=\"true\"\n"
+            "    canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\"\n"
+            "    canGetAndSetFMUstate=\"false\" canSerializeFMUstate=\"false\"\n"
+            "    providesDirectionalDerivative=\"false\"/>\n",
             m->name, m->guid, m->description, m->name);
     write_units(fp, vars, m->n_vars);
     fprintf(fp, "  <DefaultExperiment startTime=\"0\" stopTime=\"%g\" stepSize=\"0.001\"/>\n", stop_s);

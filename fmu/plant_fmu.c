@@ -40,8 +40,8 @@ static void describe_inputs(fmu_var_t *v)
         for (int k = 0; k < 2; k++) {
             fmu_var_t *b = &v[IN0 + (w * 2 + k) * IN_FIELDS];
             const char *wn = rover_wheel_names[w];
-            fmu_var(&b[0], FMU_REAL, FMU_INPUT, "A", 0.0, "motor current command, magnitude (MOTOR_* Current)",
-                    "%s_%s.current", kinds[k], wn);
+            fmu_var(&b[0], FMU_REAL, FMU_INPUT, "A", 0.0,
+                    "motor current command, magnitude (MOTOR_* Current)", "%s_%s.current", kinds[k], wn);
             fmu_var(&b[1], FMU_BOOLEAN, FMU_INPUT, NULL, 1.0, "true = positive torque (MOTOR_* Dir)",
                     "%s_%s.dir_positive", kinds[k], wn);
             fmu_var(&b[2], FMU_BOOLEAN, FMU_INPUT, NULL, 0.0, "H-bridge on (MOTOR_* Enable)", "%s_%s.enable",
@@ -57,10 +57,12 @@ static void describe_sensors(fmu_var_t *v)
         const char *wn = rover_wheel_names[w];
         fmu_var(&b[0], FMU_INTEGER, FMU_OUTPUT, NULL, 0, "drive encoder, counts (uint16, wraps)",
                 "sensors_%s.drv_encoder", wn);
-        fmu_var(&b[1], FMU_INTEGER, FMU_OUTPUT, NULL, 0, "steering pot, ADC counts", "sensors_%s.str_pot", wn);
+        fmu_var(&b[1], FMU_INTEGER, FMU_OUTPUT, NULL, 0, "steering pot, ADC counts", "sensors_%s.str_pot",
+                wn);
         fmu_var(&b[2], FMU_INTEGER, FMU_OUTPUT, NULL, 0, "steering motor rate, counts", "sensors_%s.str_rate",
                 wn);
-        fmu_var(&b[3], FMU_INTEGER, FMU_OUTPUT, NULL, 0, "drive current, mA", "sensors_%s.drv_current_ma", wn);
+        fmu_var(&b[3], FMU_INTEGER, FMU_OUTPUT, NULL, 0, "drive current, mA", "sensors_%s.drv_current_ma",
+                wn);
         fmu_var(&b[4], FMU_INTEGER, FMU_OUTPUT, NULL, 0, "steering current, mA", "sensors_%s.str_current_ma",
                 wn);
         fmu_var(&b[5], FMU_INTEGER, FMU_OUTPUT, NULL, 0, "wheel temperature, 0.1 degC", "sensors_%s.temp_dc",
@@ -128,7 +130,7 @@ static void write_outputs(fmu_inst_t *fi)
         c[3] = t.wheel_rate_radps[w];
         c[4] = t.contact[w].normal_force_n;
     }
-    const double pose[POSE_FIELDS] = { t.time_s, t.body_pos_m[0], t.body_pos_m[1], t.body_pos_m[2],
+    const double pose[POSE_FIELDS] = { t.time_s,   t.body_pos_m[0], t.body_pos_m[1], t.body_pos_m[2],
                                        t.roll_rad, t.pitch_rad,     t.yaw_rad };
     memcpy(&v[POSE0], pose, sizeof pose);
 }

@@ -24,13 +24,30 @@
 #include "harness_session.h"
 #include "rover_load.h"
 
-enum { P_ROVER = 0, P_MU, P_SEED, P_LOG, IN_ENABLE, IN_MAN, IN_SPEED, IN_HEADING, IN_CRAB, IN_YAW_RATE, IN_ICR_X,
-       IN_ICR_Y, IN_CTRL_X, IN_CTRL_Y, IN_ROTATION, IN_DISTANCE, OUT0 };
-#define POSE_N     9 /* x y z roll pitch yaw heading cm_x cm_y */
-#define WHL0       (OUT0 + POSE_N)
-#define STAT0      (WHL0 + ROVER_WHEELS * 2)
-#define STAT_N     6 /* seq_state seq_reason node_state_L/R fault_axes_L/R */
-#define ROVER_NV   (STAT0 + STAT_N)
+enum {
+    P_ROVER = 0,
+    P_MU,
+    P_SEED,
+    P_LOG,
+    IN_ENABLE,
+    IN_MAN,
+    IN_SPEED,
+    IN_HEADING,
+    IN_CRAB,
+    IN_YAW_RATE,
+    IN_ICR_X,
+    IN_ICR_Y,
+    IN_CTRL_X,
+    IN_CTRL_Y,
+    IN_ROTATION,
+    IN_DISTANCE,
+    OUT0
+};
+#define POSE_N   9 /* x y z roll pitch yaw heading cm_x cm_y */
+#define WHL0     (OUT0 + POSE_N)
+#define STAT0    (WHL0 + ROVER_WHEELS * 2)
+#define STAT_N   6 /* seq_state seq_reason node_state_L/R fault_axes_L/R */
+#define ROVER_NV (STAT0 + STAT_N)
 
 typedef struct {
     scenario_t sc;
@@ -44,10 +61,12 @@ typedef struct {
 
 static void describe_inputs(fmu_var_t *v)
 {
-    fmu_var(&v[IN_ENABLE], FMU_BOOLEAN, FMU_INPUT, NULL, 0, "every axis enabled (NODE_CMD on an edge)", "enable");
-    fmu_var(&v[IN_MAN], FMU_INTEGER, FMU_INPUT, NULL, 0,
-            "0 stop, 1 straight, 2 ackermann, 3 generic ackermann, 4 point turn, 5 generic point turn, 6 crab",
-            "manoeuvre");
+    fmu_var(&v[IN_ENABLE], FMU_BOOLEAN, FMU_INPUT, NULL, 0, "every axis enabled (NODE_CMD on an edge)",
+            "enable");
+    fmu_var(
+        &v[IN_MAN], FMU_INTEGER, FMU_INPUT, NULL, 0,
+        "0 stop, 1 straight, 2 ackermann, 3 generic ackermann, 4 point turn, 5 generic point turn, 6 crab",
+        "manoeuvre");
     fmu_var(&v[IN_SPEED], FMU_REAL, FMU_INPUT, "m/s", 0, "speed", "speed");
     fmu_var(&v[IN_HEADING], FMU_REAL, FMU_INPUT, "rad", 0, "Ackermann virtual-wheel heading", "heading");
     fmu_var(&v[IN_CRAB], FMU_REAL, FMU_INPUT, "rad", 0, "crab angle", "crab_angle");
@@ -56,10 +75,10 @@ static void describe_inputs(fmu_var_t *v)
     fmu_var(&v[IN_ICR_Y], FMU_REAL, FMU_INPUT, "m", 0, "generic manoeuvres: ICR y", "icr_y");
     fmu_var(&v[IN_CTRL_X], FMU_REAL, FMU_INPUT, "m", 0, "generic Ackermann: control point x", "control_x");
     fmu_var(&v[IN_CTRL_Y], FMU_REAL, FMU_INPUT, "m", 0, "generic Ackermann: control point y", "control_y");
-    fmu_var(&v[IN_ROTATION], FMU_REAL, FMU_INPUT, "rad", 0, "point turns: stop after this rotation (0 = never)",
-            "rotation");
-    fmu_var(&v[IN_DISTANCE], FMU_REAL, FMU_INPUT, "m", 0, "straight, crab: stop after this distance (0 = never)",
-            "distance");
+    fmu_var(&v[IN_ROTATION], FMU_REAL, FMU_INPUT, "rad", 0,
+            "point turns: stop after this rotation (0 = never)", "rotation");
+    fmu_var(&v[IN_DISTANCE], FMU_REAL, FMU_INPUT, "m", 0,
+            "straight, crab: stop after this distance (0 = never)", "distance");
 }
 
 static void describe(fmu_var_t *v)
@@ -67,13 +86,15 @@ static void describe(fmu_var_t *v)
     fmu_var(&v[P_ROVER], FMU_STRING, FMU_PARAMETER, NULL, 0, "rover name (resources/rovers) or .yaml path",
             "rover");
     v[P_ROVER].start_str = "ivbb";
-    fmu_var(&v[P_MU], FMU_REAL, FMU_PARAMETER, NULL, 0.8, "wheel-ground Coulomb friction (flat ground)", "mu");
+    fmu_var(&v[P_MU], FMU_REAL, FMU_PARAMETER, NULL, 0.8, "wheel-ground Coulomb friction (flat ground)",
+            "mu");
     fmu_var(&v[P_SEED], FMU_INTEGER, FMU_PARAMETER, NULL, 1, "sensor-noise seed", "seed");
-    fmu_var(&v[P_LOG], FMU_STRING, FMU_PARAMETER, NULL, 0, "folder for the CAN logs and signals (empty: none)",
-            "log_dir");
+    fmu_var(&v[P_LOG], FMU_STRING, FMU_PARAMETER, NULL, 0,
+            "folder for the CAN logs and signals (empty: none)", "log_dir");
     v[P_LOG].start_str = "";
     describe_inputs(v);
-    static const char *const pose[POSE_N] = { "x", "y", "z", "roll", "pitch", "yaw", "heading_unwrapped", "cm_x", "cm_y" };
+    static const char *const pose[POSE_N] = { "x",    "y",   "z", "roll", "pitch", "yaw", "heading_unwrapped",
+                                              "cm_x", "cm_y" };
     for (int i = 0; i < POSE_N; i++) {
         fmu_var(&v[OUT0 + i], FMU_REAL, FMU_OUTPUT, i < 3 || i > 6 ? "m" : "rad", 0,
                 i == 6 ? "yaw unwrapped" : "rover pose (origin, Z-Y-X angles) or centre of mass, world", "%s",
@@ -89,8 +110,8 @@ static void describe(fmu_var_t *v)
                                             "node_state_R", "fault_axes_L", "fault_axes_R" };
     for (int i = 0; i < STAT_N; i++) {
         fmu_var(&v[STAT0 + i], FMU_INTEGER, FMU_OUTPUT, NULL, 0,
-                i < 2 ? "locomotion sequencer (sequencer.h)" : "ADE_STATUS of the ADE (axis bits for faults)", "%s",
-                st[i]);
+                i < 2 ? "locomotion sequencer (sequencer.h)" : "ADE_STATUS of the ADE (axis bits for faults)",
+                "%s", st[i]);
     }
 }
 
@@ -101,8 +122,9 @@ static void write_outputs(fmu_inst_t *fi)
     plant_truth(harness_session_plant(s->session), &t);
     s->heading += remainder(t.yaw_rad - s->last_yaw, 2.0 * M_PI);
     s->last_yaw = t.yaw_rad;
-    const double pose[POSE_N] = { t.body_pos_m[0], t.body_pos_m[1], t.body_pos_m[2], t.roll_rad, t.pitch_rad,
-                                  t.yaw_rad,       s->heading,      t.cm_pos_m[0],   t.cm_pos_m[1] };
+    const double pose[POSE_N] = { t.body_pos_m[0], t.body_pos_m[1], t.body_pos_m[2],
+                                  t.roll_rad,      t.pitch_rad,     t.yaw_rad,
+                                  s->heading,      t.cm_pos_m[0],   t.cm_pos_m[1] };
     memcpy(&fi->val[OUT0], pose, sizeof pose);
     for (int w = 0; w < ROVER_WHEELS; w++) {
         fi->val[WHL0 + 2 * w] = t.steer_angle_rad[w];
@@ -110,8 +132,10 @@ static void write_outputs(fmu_inst_t *fi)
     }
     obc_emu_t *obc = harness_session_obc(s->session);
     const obc_telemetry_t *tm = obc_emu_telemetry(obc);
-    const double st[STAT_N] = { obc_emu_seq_state(obc),  obc_emu_seq_reason(obc), tm->status[0].node_state,
-                                tm->status[1].node_state, tm->status[0].axis_fault, tm->status[1].axis_fault };
+    const double st[STAT_N] = {
+        obc_emu_seq_state(obc),   obc_emu_seq_reason(obc),  tm->status[0].node_state,
+        tm->status[1].node_state, tm->status[0].axis_fault, tm->status[1].axis_fault
+    };
     memcpy(&fi->val[STAT0], st, sizeof st);
 }
 
@@ -122,7 +146,8 @@ static int make_scenario(fmu_inst_t *fi, scenario_t *sc, char *err, size_t errle
 {
     char path[FMU_STR_MAX + 32], lerr[512];
     const char *rover = fmu_str(fi, P_ROVER);
-    if (fmu_rover_path(fi, rover, path, sizeof path) != 0 || rover_load(path, &sc->rover, lerr, sizeof lerr) != 0) {
+    if (fmu_rover_path(fi, rover, path, sizeof path) != 0 ||
+        rover_load(path, &sc->rover, lerr, sizeof lerr) != 0) {
         snprintf(err, errlen, "rover.fmu: parameter rover \"%s\": %s", rover, rover[0] ? lerr : "empty");
         return -1;
     }

@@ -29,7 +29,7 @@ ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)),
 
 # The trees whose C files are checked; tests/ is indexed (a layer including a
 # test header is a violation) but never checked itself.
-CHECKED_TREES = ("firmware", "can_db/generated", "hostlib", "plant_ode", "sil", "bench")
+CHECKED_TREES = ("firmware", "can_db/generated", "hostlib", "plant_ode", "sil", "bench", "fmu")
 INDEXED_TREES = CHECKED_TREES + ("tests",)
 
 # Folder prefix -> layer, most specific first. The generated signal tables
@@ -54,6 +54,7 @@ LAYER_DIRS = (
     ("sil/campaign/", "sil/campaign"),
     ("sil/apps/", "sil/apps"),
     ("bench/", "bench"),
+    ("fmu/", "fmu"),
     ("tests/", "tests"),
 )
 
@@ -91,6 +92,9 @@ ALLOWED = {
     # Benchmark programs stand on top of everything they measure.
     "bench": BELOW_SIL | {"sil/obc", "sil/scenario", "sil/harness", "sil/campaign", "sil/apps",
                           "bench"},
+    # FMUs (issue 17): the plant, one ADE behind its port, the whole run
+    # through the harness; beside the campaign and the apps, used by neither.
+    "fmu": BELOW_SIL | {"sil/obc", "sil/scenario", "sil/harness", "fmu"},
 }
 
 # Layer -> the Makefile variables whose -I folders it is compiled with (the
@@ -112,6 +116,7 @@ INCLUDE_VARS = {
     "sil/campaign": (("SIL_INC",), ()),
     "sil/apps": (("SIL_INC",), ()),
     "bench": (("SIL_INC",), ("bench",)),
+    "fmu": (("SIL_INC",), ("fmu",)),
 }
 
 INCLUDE_RE = re.compile(r'^\s*#\s*include\s*"([^"]+)"')

@@ -11,8 +11,8 @@ struct harness_session {
     run_t run;
 };
 
-int harness_session_open(const scenario_t *sc, const harness_options_t *opt, harness_session_t **out, char *err,
-                         size_t errlen)
+int harness_session_open(const scenario_t *sc, const harness_options_t *opt, harness_session_t **out,
+                         char *err, size_t errlen)
 {
     *out = NULL;
     harness_session_t *s = calloc(1, sizeof *s);

@@ -19,8 +19,8 @@ typedef struct harness_session harness_session_t;
 
 /* Sets the run of sc up (sc and opt must outlive the session) and records
  * the row at t = 0. 0, or -1 with one line in err (nothing to close). */
-int harness_session_open(const scenario_t *sc, const harness_options_t *opt, harness_session_t **out, char *err,
-                         size_t errlen);
+int harness_session_open(const scenario_t *sc, const harness_options_t *opt, harness_session_t **out,
+                         char *err, size_t errlen);
 
 /* The next tick. 0, or -1 with one line in err (the session must then be closed). */
 int harness_session_tick(harness_session_t *s, char *err, size_t errlen);
