@@ -14,5 +14,6 @@ cp "$objdir/$model.so" "$tree/binaries/linux64/$model.so"
 for r in "$@"; do
   cp "$r" "$tree/resources/rovers/"
 done
-(cd "$tree" && zip -q -r -X "../$model.fmu" modelDescription.xml binaries resources)
+# Python's zipfile (python3 is a dependency already), not the zip package.
+(cd "$tree" && python3 -m zipfile -c "../$model.fmu" modelDescription.xml binaries resources)
 echo "fmu: $out/$model.fmu"
