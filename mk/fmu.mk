@@ -47,6 +47,14 @@ $(B)/fmu/fmu-xml-%: $(call obj,fmu/fmu_xml_main.c fmu/fmu_xml.c) $(FMU_CORE_OBJ)
 	$(CC) -o $@ $(call obj,fmu/fmu_xml_main.c fmu/fmu_xml.c) $(FMU_CORE_OBJ) $(FMU_$*_OBJ) $(FMU_$*_LIBS) \
 	  $(FMU_$*_LDLIBS)
 
+# The CMocka test of the FMI layer: its own small model, linked with the
+# fmi2 objects of this build (tests/fmu/test_fmi2_cs.c).
+FMU_TEST_BIN := $(B)/tests/fmu/test_fmi2_cs
+$(B)/obj/tests/fmu/%.o: CFLAGS_X = $(TEST_CFLAGS) $(FMU_INC)
+$(FMU_TEST_BIN): $(B)/obj/tests/fmu/test_fmi2_cs.o $(FMU_CORE_OBJ) $(call obj,fmu/fmu_xml.c)
+	@mkdir -p $(@D)
+	$(CC) $(EXTRA_CFLAGS) -o $@ $^ $(LDFLAGS) -lcmocka -lm
+
 .PHONY: fmu fmu-objs fmu-check-fmpy test-fmu
 fmu-objs: $(foreach m,$(FMU_MODELS),$(B)/fmu/$(m).so $(B)/fmu/fmu-xml-$(m))
 
@@ -60,13 +68,14 @@ fmu: fmu-check-fmpy
 	  scripts/fmu_pack.sh $$m $(FMU_OBJ_B)/fmu $(FMU_OUT) sil/rovers/ivbb.yaml sil/rovers/exomars.yaml || exit 1; \
 	done
 
-# Five checks, one line each in the results: fmpy validate and the refusals;
+# The CMocka test of the FMI layer, then five checks, one line each in the results: fmpy validate and the refusals;
 # the fmpy master against the in-process M4 (1 ms and 10 ms); two ADE
 # instances in one process; libcosim against fmpy; rover.fmu (fmpy
 # simulate) against the in-process M1, M2, M4.
 FMU_TEST_WORK := $(B)/fmu-tests
-test-fmu: fmu $(ADE_SIL_BIN)
+test-fmu: fmu $(ADE_SIL_BIN) $(FMU_TEST_BIN)
 	@mkdir -p $(FMU_TEST_WORK); rc=0; \
+	  scripts/run_tests.sh fmu $(FMU_TEST_BIN) || rc=1; \
 	  scripts/run_check.sh fmu-validate $(PY) tests/fmu/validate_fmus.py $(FMU_OUT) || rc=1; \
 	  ADE_SIL_ROOT=$(CURDIR) scripts/run_check.sh fmu-cosim-m4 $(PY) tests/fmu/cosim_m4.py --fmu $(FMU_OUT) \
 	    --sil $(ADE_SIL_BIN) --work $(FMU_TEST_WORK) || rc=1; \

@@ -9,7 +9,9 @@ The scenario's commands become the FMU's input signal (step changes at the
 commands' times, degrees to radians as the script parser converts them); the
 figures are computed from the FMU's 10 ms outputs as sil/scenario/expect.c
 computes them from the run's rows (path length, unwrapped heading
-difference, algebraic least-squares circle of the window).
+difference, algebraic least-squares circle of the window). The run's logs
+(log_dir: flight.log, io.log, signals.csv) must also be byte-identical to the
+in-process run's.
 Usage: rover_validation.py FMU_DIR ADE_SIL WORK
 """
 import json
@@ -86,6 +88,17 @@ def figure(kind, t, x, y, heading, window):
     return fit_circle(x[i0:i1 + 1], y[i0:i1 + 1])
 
 
+def same_logs(name, a, b):
+    """rover.fmu's log_dir against the in-process run's outputs, byte for byte."""
+    ok = True
+    for f in ("flight.log", "io.log", "signals.csv"):
+        with open(os.path.join(a, f), "rb") as fa, open(os.path.join(b, f), "rb") as fb:
+            same = fa.read() == fb.read()
+        print(f"fmu-rover: {name}: {f} {'byte-identical to' if same else 'DIFFERS from'} the in-process run's")
+        ok = ok and same
+    return ok
+
+
 def check(name, fmu_dir, sil, work):
     path = f"sil/scenarios/validation/{name}.yaml"
     with open(path) as fp:
@@ -95,10 +108,12 @@ def check(name, fmu_dir, sil, work):
     with open(os.path.join(out, "summary.json")) as fp:
         summary = json.load(fp)
     end = float(sc["duration_s"])
+    logs = os.path.join(work, f"{name}-rover-fmu")
     r = simulate_fmu(os.path.join(fmu_dir, "rover.fmu"), stop_time=end, step_size=0.001, output_interval=0.01,
-                     input=input_signal(sc["commands"], end), start_values={"rover": sc["rover"], "seed": sc["seed"]},
+                     input=input_signal(sc["commands"], end),
+                     start_values={"rover": sc["rover"], "seed": sc["seed"], "log_dir": logs},
                      output=["x", "y", "heading_unwrapped"])
-    ok = True
+    ok = same_logs(summary["name"], out, logs)
     for e in summary["expectations"]:
         if e["kind"] not in KINDS:
             continue
