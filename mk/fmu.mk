@@ -2,11 +2,13 @@
 #
 #   make fmu        build/fmu/plant.fmu (the ODE rover), build/fmu/ade.fmu
 #                   (one ADE), build/fmu/rover.fmu (two ADEs, the OBC's
-#                   locomotion, the plant: the SIL run): modelDescription.xml written by fmu-xml from the
-#                   model's own variable table, binaries/linux64/<model>.so,
+#                   locomotion, the plant: the SIL run), each with its
+#                   modelDescription.xml (written by fmu-xml from the model's
+#                   own variable table), binaries/linux64/<model>.so and
 #                   resources/ (the shipped rover files)
-#   make test-fmu   (in make test) fmpy validate of each FMU and the Python
-#                   masters of tests/fmu/ (fmpy and libcosimpy importers)
+#   make test-fmu   (in make test) the CMocka test of the FMI layer, fmpy
+#                   validate of each FMU and the Python masters of tests/fmu/
+#                   (fmpy and libcosimpy importers)
 #
 # An FMU is a shared object, so everything in it is compiled with -fPIC in a
 # build of its own: this Makefile re-entered with B=$(FMU_OBJ_B) (as unit-san
@@ -68,10 +70,10 @@ fmu: fmu-check-fmpy
 	  scripts/fmu_pack.sh $$m $(FMU_OBJ_B)/fmu $(FMU_OUT) sil/rovers/ivbb.yaml sil/rovers/exomars.yaml || exit 1; \
 	done
 
-# The CMocka test of the FMI layer, then five checks, one line each in the results: fmpy validate and the refusals;
-# the fmpy master against the in-process M4 (1 ms and 10 ms); two ADE
-# instances in one process; libcosim against fmpy; rover.fmu (fmpy
-# simulate) against the in-process M1, M2, M4.
+# The CMocka test of the FMI layer, then five checks, one line each in the
+# results: fmpy validate and the refusals; the fmpy master against the
+# in-process M4 (1 ms and 10 ms); two ADE instances in one process; libcosim
+# against fmpy; rover.fmu (fmpy simulate) against the in-process M1, M2, M4.
 FMU_TEST_WORK := $(B)/fmu-tests
 test-fmu: fmu $(ADE_SIL_BIN) $(FMU_TEST_BIN)
 	@mkdir -p $(FMU_TEST_WORK); rc=0; \
