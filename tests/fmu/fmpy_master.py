@@ -12,7 +12,7 @@ h = 1 ms the coupling is the in-process one.
 import shutil
 
 from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi2 import FMU2Slave, fmi2Boolean, fmi2Integer, fmi2Real, fmi2ValueReference
 
 WHEELS = ["FL", "FR", "ML", "MR", "RL", "RR"]
 SIDE_WHEELS = {0: ["FL", "ML", "RL"], 1: ["FR", "MR", "RR"]}
@@ -59,6 +59,28 @@ class Unit:
             shutil.rmtree(self.unzipdir, ignore_errors=True)
 
 
+class Link:
+    """Output values of one unit to inputs of another through one buffer,
+    built once (fmpy's getX/setX build their arrays on every call; a 110 s run
+    at 1 ms makes a million of these transfers)."""
+
+    KINDS = {"Real": (fmi2Real, "Real"), "Integer": (fmi2Integer, "Integer"), "Boolean": (fmi2Boolean, "Boolean")}
+
+    def __init__(self, src, src_vrs, dst, dst_vrs, kind):
+        ctype, name = self.KINDS[kind]
+        n = len(src_vrs)
+        self.n, self.src, self.dst = n, src.fmu, dst.fmu
+        self.svr = (fmi2ValueReference * n)(*src_vrs)
+        self.dvr = (fmi2ValueReference * n)(*dst_vrs)
+        self.buf = (ctype * n)()
+        self.get = getattr(self.src, f"fmi2Get{name}")
+        self.put = getattr(self.dst, f"fmi2Set{name}")
+
+    def move(self):
+        self.get(self.src.component, self.svr, self.n, self.buf)
+        self.put(self.dst.component, self.dvr, self.n, self.buf)
+
+
 class Rover:
     """plant.fmu + ADE-L + ADE-R; step(h) advances all three by h."""
 
@@ -71,18 +93,18 @@ class Rover:
 
     def _wire(self):
         p = self.plant
-        self.sens_vr = {s: p.vrs([f"sensors_{w}.{f}" for w in SIDE_WHEELS[s] for f in SENSOR_FIELDS])
-                        for s in (0, 1)}
         ade_sens = [f"sensors_{pos}.{f}" for pos in POSITIONS for f in SENSOR_FIELDS]
-        self.ade_sens_vr = [a.vrs(ade_sens) for a in self.ade]
-        self.motor_cur_vr = [a.vrs([f"{ax}.motor_current" for ax in AXES]) for a in self.ade]
-        self.motor_bool_vr = [a.vrs([f"{ax}.motor_{b}" for ax in AXES for b in ("dir_positive", "enable")])
-                              for a in self.ade]
         # Plant inputs of ADE side s, axis a: drv_<wheel> for a < 3, str_<wheel> for a >= 3.
         names = lambda s, f: [f"{'drv' if a < 3 else 'str'}_{SIDE_WHEELS[s][a % 3]}.{f}" for a in range(6)]
-        self.plant_cur_vr = [p.vrs(names(s, "current")) for s in (0, 1)]
-        self.plant_bool_vr = [[vr for pair in zip(p.vrs(names(s, "dir_positive")), p.vrs(names(s, "enable")))
-                               for vr in pair] for s in (0, 1)]
+        self.sensors, self.motors = [], []
+        for s, a in enumerate(self.ade):
+            sens = p.vrs([f"sensors_{w}.{f}" for w in SIDE_WHEELS[s] for f in SENSOR_FIELDS])
+            self.sensors.append(Link(p, sens, a, a.vrs(ade_sens), "Integer"))
+            self.motors.append([
+                Link(a, a.vrs([f"{ax}.motor_current" for ax in AXES]), p, p.vrs(names(s, "current")), "Real"),
+                Link(a, a.vrs([f"{ax}.motor_dir_positive" for ax in AXES]), p, p.vrs(names(s, "dir_positive")),
+                     "Boolean"),
+                Link(a, a.vrs([f"{ax}.motor_enable" for ax in AXES]), p, p.vrs(names(s, "enable")), "Boolean")])
         self.truth_names = ["truth.x", "truth.y", "truth.yaw"] + [f"truth_{w}.wheel_rate" for w in WHEELS] + \
             [f"truth_{w}.steer_angle" for w in WHEELS]
         self.truth_vr = p.vrs(self.truth_names)
@@ -97,12 +119,12 @@ class Rover:
 
     def step(self, ms):
         h, pf = ms * 1e-3, self.plant.fmu
-        for s, a in enumerate(self.ade):
-            a.fmu.setInteger(self.ade_sens_vr[s], pf.getInteger(self.sens_vr[s]))
+        for link in self.sensors:
+            link.move()
         for s, a in enumerate(self.ade):
             a.fmu.doStep(currentCommunicationPoint=self.t, communicationStepSize=h)
-            pf.setReal(self.plant_cur_vr[s], a.fmu.getReal(self.motor_cur_vr[s]))
-            pf.setBoolean(self.plant_bool_vr[s], a.fmu.getBoolean(self.motor_bool_vr[s]))
+            for link in self.motors[s]:
+                link.move()
         pf.doStep(currentCommunicationPoint=self.t, communicationStepSize=h)
         self.ms += ms
 
