@@ -15,6 +15,7 @@
 #include "campaign_run.h"
 #include "campaign_sha256.h"
 #include "campaign_shard.h"
+#include "campaign_slurm.h"
 #include "cli_num.h"
 #include "cli_opt.h"
 
@@ -30,6 +31,8 @@ void campaign_usage(FILE *fp)
 {
     fputs("usage: ade-sil campaign <campaign.yaml> [--jobs N] [--out DIR] [--seeds N]\n"
           "                        [--only CLASS,...] [--shard K/N] [--keep-unsafe] [--help]\n"
+          "       ade-sil campaign <campaign.yaml> --slurm [--tasks N] [--partition P] [--time T]\n"
+          "                        [--jobs N] [--out DIR] [--seeds N] [--only CLASS,...] [--dry-run] [--resume]\n"
           "       ade-sil campaign merge DIR... [--out DIR]   (see ade-sil campaign merge --help)\n"
           "\n"
           "Runs every episode of a fault campaign (fault classes x manoeuvres x seeds,\n"
@@ -45,6 +48,17 @@ void campaign_usage(FILE *fp)
           "                 episode's record) instead of the reports, for ade-sil campaign merge\n"
           "  --keep-unsafe  re-run each unsafe episode with full logs into\n"
           "                 DIR/unsafe/<class>-<manoeuvre>-<seed>/\n"
+          "  --slurm        run it on a Slurm cluster instead: writes DIR/slurm/array.sh (a job\n"
+          "                 array, task K runs --shard K/N into DIR/shards/K) and DIR/slurm/merge.sh\n"
+          "                 (ade-sil campaign merge into DIR), submits both with sbatch, the merge\n"
+          "                 with --dependency=afterok on the array, and prints the job ids.\n"
+          "                 DIR must be on a file system every node sees at the same path.\n"
+          "  --tasks N      array tasks = shards (default 4, at most the episodes)\n"
+          "  --partition P  --time T   passed to sbatch (default: the cluster's)\n"
+          "                 (--jobs N: workers and CPUs of each task, default 1)\n"
+          "  --dry-run      only write the scripts\n"
+          "  --resume       submit only the shards whose DIR/shards/K/shard.txt is missing or\n"
+          "                 incomplete, and a new merge\n"
           "Exit status: 0 every episode safe; 1 an episode unsafe; 2 bad usage, a bad\n"
           "campaign file (file:line:column) or an episode that could not run; 130\n"
           "interrupted. The CSV is the same whatever --jobs.\n",
@@ -60,9 +74,26 @@ typedef struct {
     uint64_t seeds;   /* 0: the file's count */
     bool keep;        /* --keep-unsafe */
     uint32_t k, n;    /* --shard K/N; n == 0: the whole campaign */
+    bool slurm;       /* --slurm: the rest of the campaign_slurm_args_t below */
+    bool jobs_given;
+    campaign_slurm_args_t sl;
+    bool sl_only;     /* an option that only --slurm takes was given */
 } campaign_args_t;
 
-enum { O_JOBS = 256, O_SEEDS, O_OUT, O_ONLY, O_KEEP_UNSAFE, O_SHARD };
+enum {
+    O_JOBS = 256,
+    O_SEEDS,
+    O_OUT,
+    O_ONLY,
+    O_KEEP_UNSAFE,
+    O_SHARD,
+    O_SLURM,
+    O_TASKS,
+    O_PARTITION,
+    O_TIME,
+    O_DRY_RUN,
+    O_RESUME
+};
 
 static const struct option CAMPAIGN_OPTS[] = {
     { "jobs", required_argument, NULL, O_JOBS },
@@ -71,6 +102,12 @@ static const struct option CAMPAIGN_OPTS[] = {
     { "only", required_argument, NULL, O_ONLY },
     { "keep-unsafe", no_argument, NULL, O_KEEP_UNSAFE },
     { "shard", required_argument, NULL, O_SHARD },
+    { "slurm", no_argument, NULL, O_SLURM },
+    { "tasks", required_argument, NULL, O_TASKS },
+    { "partition", required_argument, NULL, O_PARTITION },
+    { "time", required_argument, NULL, O_TIME },
+    { "dry-run", no_argument, NULL, O_DRY_RUN },
+    { "resume", no_argument, NULL, O_RESUME },
     { "help", no_argument, NULL, 'h' },
     { NULL, 0, NULL, 0 },
 };
@@ -86,13 +123,48 @@ static int take_shard(campaign_args_t *a, const char *arg)
     return 0;
 }
 
+/* An option only --slurm takes into a; 0, or -1 after the one-line message. */
+static int take_slurm_option(campaign_args_t *a, int c, const char *arg)
+{
+    uint64_t tasks = 0;
+    a->sl_only = true;
+    switch (c) {
+    case O_TASKS:
+        if (cli_num_u64("ade-sil", "--tasks", arg, 1, CAMPAIGN_SLURM_TASKS_MAX, &tasks) != 0) {
+            return -1;
+        }
+        a->sl.tasks = (uint32_t)tasks;
+        return 0;
+    case O_PARTITION:
+        a->sl.partition = arg;
+        return 0;
+    case O_TIME:
+        a->sl.time = arg;
+        return 0;
+    case O_DRY_RUN:
+        a->sl.dry_run = true;
+        return 0;
+    case O_RESUME:
+    default: /* the caller gives only the options above */
+        a->sl.resume = true;
+        return 0;
+    }
+}
+
 /* One option or operand into ctx (a campaign_args_t); 0, or -1 after the one-line message. */
 static int take_option(void *ctx, int c, const char *arg)
 {
     campaign_args_t *a = ctx;
+    if (c >= O_TASKS && c <= O_RESUME) {
+        return take_slurm_option(a, c, arg);
+    }
     switch (c) {
     case O_JOBS:
+        a->jobs_given = true;
         return cli_num_u64("ade-sil", "--jobs", arg, 1, 256, &a->jobs);
+    case O_SLURM:
+        a->slurm = true;
+        return 0;
     case O_SEEDS:
         return cli_num_u64("ade-sil", "--seeds", arg, 1, 10000, &a->seeds);
     case O_OUT:
@@ -119,6 +191,25 @@ static int take_option(void *ctx, int c, const char *arg)
     }
 }
 
+/* --slurm with what it runs in every task; -1 after the message for a mix that cannot be. */
+static int check_slurm_args(campaign_args_t *a)
+{
+    if (a->sl_only && !a->slurm) {
+        fprintf(stderr, "ade-sil: --tasks, --partition, --time, --dry-run and --resume go with --slurm\n");
+        return -1;
+    }
+    if (a->slurm && (a->n || a->keep)) {
+        fprintf(stderr, "ade-sil: --slurm makes the shards itself and takes neither --shard nor --keep-unsafe\n");
+        return -1;
+    }
+    a->sl.file = a->file;
+    a->sl.out = a->out;
+    a->sl.only = a->only;
+    a->sl.seeds = a->seeds;
+    a->sl.jobs = a->jobs_given ? (unsigned)a->jobs : 1u;
+    return 0;
+}
+
 /* argv[0] is "campaign". 0 ready to run, 1 --help printed, -1 bad usage (message printed). */
 static int parse_campaign_args(int argc, char **argv, campaign_args_t *a)
 {
@@ -135,6 +226,9 @@ static int parse_campaign_args(int argc, char **argv, campaign_args_t *a)
     }
     if (!a->file) {
         fprintf(stderr, "ade-sil: campaign needs a campaign file (try ade-sil campaign --help)\n");
+        return -1;
+    }
+    if (check_slurm_args(a) != 0) {
         return -1;
     }
     if (a->jobs == 0) {
@@ -270,10 +364,9 @@ static int shard_start(const campaign_t *c, const campaign_args_t *a, shard_run_
         return -1;
     }
     s->n_idx = campaign_shard_indices(total, a->k, a->n, s->idx);
-    snprintf(s->id.version, sizeof s->id.version, "%s", campaign_shard_version());
-    snprintf(s->id.only, sizeof s->id.only, "%s", a->only ? a->only : "");
-    s->id.k = a->k;
-    s->id.n = a->n;
+    char sha256[CAMPAIGN_SHA256_HEX];
+    memcpy(sha256, s->id.sha256, sizeof sha256);
+    campaign_shard_id_make(&s->id, sha256, a->only, a->k, a->n);
     s->id.jobs = (unsigned)a->jobs;
     s->fp = campaign_shard_begin(a->out, c, &s->id, err, sizeof err);
     if (!s->fp) {
@@ -376,6 +469,12 @@ int campaign_main(int argc, char **argv)
     campaign_t *c = load_campaign(&a);
     if (!c) {
         return 2;
+    }
+    if (a.slurm) {
+        const int sl = campaign_slurm_main(c, &a.sl);
+        campaign_free(c);
+        free(c);
+        return sl;
     }
     campaign_result_t *res = calloc(campaign_episode_count(c), sizeof *res);
     int code = 2;

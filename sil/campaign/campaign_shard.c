@@ -286,16 +286,19 @@ bool campaign_shard_get_episode(char *cols, campaign_result_t *r)
     return next == NULL;
 }
 
-FILE *campaign_shard_begin(const char *dir, const campaign_t *c, const campaign_shard_id_t *id, char *err,
-                           size_t errlen)
+void campaign_shard_id_make(campaign_shard_id_t *id, const char *sha256, const char *only, uint32_t k,
+                            uint32_t n)
 {
-    char path[1100];
-    snprintf(path, sizeof path, "%s/%s", dir, CAMPAIGN_SHARD_FILE);
-    FILE *fp = out_dir_create(dir) == 0 ? fopen(path, "w") : NULL;
-    if (!fp) {
-        snprintf(err, errlen, "%s: %s", path, strerror(errno));
-        return NULL;
-    }
+    memset(id, 0, sizeof *id);
+    snprintf(id->version, sizeof id->version, "%s", campaign_shard_version());
+    snprintf(id->sha256, sizeof id->sha256, "%s", sha256);
+    snprintf(id->only, sizeof id->only, "%s", only ? only : "");
+    id->k = k;
+    id->n = n;
+}
+
+void campaign_shard_put_identity(FILE *fp, const campaign_t *c, const campaign_shard_id_t *id)
+{
     fprintf(fp, "format\t%s\nversion\t", CAMPAIGN_SHARD_FORMAT);
     campaign_shard_put_text(fp, id->version);
     fprintf(fp, "\nsha256\t%s\nfile\t", id->sha256);
@@ -320,6 +323,19 @@ FILE *campaign_shard_begin(const char *dir, const campaign_t *c, const campaign_
     fputs("fields\t", fp);
     campaign_shard_put_field_names(fp);
     fputc('\n', fp);
+}
+
+FILE *campaign_shard_begin(const char *dir, const campaign_t *c, const campaign_shard_id_t *id, char *err,
+                           size_t errlen)
+{
+    char path[1100];
+    snprintf(path, sizeof path, "%s/%s", dir, CAMPAIGN_SHARD_FILE);
+    FILE *fp = out_dir_create(dir) == 0 ? fopen(path, "w") : NULL;
+    if (!fp) {
+        snprintf(err, errlen, "%s: %s", path, strerror(errno));
+        return NULL;
+    }
+    campaign_shard_put_identity(fp, c, id);
     fflush(fp); /* a shard killed now is still recognisable as this campaign's */
     return fp;
 }

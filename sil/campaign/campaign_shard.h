@@ -75,6 +75,15 @@ size_t campaign_shard_indices(size_t total, uint32_t k, uint32_t n, size_t *out)
 /* The program's identity in shard files: "ade-sil VERSION", the text of ade-sil --version. */
 const char *campaign_shard_version(void);
 
+/* The identity of shard k of n of the campaign file whose digest is sha256 (--only text, or NULL), for
+ * this program's version; jobs, wall time and episodes are left 0. */
+void campaign_shard_id_make(campaign_shard_id_t *id, const char *sha256, const char *only, uint32_t k,
+                            uint32_t n);
+
+/* The identity block (format .. fields lines) of the shard file: what campaign_shard_begin writes first,
+ * and what a resubmission compares an existing shard file with (campaign_slurm.h). */
+void campaign_shard_put_identity(FILE *fp, const campaign_t *c, const campaign_shard_id_t *id);
+
 /* Creates dir and dir/shard.txt, writes the identity block and flushes it; NULL after the message. */
 FILE *campaign_shard_begin(const char *dir, const campaign_t *c, const campaign_shard_id_t *id, char *err,
                            size_t errlen);
