@@ -15,6 +15,8 @@ DEB_PACKAGES=(
   python3 python3-venv
   # issue 21, installable: make deb (dpkg-shlibdeps, dpkg-deb, fakeroot, lintian), make test-install (strace)
   dpkg-dev fakeroot lintian strace
+  # campaigns on Slurm (make test-slurm starts a single-node cluster of its own)
+  slurm-wlm munge
 )
 
 SUDO=""
