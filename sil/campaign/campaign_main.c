@@ -32,7 +32,8 @@ void campaign_usage(FILE *fp)
     fputs("usage: ade-sil campaign <campaign.yaml> [--jobs N] [--out DIR] [--seeds N]\n"
           "                        [--only CLASS,...] [--shard K/N] [--keep-unsafe] [--help]\n"
           "       ade-sil campaign <campaign.yaml> --slurm [--tasks N] [--partition P] [--time T]\n"
-          "                        [--jobs N] [--out DIR] [--seeds N] [--only CLASS,...] [--dry-run] [--resume]\n"
+          "                        [--jobs N] [--out DIR] [--seeds N] [--only CLASS,...]\n"
+          "                        [--dry-run] [--resume]\n"
           "       ade-sil campaign merge DIR... [--out DIR]   (see ade-sil campaign merge --help)\n"
           "\n"
           "Runs every episode of a fault campaign (fault classes x manoeuvres x seeds,\n"
@@ -61,7 +62,8 @@ void campaign_usage(FILE *fp)
           "                 incomplete, and a new merge\n"
           "Exit status: 0 every episode safe; 1 an episode unsafe; 2 bad usage, a bad\n"
           "campaign file (file:line:column) or an episode that could not run; 130\n"
-          "interrupted. The CSV is the same whatever --jobs.\n",
+          "interrupted. The CSV is the same whatever --jobs. With --slurm: 0 scripts written\n"
+          "and (unless --dry-run) submitted, 2 bad usage or sbatch missing or failing.\n",
           fp);
 }
 
@@ -77,7 +79,7 @@ typedef struct {
     bool slurm;       /* --slurm: the rest of the campaign_slurm_args_t below */
     bool jobs_given;
     campaign_slurm_args_t sl;
-    bool sl_only;     /* an option that only --slurm takes was given */
+    bool sl_only; /* an option that only --slurm takes was given */
 } campaign_args_t;
 
 enum {
@@ -199,7 +201,8 @@ static int check_slurm_args(campaign_args_t *a)
         return -1;
     }
     if (a->slurm && (a->n || a->keep)) {
-        fprintf(stderr, "ade-sil: --slurm makes the shards itself and takes neither --shard nor --keep-unsafe\n");
+        fprintf(stderr,
+                "ade-sil: --slurm makes the shards itself and takes neither --shard nor --keep-unsafe\n");
         return -1;
     }
     a->sl.file = a->file;

@@ -229,9 +229,9 @@ int campaign_slurm_array_spec(const uint32_t *ks, size_t n, char *buf, size_t le
         while (j + 1u < n && ks[j + 1u] == ks[j] + 1u) {
             j++;
         }
-        const int w = j == i ? snprintf(buf + used, len - used, "%s%" PRIu32, i ? "," : "", ks[i])
-                             : snprintf(buf + used, len - used, "%s%" PRIu32 "-%" PRIu32, i ? "," : "",
-                                        ks[i], ks[j]);
+        const int w =
+            j == i ? snprintf(buf + used, len - used, "%s%" PRIu32, i ? "," : "", ks[i])
+                   : snprintf(buf + used, len - used, "%s%" PRIu32 "-%" PRIu32, i ? "," : "", ks[i], ks[j]);
         if (w < 0 || (size_t)w >= len - used) {
             buf[0] = '\0';
             return -1;

@@ -63,8 +63,8 @@ static int make_plan(const campaign_t *c, const campaign_slurm_args_t *a, slurm_
         return -1;
     }
     const char *root = getenv("ADE_SIL_ROOT");
-    *p = (campaign_slurm_plan_t){ ps->exe,   ps->cwd, a->file,  ps->out, a->only, a->partition,
-                                  a->time,   NULL,    a->seeds, a->jobs, tasks };
+    *p = (campaign_slurm_plan_t){ ps->exe, ps->cwd, a->file,  ps->out, a->only, a->partition,
+                                  a->time, NULL,    a->seeds, a->jobs, tasks };
     if (root && *root) {
         p->root = root;
     }
