@@ -3,6 +3,7 @@
 #   make bench       every figure of bench/README.md: one table on stdout and
 #                    bench/results.json (figure, value, unit, goal, met)
 #   make bench-fw    only the firmware instruction counts (callgrind)
+#   make bench-campaign  only the campaign throughput and the --jobs 2 speed-up (issue 18)
 #
 # Programs (host code, HOST_CFLAGS):
 #   build/bench/ade-sil-rec  ade-sil with ade_step and loco_seq_step wrapped by
@@ -41,3 +42,8 @@ bench: deps
 
 bench-fw: bench-build
 	@ADE_SIL_ROOT=$(CURDIR) PY=$(PY) B=$(B) scripts/bench.sh --only fw
+
+# Campaign throughput (issue 18): episodes per core-second, speed-up of --jobs 2 over --jobs 1.
+.PHONY: bench-campaign
+bench-campaign: $$(ADE_SIL_BIN)
+	@ADE_SIL_ROOT=$(CURDIR) PY=$(PY) B=$(B) scripts/bench.sh --only campaign

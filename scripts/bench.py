@@ -2,7 +2,7 @@
 """bench.py — every figure of `make bench` (bench/README.md): one table on
 stdout and bench/results.json (figure, value, unit, goal, met).
 
-    scripts/bench.py [--runs N] [--only sil|vcan|fw|size|bus] [--out FILE]
+    scripts/bench.py [--runs N] [--only sil|vcan|fw|size|bus|campaign] [--out FILE]
 
 Run through scripts/bench.sh (make bench), which sets B (build folder), PY and
 ADE_SIL_ROOT. Figures:
@@ -22,6 +22,10 @@ ADE_SIL_ROOT. Figures:
           microVM runs of make test-vcan (when present)
   bus     flight-bus load: worst case from the DBC (scripts/busload.py) and
           measured over M1 (the harness's bit-timing model).
+  campaign  fault-campaign throughput (ade-sil campaign, the shipped
+          fault_tolerance.yaml with one seed: 87 episodes), episodes per
+          core-second at --jobs 1 and --jobs 2, and the speed-up of --jobs 2
+          over --jobs 1 (goal >= 1.8), medians of N alternated runs.
 
 The multi-process lockstep over vcan (microVM) is reported as not measured
 unless the harness offers that transport (see bench/README.md).
@@ -489,6 +493,51 @@ def bench_bus(m1_out):
                                                                         s["simulated_s"]))
 
 
+CAMPAIGN = "sil/campaigns/fault_tolerance.yaml"
+
+
+def campaign_run(jobs):
+    """One ade-sil campaign run of CAMPAIGN with one seed; (episodes, wall_s, cpu_s)."""
+    out = os.path.join(WORK, "campaign-j%d" % jobs)
+    shutil.rmtree(out, ignore_errors=True)
+    clock = CpuClock()
+    rc, _, err, wall, _ = run([ADE_SIL, "campaign", CAMPAIGN, "--seeds", "1", "--jobs", str(jobs), "--out", out],
+                              check=False)
+    cpu = clock.lap()
+    if rc not in (0, 1):
+        raise SystemExit("bench: ade-sil campaign --jobs %d failed (exit %d):\n%s" % (jobs, rc, err))
+    with open(os.path.join(out, "campaign.json")) as f:
+        episodes = json.load(f)["episodes_total"]
+    return episodes, wall, cpu
+
+
+def bench_campaign(n):
+    """Campaign throughput and the parallel speed-up; --jobs 1 and --jobs 2 runs alternate so that both
+    see the same machine load."""
+    walls = {1: [], 2: []}
+    cpus = {1: [], 2: []}
+    episodes = 0
+    for i in range(n):
+        for jobs in (1, 2):
+            episodes, wall, cpu = campaign_run(jobs)
+            walls[jobs].append(wall)
+            cpus[jobs].append(cpu)
+            log("campaign run %d/%d --jobs %d: %d episodes in %.2f s wall, %.2f s CPU" % (
+                i + 1, n, jobs, episodes, wall, cpu))
+    w1, w2 = statistics.median(walls[1]), statistics.median(walls[2])
+    c1 = statistics.median(cpus[1])
+    note = "%s --seeds 1, median of %d; wall %.2f s (--jobs 1), %.2f s (--jobs 2)" % (CAMPAIGN, n, w1, w2)
+    fig("campaign throughput, --jobs 1 (episodes per core-second of wall time)", round(episodes / w1, 2),
+        "episodes/core-s", note=note)
+    fig("campaign throughput, --jobs 2 (episodes per core-second of wall time)", round(episodes / (2 * w2), 2),
+        "episodes/core-s", note=note)
+    fig("campaign episodes per CPU-second (--jobs 1)", round(episodes / c1, 2), "episodes/CPU-s",
+        note="user + sys time of the run")
+    speedup = w1 / w2
+    fig("campaign speed-up, --jobs 2 over --jobs 1", round(speedup, 2), "x", goal=">= 1.8", met=speedup >= 1.8,
+        note=note + "; load avg %.1f at the end" % os.getloadavg()[0])
+
+
 def machine():
     cpu = ""
     try:
@@ -527,10 +576,10 @@ def print_table(meta):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--runs", type=int, default=5, help="repeats of each timed run (median)")
-    ap.add_argument("--only", choices=("sil", "vcan", "fw", "size", "bus"), action="append")
+    ap.add_argument("--only", choices=("sil", "vcan", "fw", "size", "bus", "campaign"), action="append")
     ap.add_argument("--out", default=os.path.join(ROOT, "bench", "results.json"))
     a = ap.parse_args()
-    parts = a.only or ["sil", "vcan", "fw", "size", "bus"]
+    parts = a.only or ["sil", "vcan", "fw", "size", "bus", "campaign"]
     os.makedirs(WORK, exist_ok=True)
     meta = machine()
     m1_out = None
@@ -548,6 +597,8 @@ def main():
             bench_size()
         elif part == "bus":
             bench_bus(m1_out)
+        elif part == "campaign":
+            bench_campaign(a.runs)
     print_table(meta)
     for f in figures:
         f["measured"] = {"date": meta["date"], "git_head": meta["git_head"]}
