@@ -142,7 +142,9 @@ int campaign_slurm_write_scripts(const campaign_slurm_plan_t *p, char *err, size
         *dot = '\0';
     }
     for (char *q = name; *q; q++) {
-        *q = strchr(UNSAFE, *q) ? '_' : *q;
+        if (strchr(UNSAFE, *q)) {
+            *q = '_';
+        }
     }
     if (write_script(p, "array.sh", put_array, name, err, errlen) != 0) {
         return -1;
