@@ -17,12 +17,13 @@ typedef struct {
     char exe[PATH_MAX], cwd[PATH_MAX], out[PATH_MAX];
 } slurm_paths_t;
 
-/* what's value, if given, as a word of an #SBATCH line; -1 after the message. */
+/* 0 when value (if given) can stand as a word of an #SBATCH line; -1 after a message naming what. */
 static int check_word(const char *what, const char *value)
 {
     if (value && !campaign_slurm_word_ok(value)) {
-        fprintf(stderr, "ade-sil: --slurm: %s '%s' holds white space, a quote, '%%', '$' or a backslash\n",
-                what, value);
+        fprintf(stderr,
+                "ade-sil: --slurm: %s '%s' holds white space, a quote, '%%', '$', '`' or a backslash\n", what,
+                value);
         return -1;
     }
     return 0;

@@ -67,6 +67,10 @@ check sbatch_failing_is_one_line \
   one_line "sbatch failed (exit 1): sbatch: error: Batch job submission failed: Invalid partition" \
   env PATH="$out/fake:$PATH" "$bin" campaign "$small" --slurm --partition nope --out "$out/badsbatch"
 check slurm_options_need_slurm one_line "go with --slurm" "$bin" campaign "$small" --resume
+check output_folder_an_sbatch_line_cannot_hold_is_refused \
+  one_line "the output folder .* holds white space" "$bin" campaign "$small" --slurm --dry-run --out "$out/with space"
+check more_tasks_than_episodes_is_refused \
+  one_line "has 12 episodes, so at most 12 tasks" "$bin" campaign "$small" --slurm --dry-run --tasks 13 --out "$out/t13"
 
 # The local references, before the cluster takes the CPUs.
 "$bin" campaign "$small" --jobs 2 --out "$out/local" >"$out/local.txt" 2>&1
