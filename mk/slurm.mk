@@ -7,7 +7,7 @@
 #                     also on failure), runs tests/sil/campaign/small.yaml as a 4-task job array
 #                     plus its merge job and compares campaign.csv with the local --jobs 2 run,
 #                     then cancels one task mid-run, checks the merge's list of missing episodes
-#                     and that --resume reruns only that shard. About 2.5 min wall on 2 cores;
+#                     and that --resume reruns only that shard. About 2 min wall on 2 cores (128 s at load 19);
 #                     needs root (slurmd) and the slurm-wlm and munge packages.
 SLURM_TEST_OUT := $(B)/slurm-tests
 

@@ -5,9 +5,9 @@
 #   on a real single-node cluster started here (slurm_cluster.sh: munged, slurmctld, slurmd on
 #   127.0.0.1, generated configuration, stopped by the EXIT trap also when a check fails):
 #   the small campaign (tests/sil/campaign/small.yaml) as a 4-task array plus the merge job gives
-#   the campaign.csv of the local --jobs 2 run byte for byte; then the same campaign with 20 seeds
-#   (120 episodes, long enough to be caught running) has one array task cancelled with scancel
-#   mid-run: Slurm drops the merge, `ade-sil campaign merge` names the cancelled shard's 30 missing
+#   the campaign.csv of the local --jobs 2 run byte for byte; then the same campaign with 12 seeds
+#   (72 episodes, 18 a shard: long enough to be caught running) has one array task cancelled with scancel
+#   mid-run: Slurm drops the merge, `ade-sil campaign merge` names the cancelled shard's 18 missing
 #   episodes, --resume submits only that shard (the others' shard files stay as they were) and a new
 #   merge, and the result is again the local run's campaign.csv byte for byte.
 # Each check is one test in $RESULTS; the wall time is printed at the end.
@@ -74,7 +74,7 @@ check more_tasks_than_episodes_is_refused \
 
 # The local references, before the cluster takes the CPUs.
 "$bin" campaign "$small" --jobs 2 --out "$out/local" >"$out/local.txt" 2>&1
-"$bin" campaign "$small" --seeds 20 --jobs 2 --out "$out/local20" >"$out/local20.txt" 2>&1
+"$bin" campaign "$small" --seeds 12 --jobs 2 --out "$out/local12" >"$out/local12.txt" 2>&1
 
 check cluster_starts cluster_start
 
@@ -93,8 +93,8 @@ four_tasks() {
 }
 check four_task_array_and_merge_equal_local_jobs_2 four_tasks
 
-cancelled() {  # shard 1 of 4 cancelled once it runs; the merge by hand names its 30 episodes
-  "$bin" campaign "$small" --seeds 20 --slurm --tasks 4 --out "$out/cancel" | tee "$out/cancel.log" || return 1
+cancelled() {  # shard 1 of 4 cancelled once it runs; the merge by hand names its 18 episodes
+  "$bin" campaign "$small" --seeds 12 --slurm --tasks 4 --out "$out/cancel" | tee "$out/cancel.log" || return 1
   read -r array merge < <(submitted "$out/cancel.log")
   [ -n "${merge:-}" ] || return 1
   local i
@@ -111,24 +111,24 @@ cancelled() {  # shard 1 of 4 cancelled once it runs; the merge by hand names it
   [ ! -e "$out/cancel/campaign.csv" ] || { echo "a merge ran"; return 1; }
   "$bin" campaign merge "$out"/cancel/shards/{1,2,3,4} --out "$out/cancel-merge" 2>"$out/cancel-merge.err"; local rc=$?
   cat "$out/cancel-merge.err"
-  [ "$rc" -eq 2 ] && [ "$(grep -c 'missing episode .* (shard 1/4)$' "$out/cancel-merge.err")" -eq 30 ] &&
-    [ "$(grep -c 'missing episode' "$out/cancel-merge.err")" -eq 30 ]
+  [ "$rc" -eq 2 ] && [ "$(grep -c 'missing episode .* (shard 1/4)$' "$out/cancel-merge.err")" -eq 18 ] &&
+    [ "$(grep -c 'missing episode' "$out/cancel-merge.err")" -eq 18 ]
 }
 check cancelled_task_merge_names_its_missing_episodes cancelled
 
 resumed() {  # --resume: only shard 1 again, the others untouched, then the local run's CSV
   sha256sum "$out"/cancel/shards/{2,3,4}/shard.txt >"$out/others.sha256"
-  "$bin" campaign "$small" --seeds 20 --slurm --tasks 4 --resume --out "$out/cancel" | tee "$out/resume.log" || return 1
+  "$bin" campaign "$small" --seeds 12 --slurm --tasks 4 --resume --out "$out/cancel" | tee "$out/resume.log" || return 1
   grep -q '^slurm: array job [0-9]* (shards 1 of 4)' "$out/resume.log" || return 1
   read -r array merge < <(submitted "$out/resume.log")
   cluster_wait_gone "$merge" 120 || return 1
   echo "merge job $merge: $(cluster_job_state "$merge")"
-  sha256sum -c --quiet "$out/others.sha256" && cmp "$out/local20/campaign.csv" "$out/cancel/campaign.csv"
+  sha256sum -c --quiet "$out/others.sha256" && cmp "$out/local12/campaign.csv" "$out/cancel/campaign.csv"
 }
 check resume_reruns_only_that_shard_and_equals_local resumed
 
 nothing_left() {  # with every shard complete, --resume --dry-run has no shard to run
-  "$bin" campaign "$small" --seeds 20 --slurm --tasks 4 --resume --dry-run --out "$out/cancel" | grep -q "every shard complete"
+  "$bin" campaign "$small" --seeds 12 --slurm --tasks 4 --resume --dry-run --out "$out/cancel" | grep -q "every shard complete"
 }
 check resume_of_a_complete_campaign_runs_no_shard nothing_left
 
