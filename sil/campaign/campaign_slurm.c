@@ -44,9 +44,16 @@ static void put_common(FILE *fp, const campaign_slurm_plan_t *p, const char *log
         fprintf(fp, "#SBATCH --time=%s\n", p->time);
     }
     fputs("set -u\n", fp);
+    /* Where the program finds its data (hostlib/config/data_dir.h), also where sbatch is told not
+     * to pass the environment on (--export=NONE). */
     if (p->root) {
         fputs("export ADE_SIL_ROOT=", fp);
         put_quoted(fp, p->root);
+        fputc('\n', fp);
+    }
+    if (p->datadir) {
+        fputs("export ADE_SIL_DATADIR=", fp);
+        put_quoted(fp, p->datadir);
         fputc('\n', fp);
     }
 }

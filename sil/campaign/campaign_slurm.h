@@ -51,6 +51,7 @@ typedef struct {
     uint64_t seeds;        /* --seeds, or 0 for the file's count */
     unsigned jobs;         /* workers of each task, and the CPUs it asks for */
     uint32_t tasks;        /* N: shards, one array task each */
+    const char *datadir;   /* ADE_SIL_DATADIR to export (an installed copy's data), or NULL */
 } campaign_slurm_plan_t;
 
 /* What `ade-sil campaign FILE --slurm ...` asked for (campaign_slurm_main.c). */

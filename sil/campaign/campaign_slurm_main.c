@@ -65,9 +65,13 @@ static int make_plan(const campaign_t *c, const campaign_slurm_args_t *a, slurm_
     }
     const char *root = getenv("ADE_SIL_ROOT");
     *p = (campaign_slurm_plan_t){ ps->exe, ps->cwd, a->file,  ps->out, a->only, a->partition,
-                                  a->time, NULL,    a->seeds, a->jobs, tasks };
+                                  a->time, NULL,    a->seeds, a->jobs, tasks,   NULL };
+    const char *datadir = getenv("ADE_SIL_DATADIR");
     if (root && *root) {
         p->root = root;
+    }
+    if (datadir && *datadir) {
+        p->datadir = datadir;
     }
     return 0;
 }

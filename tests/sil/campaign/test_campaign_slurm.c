@@ -74,7 +74,8 @@ static campaign_slurm_plan_t plan_in(const char *out)
                                     "/opt/ade-sil",
                                     20,
                                     2,
-                                    8 };
+                                    8,
+                                    NULL };
 }
 
 static void test_scripts_run_shard_k_of_n_and_merge_every_shard(void **state)
@@ -91,6 +92,7 @@ static void test_scripts_run_shard_k_of_n_and_merge_every_shard(void **state)
     assert_non_null(strstr(a, "#SBATCH --output=" ROOT "/plan/slurm/shard-%a.log\n"));
     assert_non_null(strstr(a, "#SBATCH --partition=long\n#SBATCH --time=2:00:00\n"));
     assert_non_null(strstr(a, "export ADE_SIL_ROOT='/opt/ade-sil'\n"));
+    assert_null(strstr(a, "ADE_SIL_DATADIR"));
     assert_non_null(
         strstr(a, "'/opt/ade-sil/bin/ade-sil' campaign 'camp/it'\\''s.yaml' --shard \"$k/8\" --jobs 2 "
                   "--out '" ROOT "/plan'/shards/\"$k\" --seeds 20 --only 'cmd_loss,corrupt' || rc=$?\n"));
@@ -108,7 +110,7 @@ static void test_scripts_run_shard_k_of_n_and_merge_every_shard(void **state)
     free(m);
 }
 
-static void test_scripts_leave_out_what_was_not_asked_for(void **state)
+static void test_scripts_leave_out_what_was_not_asked_for_and_pass_the_data_folder(void **state)
 {
     (void)state;
     campaign_slurm_plan_t p = plan_in(ROOT "/bare");
@@ -118,6 +120,7 @@ static void test_scripts_leave_out_what_was_not_asked_for(void **state)
     p.root = NULL;
     p.seeds = 0;
     p.file = "small.yaml";
+    p.datadir = "/usr/share/ade-sil";
     char err[256];
     assert_int_equal(campaign_slurm_write_scripts(&p, err, sizeof err), 0);
     char *a = slurp(ROOT "/bare/slurm/array.sh");
@@ -125,6 +128,7 @@ static void test_scripts_leave_out_what_was_not_asked_for(void **state)
     assert_null(strstr(a, "--partition"));
     assert_null(strstr(a, "--time"));
     assert_null(strstr(a, "ADE_SIL_ROOT"));
+    assert_non_null(strstr(a, "export ADE_SIL_DATADIR='/usr/share/ade-sil'\n"));
     assert_null(strstr(a, "--seeds"));
     assert_null(strstr(a, "--only"));
     free(a);
@@ -299,7 +303,7 @@ int main(void)
         cmocka_unit_test(test_words_with_blanks_quotes_or_specials_are_refused),
         cmocka_unit_test(test_array_list_joins_consecutive_shards_into_ranges),
         cmocka_unit_test(test_scripts_run_shard_k_of_n_and_merge_every_shard),
-        cmocka_unit_test(test_scripts_leave_out_what_was_not_asked_for),
+        cmocka_unit_test(test_scripts_leave_out_what_was_not_asked_for_and_pass_the_data_folder),
         cmocka_unit_test(test_scripts_in_an_unwritable_place_are_one_error),
         cmocka_unit_test(test_a_shard_is_complete_only_as_this_campaigns_with_status_complete),
         cmocka_unit_test(test_resume_runs_the_missing_killed_and_interrupted_shards),
