@@ -23,6 +23,8 @@ ADE_SIL_BIN := $(B)/bin/ade-sil
 
 # `ade-sil soil` (sil/apps/soil_main.c) is linked in beside the main program.
 ADE_SIL_OBJ := $(B)/obj/sil/apps/ade_sil_main.o $(B)/obj/sil/apps/soil_main.o
+# exports (issue 20): `ade-sil export` (sil/apps/export_main.c runs sil/tools/export.py).
+ADE_SIL_OBJ += $(B)/obj/sil/apps/export_main.o
 $(ADE_SIL_BIN): $(ADE_SIL_OBJ) $(SIL_LINK_LIBS)
 	@mkdir -p $(@D)
 	$(CC) $(EXTRA_CFLAGS) -o $@ $(ADE_SIL_OBJ) $(SIL_LINK_LIBS) $(LDFLAGS) $(SIL_LDLIBS)

@@ -13,6 +13,8 @@ DEB_PACKAGES=(
   gcovr valgrind can-utils
   qemu-system-x86 busybox-static cpio iproute2 kmod
   python3 python3-venv
+  # reports checked in a real browser (issue 20): headless Chromium, make test-export
+  chromium
 )
 
 SUDO=""

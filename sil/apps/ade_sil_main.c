@@ -14,6 +14,7 @@
 #include "campaign_main.h"
 #include "cli_num.h"
 #include "cli_opt.h"
+#include "export_main.h"
 #include "harness.h"
 #include "soil_main.h"
 
@@ -37,6 +38,8 @@ static void usage(FILE *fp)
           "       ade-sil soil wheel --radius-m R --width-m B --load-n W --slip S (--soil NAME | soil "
           "numbers)\n"
           "                          (see ade-sil soil --help)\n"
+          "       ade-sil export <run dir> --mf4 | --blf | --mcap [--out FILE]\n"
+          "                          (see ade-sil export --help)\n"
           "       ade-sil --help | --version\n"
           "\n"
           "Runs the ADE firmware (two instances), the OBC emulator and the ODE rover plant\n"
@@ -530,6 +533,9 @@ int main(int argc, char **argv)
     }
     if (!strcmp(cmd, "soil")) {
         return soil_main(argc - optind, argv + optind);
+    }
+    if (!strcmp(cmd, "export")) {
+        return export_main(argc - optind, argv + optind);
     }
     if (strcmp(cmd, "run") != 0 && strcmp(cmd, "suite") != 0) {
         fprintf(stderr, "ade-sil: unknown command '%s' (try ade-sil --help)\n", cmd);
