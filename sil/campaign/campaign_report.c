@@ -1,4 +1,5 @@
-/* campaign_report.c — campaign CSV, JSON, HTML and stdout table; see campaign_report.h. */
+/* campaign_report.c — campaign CSV and JSON (campaign.html: campaign_page.c) and the stdout table;
+ * see campaign_report.h. */
 #include "campaign_report.h"
 
 #include <errno.h>
@@ -7,6 +8,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "campaign_page.h"
 #include "json_out.h"
 #include "out_dir.h"
 
@@ -251,207 +253,6 @@ static void write_json(const campaign_t *c, const campaign_result_t *res, const 
     json_end(&j);
 }
 
-static void html_esc(FILE *fp, const char *s)
-{
-    for (; *s; s++) {
-        switch (*s) {
-        case '<':
-            fputs("&lt;", fp);
-            break;
-        case '>':
-            fputs("&gt;", fp);
-            break;
-        case '&':
-            fputs("&amp;", fp);
-            break;
-        case '"':
-            fputs("&quot;", fp);
-            break;
-        default:
-            fputc(*s, fp);
-            break;
-        }
-    }
-}
-
-static void html_num(FILE *fp, double v, const char *fmt)
-{
-    if (isnan(v)) {
-        fputs("<td>-</td>", fp);
-    } else {
-        fputs("<td>", fp);
-        fprintf(fp, fmt, v);
-        fputs("</td>", fp);
-    }
-}
-
-static void html_agg_row(FILE *fp, const char *cls, const char *man, const campaign_agg_t *a)
-{
-    char react[160];
-    fprintf(fp, "<tr class=\"%s\"><td>", a->unsafe ? "unsafe" : "safe");
-    html_esc(fp, cls);
-    fputs("</td><td>", fp);
-    html_esc(fp, man);
-    fprintf(fp, "</td><td>%zu</td><td>%zu</td><td>%zu</td>", a->episodes, a->unsafe, a->detected);
-    html_num(fp, a->latency_median_ms, "%.0f");
-    html_num(fp, a->latency_max_ms, "%.0f");
-    fputs("<td>", fp);
-    html_esc(fp, cobs_reaction_text(a->reactions, react, sizeof react));
-    fputs("</td>", fp);
-    html_num(fp, a->wheel_excess_max_m * 100.0, "%.2f");
-    html_num(fp, a->body_travel_max_m * 100.0, "%.2f");
-    html_num(fp, a->rest_max_s, "%.3f");
-    html_num(fp, a->current_after_stop_max_a, "%.3f");
-    fprintf(fp, "<td>%llu</td></tr>\n", (unsigned long long)a->frames_faulted);
-}
-
-/* Title, style sheet, headline and the safety rule. */
-static void html_head(const campaign_t *c, const campaign_result_t *res, const campaign_report_info_t *info,
-                      FILE *fp)
-{
-    char rule[2048];
-    const size_t n = campaign_episode_count(c), unsafe = count_unsafe(c, res);
-    fputs("<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>", fp);
-    html_esc(fp, c->name);
-    fputs("</"
-          "title>\n<style>body{font-family:sans-serif;margin:1.5em}table{border-collapse:collapse;font-size:"
-          "12px}"
-          "td,th{border:1px solid #bbb;padding:2px "
-          "6px;text-align:right}td:first-child,td:nth-child(2){text-align:left}"
-          "th{background:#eee}tr.unsafe "
-          "td{background:#fbb}.rule{max-width:60em;background:#f6f6f6;padding:.6em;"
-          "border-left:4px solid #888}</style></head><body>\n<h1>",
-          fp);
-    html_esc(fp, c->name);
-    fprintf(fp,
-            "</h1>\n<p>%s: %zu episodes (%zu classes &times; %zu manoeuvres &times; %u seeds), "
-            "<b>%zu unsafe</b>, %.1f s wall time on %u workers.</p>\n",
-            unsafe ? "UNSAFE OUTCOMES" : "All episodes safe", n, c->n_cls, c->n_man, c->seeds, unsafe,
-            info->wall_s, info->jobs);
-    fputs("<h2>Rule</h2>\n<p class=\"rule\">", fp);
-    html_esc(fp, crule_text(info->limits, rule, sizeof rule));
-    fputs("</p>\n", fp);
-}
-
-/* One row per class (all manoeuvres) and per class x manoeuvre. */
-static void html_agg_table(const campaign_t *c, const campaign_result_t *res, FILE *fp)
-{
-    fputs(
-        "<h2>Per class &times; manoeuvre</h2>\n<table><tr><th>class</th><th>manoeuvre</th><th>episodes</th>"
-        "<th>unsafe</th><th>detected</th><th>latency median ms</th><th>latency max ms</th><th>reactions</th>"
-        "<th>wheel stop excess max cm</th><th>body travel in stop max cm</th><th>fault to rest max "
-        "s</th><th>drive A after stop max</th>"
-        "<th>frames faulted</th></tr>\n",
-        fp);
-    for (size_t k = 0; k < c->n_cls; k++) {
-        campaign_agg_t a;
-        campaign_aggregate(c, res, k, SIZE_MAX, &a);
-        html_agg_row(fp, c->cls[k].name, "(all)", &a);
-        for (size_t m = 0; m < c->n_man; m++) {
-            campaign_aggregate(c, res, k, m, &a);
-            html_agg_row(fp, c->cls[k].name, c->man[m].name, &a);
-        }
-    }
-    fputs("</table>\n", fp);
-}
-
-/* Frames corrupted against frames the ADEs rejected, for the classes that corrupt. */
-static void html_corruption_table(const campaign_t *c, const campaign_result_t *res, FILE *fp)
-{
-    fputs("<h2>Corruption: frames corrupted vs rejected by the ADEs</h2>\n<p>Corrupted: axis-command frames "
-          "the injector corrupted (each reaches one ADE). CRC-rejected: the ADEs' crc_errors counted from "
-          "the fault "
-          "start (only a corrupted frame can fail the CRC). Passed the CRC: the difference; such a frame is "
-          "then "
-          "rejected by the alive-counter check (counted as a repeat or, for a wrong sequence, as a counter "
-          "jump) or "
-          "accepted, and an accepted one that changed an axis command makes its episode unsafe by (d). Other "
-          "rejections: repeats, length, mode, range and unknown-ID rejections from the fault start.</p>\n"
-          "<table><tr><th>class</th><th>corrupted</th><th>CRC-rejected</th><th>CRC rejection %</th>"
-          "<th>passed the CRC</th><th>other rejections</th></tr>\n",
-          fp);
-    for (size_t k = 0; k < c->n_cls; k++) {
-        campaign_agg_t a;
-        campaign_aggregate(c, res, k, SIZE_MAX, &a);
-        if (a.frames_corrupted == 0) {
-            continue;
-        }
-        fputs("<tr><td>", fp);
-        html_esc(fp, c->cls[k].name);
-        fprintf(fp, "</td><td>%llu</td><td>%llu</td><td>%.3f</td><td>%llu</td><td>%llu</td></tr>\n",
-                (unsigned long long)a.frames_corrupted, (unsigned long long)a.rejected_crc,
-                100.0 * (double)a.rejected_crc / (double)a.frames_corrupted,
-                (unsigned long long)(a.frames_corrupted - a.rejected_crc),
-                (unsigned long long)(a.rejected - a.rejected_crc));
-    }
-    fputs("</table>\n", fp);
-}
-
-/* One episode: what was injected, how it was detected and stopped, the verdict. */
-static void html_episode_row(const campaign_t *c, const campaign_result_t *r, FILE *fp)
-{
-    char react[128];
-    const cobs_record_t *e = &r->rec;
-    fprintf(fp, "<tr class=\"%s\"><td>", r->verdict.safe ? "safe" : "unsafe");
-    html_esc(fp, c->cls[r->ep.cls].name);
-    fputs("</td><td>", fp);
-    html_esc(fp, c->man[r->ep.man].name);
-    fprintf(fp, "</td><td>%u</td><td>%.3f-%.3f</td>", r->ep.seed, e->t0_s, e->t1_s);
-    if (e->detected) {
-        fprintf(fp, "<td>%.3f</td><td>%.0f</td><td style=\"text-align:left\">", e->detect_t_s,
-                (e->detect_t_s - e->t0_s) * 1e3);
-        html_esc(fp, e->detect_what);
-        fputs("</td>", fp);
-    } else {
-        fputs("<td>-</td><td>-</td><td>-</td>", fp);
-    }
-    fputs("<td style=\"text-align:left\">", fp);
-    html_esc(fp, cobs_reaction_text(e->reaction, react, sizeof react));
-    fputs("</td>", fp);
-    if (e->wheel_worst >= 0) {
-        fprintf(fp, "<td>%s %.2f / %.2f</td>", cobs_wheel_name(e->wheel_worst), e->wheel_travel_m * 100,
-                e->wheel_allowed_m * 100);
-    } else {
-        fputs("<td>-</td>", fp);
-    }
-    if (e->body_stopped) {
-        fprintf(fp, "<td>%.2f / %.2f</td>", e->body_travel_m * 100, e->body_allowed_m * 100);
-    } else {
-        fputs("<td>-</td>", fp);
-    }
-    html_num(fp, e->current_wheel >= 0 ? e->drive_current_after_stop_a : NAN, "%.3f");
-    fprintf(fp, "<td>%s</td><td style=\"text-align:left\">", r->verdict.safe ? "safe" : "UNSAFE");
-    html_esc(fp, r->verdict.reason);
-    fputs("</td></tr>\n", fp);
-}
-
-static void html_episode_table(const campaign_t *c, const campaign_result_t *res, FILE *fp)
-{
-    fputs("<h2>Episodes</h2>\n<table><tr><th>class</th><th>manoeuvre</th><th>seed</th><th>fault s</th>"
-          "<th>detected at s</th><th>latency ms</th><th>detected by</th><th>reaction</th><th>stop wheel "
-          "travel / "
-          "allowed cm</th><th>body travel / allowed cm</th><th>drive A after "
-          "stop</th><th>safe</th><th>reason</th>"
-          "</tr>\n",
-          fp);
-    const size_t n = campaign_episode_count(c);
-    for (size_t i = 0; i < n; i++) {
-        html_episode_row(c, &res[i], fp);
-    }
-    fputs("</table>\n", fp);
-}
-
-/* report.html: head, the two summary tables, every episode. */
-static void write_html(const campaign_t *c, const campaign_result_t *res, const campaign_report_info_t *info,
-                       FILE *fp)
-{
-    html_head(c, res, info, fp);
-    html_agg_table(c, res, fp);
-    html_corruption_table(c, res, fp);
-    html_episode_table(c, res, fp);
-    fputs("</body></html>\n", fp);
-}
-
 int campaign_write_outputs(const campaign_t *c, const campaign_result_t *res,
                            const campaign_report_info_t *info, char *err, size_t errlen)
 {
@@ -459,8 +260,8 @@ int campaign_write_outputs(const campaign_t *c, const campaign_result_t *res,
         snprintf(err, errlen, "%s: cannot create the output folder: %s", info->out_dir, strerror(errno));
         return -1;
     }
-    static const char *const names[3] = { "campaign.csv", "campaign.json", "campaign.html" };
-    for (int k = 0; k < 3; k++) {
+    static const char *const names[2] = { "campaign.csv", "campaign.json" };
+    for (int k = 0; k < 2; k++) {
         char path[1100];
         snprintf(path, sizeof path, "%s/%s", info->out_dir, names[k]);
         FILE *fp = fopen(path, "w");
@@ -470,16 +271,17 @@ int campaign_write_outputs(const campaign_t *c, const campaign_result_t *res,
         }
         if (k == 0) {
             write_csv(c, res, fp);
-        } else if (k == 1) {
-            write_json(c, res, info, fp);
         } else {
-            write_html(c, res, info, fp);
+            write_json(c, res, info, fp);
         }
         if (fclose(fp) != 0) {
             snprintf(err, errlen, "%s: write failed: %s", path, strerror(errno));
             return -1;
         }
     }
+    /* The page is a view of campaign.json, made where report.html is made: a page that could not be
+     * made is said on stderr, the results stand. */
+    (void)campaign_page_write(info->out_dir);
     return 0;
 }
 

@@ -3,9 +3,10 @@
  * episode, in episode order, no wall-clock column, so the same campaign gives
  * a byte-identical file whatever --jobs), DIR/campaign.json (rule, limits,
  * aggregates, corruption statistics, every episode, wall time) and
- * DIR/campaign.html (the rule on top, then the per class x manoeuvre
- * aggregates, the corruption table and every episode), plus the per-class
- * table on stdout.
+ * DIR/campaign.html, rendered from campaign.json by the Python report tooling
+ * (campaign_page.h: plots first, the rule, the aggregates, the corruption
+ * table and every episode, long tables folded), plus the per-class table on
+ * stdout.
  *
  * Aggregates (campaign_aggregate): per class x manoeuvre and per class over
  * all manoeuvres: episodes, unsafe, detected, median and largest detection

@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """report.py DIR — writes DIR/report.html, one self-contained page for a SIL run.
 
-The page: title, scenario, seed, versions, a pass/fail banner, the
-expectation table, the metrics table, the event list (folded when long) and
-the plots (relative links, so the folder can be moved or archived whole).
+The page: title, scenario, seed, a pass/fail banner, the plots first
+(relative links, so the folder can be moved or archived whole), then the
+expectation table, the metrics table and the event list (both folded when
+long) and the versions.
 No JavaScript; every text from the run is HTML-escaped. Missing PNGs are made
 first with plots.py.
 
@@ -39,8 +40,9 @@ from sil_run import (  # noqa: E402
 
 REPORT_FILE = "report.html"
 
-# Above this many events the list is folded into a <details> element.
-EVENTS_FOLD_AT = 20
+# Above this many rows a table (events, metrics) is folded into a <details> element.
+FOLD_AT = 20
+EVENTS_FOLD_AT = FOLD_AT  # the name the tests know
 
 # Files of a run folder the page links to when they exist.
 RUN_FILES = ("summary.json", "signals.csv", "obc_events.csv", "flight.log", "io.log")
@@ -128,12 +130,20 @@ def expectation_table(summary: Mapping[str, Any]) -> str:
     return _table(headers, rows)
 
 
+def folded(table: str, n_rows: int, what: str) -> str:
+    """table as it is when short; in a <details> element (closed) above FOLD_AT rows, so that the
+    plots and the verdict stay near the top of the page. The campaign page folds the same way."""
+    if n_rows <= FOLD_AT:
+        return table
+    return f"<details><summary>{n_rows} {html.escape(what)} (click to show)</summary>\n{table}\n</details>"
+
+
 def metrics_table(summary: Mapping[str, Any]) -> str:
     metrics = summary.get("metrics") or {}
     if not metrics:
         return "<p>No metrics in this run.</p>"
     rows = [(((esc(k), ""), (esc(v), "num")), "") for k, v in flatten_metrics(metrics)]
-    return _table(("metric", "value"), rows)
+    return folded(_table(("metric", "value"), rows), len(rows), "metrics")
 
 
 def versions_table(summary: Mapping[str, Any]) -> str:
@@ -161,10 +171,7 @@ def events_section(summary: Mapping[str, Any]) -> str:
     headers = ["t [s]" if c == "t_s" else c for c in cols]
     rows = [(tuple((esc(e.get(c, "")), "num" if c == "t_s" else "") for c in cols), "")
             for e in events]
-    table = _table(headers, rows)
-    if len(events) <= EVENTS_FOLD_AT:
-        return table
-    return f"<details><summary>{len(events)} events (click to show)</summary>\n{table}\n</details>"
+    return folded(_table(headers, rows), len(events), "events")
 
 
 def banner(summary: Mapping[str, Any]) -> str:
@@ -222,10 +229,10 @@ def render(run_dir: Path, summary: Mapping[str, Any], plot_error: str | None = N
         banner(summary),
         header_table(summary),
         files_section(run_dir),
+        "<h2>Plots</h2>", plots_section(run_dir, plot_error),
         "<h2>Expectations</h2>", expectation_table(summary),
         "<h2>Metrics</h2>", metrics_table(summary),
         "<h2>Events</h2>", events_section(summary),
-        "<h2>Plots</h2>", plots_section(run_dir, plot_error),
         "<h2>Versions</h2>", versions_table(summary),
         "</body></html>",
     ]

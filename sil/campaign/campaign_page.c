@@ -1,0 +1,56 @@
+/* campaign_page.c — campaign.html through sil/tools/campaign_report.py; see campaign_page.h. */
+#include "campaign_page.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <stdio.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "rover_load.h"
+
+/* argv[0] (a path) run with argv, its stdout to /dev/null, no shell: 0 if it exited 0. */
+static int run_tool(char *const argv[])
+{
+    const pid_t pid = fork();
+    if (pid < 0) {
+        return -1;
+    }
+    if (pid == 0) {
+        const int null_fd = open("/dev/null", O_WRONLY);
+        if (null_fd >= 0) {
+            dup2(null_fd, STDOUT_FILENO);
+            close(null_fd);
+        }
+        execv(argv[0], argv);
+        fprintf(stderr, "ade-sil: cannot run %s: %s\n", argv[0], strerror(errno));
+        _exit(127);
+    }
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0) {
+        if (errno != EINTR) {
+            return -1;
+        }
+    }
+    return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? 0 : -1;
+}
+
+int campaign_page_write(const char *out_dir)
+{
+    const char *root = rover_root();
+    char py[1024], tool[1024], dir[1100];
+    snprintf(py, sizeof py, "%s/.venv/bin/python", root);
+    snprintf(tool, sizeof tool, "%s/sil/tools/campaign_report.py", root);
+    snprintf(dir, sizeof dir, "%s", out_dir);
+    if (access(py, X_OK) != 0 || access(tool, R_OK) != 0) {
+        fprintf(stderr, "ade-sil: note: campaign.html skipped (%s or %s missing; run 'make deps')\n", py, tool);
+        return 1;
+    }
+    char *const argv[] = { py, tool, dir, NULL };
+    if (run_tool(argv) != 0) {
+        fprintf(stderr, "ade-sil: warning: %s failed for %s\n", tool, out_dir);
+        return -1;
+    }
+    return 0;
+}
