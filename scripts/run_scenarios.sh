@@ -9,7 +9,8 @@ rm -rf "$out"; mkdir -p "$out"
 rc=0
 for f in "$@"; do
   name=$(basename "$f" .yaml)
-  if "$bin" run "$f" --out "$out/$name" --no-report --quiet >"$out/$name.txt" 2>&1; then
+  # --io-log: the sums cover io.log too (ade-sil run writes it on request only).
+  if "$bin" run "$f" --out "$out/$name" --no-report --quiet --io-log >"$out/$name.txt" 2>&1; then
     printf 'scenarios\t%s\t1\t0\n' "$name" >>"$results"
     printf '  %-6s %-10s %s\n' ok scenario "$name"
   else

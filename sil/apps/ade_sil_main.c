@@ -28,11 +28,11 @@ static void on_signal(int sig)
 
 static void usage(FILE *fp)
 {
-    fputs("usage: ade-sil run <scenario.yaml> [--out DIR] [--seed N] [--no-report] [--quiet]\n"
+    fputs("usage: ade-sil run <scenario.yaml> [--out DIR] [--seed N] [--no-report] [--quiet] [--io-log]\n"
           "                   [--slow-us N] [--duration-s S] [--bus sim|vcan [--flight IF] [--io IF]\n"
           "                   [--external-ade] [--ade-fw PATH] [--realtime] [--motor-timeout-ms N]\n"
           "                   [--external-obc]]\n"
-          "       ade-sil suite <dir | scenario.yaml ...> [--out DIR] [--no-report]\n"
+          "       ade-sil suite <dir | scenario.yaml ...> [--out DIR] [--no-report] [--io-log]\n"
           "       ade-sil campaign <campaign.yaml> [--jobs N] [--out DIR] [--seeds N] [--only CLASS,...]\n"
           "                        [--keep-unsafe]   (see ade-sil campaign --help)\n"
           "       ade-sil soil wheel --radius-m R --width-m B --load-n W --slip S (--soil NAME | soil "
@@ -47,8 +47,10 @@ static void usage(FILE *fp)
           "scenario's expectations.\n"
           "\n"
           "run      one scenario. Outputs go to DIR (default out/<scenario name>):\n"
-          "         flight.log, io.log (candump -l), signals.csv, obc_events.csv,\n"
+          "         flight.log (candump -l), signals.csv, obc_events.csv,\n"
           "         summary.json, PNG plots and report.html.\n"
+          "           --io-log      also io.log (candump -l), the harness's own CAN FD I/O bus:\n"
+          "                         about ten times the size of flight.log, so not by default\n"
           "           --out DIR     output folder (created if missing)\n"
           "           --seed N      sensor-noise seed (overrides the scenario's)\n"
           "           --no-report   skip the plots and report.html (Python tools)\n"
@@ -196,7 +198,8 @@ enum {
     O_EXTERNAL_ADE,
     O_REALTIME,
     O_NO_REPORT,
-    O_QUIET
+    O_QUIET,
+    O_IO_LOG
 };
 
 static const struct option RUN_OPTS[] = {
@@ -214,6 +217,7 @@ static const struct option RUN_OPTS[] = {
     { "realtime", no_argument, NULL, O_REALTIME },
     { "no-report", no_argument, NULL, O_NO_REPORT },
     { "quiet", no_argument, NULL, O_QUIET },
+    { "io-log", no_argument, NULL, O_IO_LOG },
     { "help", no_argument, NULL, 'h' },
     { NULL, 0, NULL, 0 },
 };
@@ -283,6 +287,9 @@ static int take_option(void *ctx, int c, const char *arg)
         break;
     case O_QUIET:
         a->opt.quiet = true;
+        break;
+    case O_IO_LOG:
+        a->opt.io_log = true;
         break;
     case O_BUS:
         if (strcmp(arg, "vcan") != 0 && strcmp(arg, "sim") != 0) {
@@ -481,6 +488,7 @@ static int run_or_suite(int argc, char **argv)
     run_args_t a;
     memset(&a, 0, sizeof a);
     harness_options_default(&a.opt);
+    a.opt.io_log = false; /* the command writes io.log on request (--io-log): it is most of a run's bytes */
     a.opt.stop = &g_stop;
     a.opt.progress = isatty(STDERR_FILENO);
     a.inputs = calloc((size_t)argc, sizeof(char *));

@@ -24,6 +24,7 @@ void harness_options_default(harness_options_t *o)
 {
     memset(o, 0, sizeof(*o));
     o->report = true;
+    o->io_log = true;
 }
 
 /* Runs argv[0] (a path) with argv, its stdout to /dev/null, and waits for it:

@@ -22,8 +22,8 @@
  * in the logs, bus load and latencies are those of real buses. A run is a pure
  * function of the scenario and the seed.
  *
- * Outputs in out_dir (created if missing): flight.log, io.log (candump -l),
- * signals.csv, obc_events.csv, summary.json; the plots and report.html are
+ * Outputs in out_dir (created if missing): flight.log, io.log (candump -l;
+ * when io_log is set), signals.csv, obc_events.csv, summary.json; the plots and report.html are
  * made by sil/tools/report.py when the Python tools are installed. Every file
  * is flushed and closed however the run ends (expectation failed, plant
  * unstable, interrupted).
@@ -82,6 +82,8 @@ typedef struct {
     uint64_t seed;               /* overrides the scenario's when seed_given */
     bool progress;               /* progress line on stderr */
     bool report;                 /* run sil/tools/report.py at the end */
+    bool io_log;                 /* write io.log, the harness's own I/O bus (default true here;
+                                  * `ade-sil run` writes it on request, --io-log: issue 20) */
     bool quiet;                  /* no expectation table on stdout */
     uint32_t slow_us_per_tick;   /* sleep this long each tick (determinism checks) */
     volatile sig_atomic_t *stop; /* set asynchronously to end the run early */

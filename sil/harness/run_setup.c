@@ -58,14 +58,18 @@ static int open_outputs(run_t *r, char *err, size_t errlen)
         return -1;
     }
     if (canlog_open(&r->flight_log, run_out_path(r, "flight.log")) != 0 ||
-        canlog_open(&r->io_log, run_out_path(r, "io.log")) != 0) {
+        (r->opt->io_log && canlog_open(&r->io_log, run_out_path(r, "io.log")) != 0)) {
         snprintf(err, errlen, "%s: %s", r->path, strerror(errno));
         return -1;
     }
     r->logs_open = true;
     r->w.flight_log = &r->flight_log;
-    r->w.io_log = &r->io_log;
-    sil_bus_set_observer(r->w.io_bus, log_io, &r->io_log);
+    /* The I/O bus is the harness's own (plant <-> ADE): its log is ten times the flight bus's, so it
+     * is written only when asked for (harness_options_t.io_log). */
+    if (r->opt->io_log) {
+        r->w.io_log = &r->io_log;
+        sil_bus_set_observer(r->w.io_bus, log_io, &r->io_log);
+    }
     if (sig_open(&r->sig, run_out_path(r, "signals.csv")) != 0) {
         snprintf(err, errlen, "%s: %s", r->path, strerror(errno));
         return -1;

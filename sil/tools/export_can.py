@@ -8,8 +8,9 @@ candump text and writes BLF, asammdf writes MDF 4.10. Nothing here encodes a
 file format by hand.
 
 Channel mapping (the same in both files, stated in the README):
-  flight bus (flight.log, classic CAN 500 kbit/s)  -> CAN 1
-  SIL I/O bus (io.log, CAN FD)                     -> CAN 2
+  flight bus (flight.log, classic CAN)                 -> CAN 1
+  SIL I/O bus (io.log, CAN FD; ade-sil run --io-log)   -> CAN 2
+A run without io.log (the default since issue 20) exports the flight bus only.
 BLF channels are 1-based; python-can's are 0-based, so messages carry 0 and 1.
 """
 

@@ -17,7 +17,7 @@ rc=0
 # run_check.sh runs each check in its own bash: it sees these exported.
 export bin out here py run=$out/run bad=$out/bad-page
 
-"$bin" run "$root/sil/scenarios/exomars_generic_ackermann_heightfield.yaml" --duration-s 4 --quiet \
+"$bin" run "$root/sil/scenarios/exomars_generic_ackermann_heightfield.yaml" --duration-s 4 --quiet --io-log \
   --out "$run" >"$out/run.txt" 2>&1
 [ -f "$run/report.html" ] || { echo "export: the run wrote no report.html:"; cat "$out/run.txt"; rc=1; }
 

@@ -24,6 +24,7 @@
 #            5 s run spends its time in-process and as the plant only
 # Everything lands in RESULTS/<test>/ ; the checks are made on the host
 # (tests/vcan/check_results.py), which compares, decodes and counts.
+# Every ade-sil run here asks for io.log (--io-log, issue 20): the checks compare both buses' logs.
 T=${1:-all}; RES=${2:-/results}
 A=${ADE_SIL_ROOT:-/ade}
 S=$A/sil/scenarios/validation
@@ -80,10 +81,10 @@ fi
 run_pair() { # NAME SCENARIO
   name=$1; sc=$2; d=$RES/$name; mkdir -p $d
   t0=$(now)
-  ade-sil run $sc --out $TMP/$name.sim --no-report --quiet >$d/sim.txt 2>&1; echo $? >$d/sim.rc
+  ade-sil run --io-log $sc --out $TMP/$name.sim --no-report --quiet >$d/sim.txt 2>&1; echo $? >$d/sim.rc
   t1=$(now)
   start_candump $d
-  ade-sil run $sc --bus vcan $MT --out $TMP/$name.vcan --no-report --quiet >$d/vcan.txt 2>&1; echo $? >$d/vcan.rc
+  ade-sil run --io-log $sc --bus vcan $MT --out $TMP/$name.vcan --no-report --quiet >$d/vcan.txt 2>&1; echo $? >$d/vcan.rc
   t2=$(now)
   stop_candump $d
   echo "sim_wall_s $t0 $t1" >$d/times.txt
@@ -101,10 +102,10 @@ run_pair() { # NAME SCENARIO
 if want quick; then # a short lockstep run over vcan, for debugging the image
   d=$RES/quick; mkdir -p $d
   t0=$(now)
-  ade-sil run $V/rt_short.yaml --out $TMP/quick.sim --no-report >$d/sim.txt 2>&1
+  ade-sil run --io-log $V/rt_short.yaml --out $TMP/quick.sim --no-report >$d/sim.txt 2>&1
   stamp "quick in-process: $(awk -v a=$t0 -v b=$(now) 'BEGIN{print b-a}') s"
   t0=$(now)
-  timeout 120 ade-sil run $V/rt_short.yaml --bus vcan $MT --out $TMP/quick --no-report >$d/vcan.txt 2>&1; echo $? >$d/vcan.rc
+  timeout 120 ade-sil run --io-log $V/rt_short.yaml --bus vcan $MT --out $TMP/quick --no-report >$d/vcan.txt 2>&1; echo $? >$d/vcan.rc
   stamp "quick: $(awk -v a=$t0 -v b=$(now) 'BEGIN{print b-a}') s"
   cp $TMP/quick/summary.json $TMP/quick/ade_fw_L.log $TMP/quick/ade_fw_R.log $d/ 2>/dev/null; cp $TMP/quick/vcan.txt $d/vcan_stats.txt 2>/dev/null
   cat $d/vcan.txt $d/ade_fw_L.log
@@ -113,9 +114,9 @@ if want probe; then # where the time goes in this VM (debugging, not in ci/full)
   d=$RES/probe; mkdir -p $d
   cat /sys/devices/system/clocksource/clocksource0/current_clocksource >$d/clocksource.txt 2>&1
   t0=$(now)
-  ADE_SIL_PROFILE=1 ade-sil run $S/ivbb_m4_straight.yaml --duration-s 5 --out $TMP/probe.sim --no-report --quiet >$d/sim.txt 2>&1
+  ADE_SIL_PROFILE=1 ade-sil run --io-log $S/ivbb_m4_straight.yaml --duration-s 5 --out $TMP/probe.sim --no-report --quiet >$d/sim.txt 2>&1
   t1=$(now)
-  ADE_SIL_PROFILE=1 ade-sil run $S/ivbb_m4_straight.yaml --duration-s 5 --bus vcan --realtime --external-ade --external-obc \
+  ADE_SIL_PROFILE=1 ade-sil run --io-log $S/ivbb_m4_straight.yaml --duration-s 5 --bus vcan --realtime --external-ade --external-obc \
     --out $TMP/probe.hil --no-report --quiet >$d/hil.txt 2>&1
   t2=$(now)
   echo "in-process 5 s: $(awk -v a=$t0 -v b=$t1 'BEGIN{print b-a}') s; plant alone 5 s: $(awk -v a=$t1 -v b=$t2 'BEGIN{print b-a}') s" >$d/times.txt
@@ -126,8 +127,8 @@ rtf_of() { sed -n 's/^ *"rtf": *\([0-9.eE+-]*\).*/\1/p' $1 | head -1; }
 if want ratio; then
   d=$RES/ratio; mkdir -p $d; : >$d/pairs.txt
   for k in 1 2 3 4 5; do
-    ade-sil run $V/inject_straight.yaml --out $TMP/ratio.sim --no-report --quiet >$d/sim_$k.txt 2>&1
-    ade-sil run $V/inject_straight.yaml --bus vcan $MT --out $TMP/ratio.vcan --no-report --quiet >$d/vcan_$k.txt 2>&1
+    ade-sil run --io-log $V/inject_straight.yaml --out $TMP/ratio.sim --no-report --quiet >$d/sim_$k.txt 2>&1
+    ade-sil run --io-log $V/inject_straight.yaml --bus vcan $MT --out $TMP/ratio.vcan --no-report --quiet >$d/vcan_$k.txt 2>&1
     echo "$k $(rtf_of $TMP/ratio.sim/summary.json) $(rtf_of $TMP/ratio.vcan/summary.json)" >>$d/pairs.txt
     rm -rf $TMP/ratio.sim $TMP/ratio.vcan
   done
@@ -180,7 +181,7 @@ inject_run() {
   ) >$d/injector.txt 2>&1 &
   INJ=$!
   t0=$(now)
-  ade-sil run $sc --bus vcan $MT --out $TMP/inject --no-report >$d/vcan.txt 2>&1; echo $? >$d/vcan.rc
+  ade-sil run --io-log $sc --bus vcan $MT --out $TMP/inject --no-report >$d/vcan.txt 2>&1; echo $? >$d/vcan.rc
   t1=$(now)
   touch $d/run.done
   wait $INJ
@@ -197,11 +198,11 @@ want inject-m4 && inject_run $S/ivbb_m4_straight.yaml 2000 100000 2
 
 if want rt; then
   d=$RES/rt; mkdir -p $d
-  ade-sil run $V/rt_short.yaml --out $TMP/rt.sim --no-report --quiet >$d/sim.txt 2>&1
+  ade-sil run --io-log $V/rt_short.yaml --out $TMP/rt.sim --no-report --quiet >$d/sim.txt 2>&1
   (cd $TMP/rt.sim && sha256sum flight.log io.log signals.csv) >$d/sim.sha256
   rm -rf $TMP/rt.sim
   t0=$(now)
-  ade-sil run $V/rt_short.yaml --bus vcan $MT --realtime --out $TMP/rt --no-report >$d/vcan.txt 2>&1; echo $? >$d/vcan.rc
+  ade-sil run --io-log $V/rt_short.yaml --bus vcan $MT --realtime --out $TMP/rt --no-report >$d/vcan.txt 2>&1; echo $? >$d/vcan.rc
   t1=$(now)
   (cd $TMP/rt && sha256sum flight.log io.log signals.csv) >$d/vcan.sha256
   echo "5 s simulated at wall-clock pace in $(awk -v a=$t0 -v b=$t1 'BEGIN{print b-a}') s" >$d/times.txt
@@ -224,7 +225,7 @@ if want hil; then # plant-only real time: four processes, each on its own clock
     sleep 0.1; i=$((i + 1))
   done
   t0=$(now)
-  ADE_SIL_PROFILE=1 ade-sil run $S/ivbb_m4_straight.yaml --bus vcan --realtime --external-ade --external-obc --duration-s 20 \
+  ADE_SIL_PROFILE=1 ade-sil run --io-log $S/ivbb_m4_straight.yaml --bus vcan --realtime --external-ade --external-obc --duration-s 20 \
     --out $TMP/hil --no-report >$d/sil.txt 2>$d/sil.err &
   PS=$!
   i=0
@@ -252,7 +253,7 @@ if want hil; then # plant-only real time: four processes, each on its own clock
 fi
 if want ext; then # --external-ade: two runs against the same running ade-fw processes
   d=$RES/ext; mkdir -p $d
-  ade-sil run $V/rt_short.yaml --out $TMP/ext.sim --no-report --quiet >$d/sim.txt 2>&1
+  ade-sil run --io-log $V/rt_short.yaml --out $TMP/ext.sim --no-report --quiet >$d/sim.txt 2>&1
   (cd $TMP/ext.sim && sha256sum flight.log io.log signals.csv) >$d/sim.sha256
   rm -rf $TMP/ext.sim
   ade-fw --side L --flight vcan0 --io vcan1 --lockstep >$d/ade_fw_L.out 2>$d/ade_fw_L.log &
@@ -264,7 +265,7 @@ if want ext; then # --external-ade: two runs against the same running ade-fw pro
     sleep 0.1; i=$((i + 1))
   done
   for run in 1 2; do
-    ade-sil run $V/rt_short.yaml --bus vcan $MT --external-ade --out $TMP/ext$run --no-report --quiet \
+    ade-sil run --io-log $V/rt_short.yaml --bus vcan $MT --external-ade --out $TMP/ext$run --no-report --quiet \
       >$d/vcan$run.txt 2>&1; echo $? >$d/vcan$run.rc
     (cd $TMP/ext$run && sha256sum flight.log io.log signals.csv) >$d/vcan$run.sha256
     rm -rf $TMP/ext$run

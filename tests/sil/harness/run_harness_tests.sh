@@ -24,7 +24,8 @@ check() {  # check NAME COMMAND...
   fi
 }
 
-run() { "$bin" run "$@" --no-report --quiet; }
+# --io-log: these checks compare and decode both buses' logs.
+run() { "$bin" run "$@" --no-report --quiet --io-log; }
 
 run "$here/short_straight.yaml" --out "$out/a" >"$out/a.txt" 2>&1
 rc_a=$?
@@ -64,6 +65,10 @@ failing() { run "$here/failing_expectation.yaml" --out "$out/fail"; local rc=$?
   [ "$(wc -l <"$out/fail/io.log")" -eq 15000 ] || { echo "io.log has $(wc -l <"$out/fail/io.log") lines"; return 1; }
   [ "$(tail -1 "$out/fail/signals.csv" | cut -d, -f1)" = "3.000000" ]; }
 check failing_expectation_exits_1_with_complete_logs failing
+# Smaller default logs (issue 20): io.log, the harness's own bus, only with --io-log.
+no_io_log() { "$bin" run "$here/short_straight.yaml" --out "$out/noio" --no-report --quiet &&
+  [ -s "$out/noio/flight.log" ] && [ ! -e "$out/noio/io.log" ] && cmp "$out/a/flight.log" "$out/noio/flight.log"; }
+check io_log_is_written_only_on_request no_io_log
 
 interrupted() { "$bin" run "$here/short_straight.yaml" --out "$out/int" --no-report --quiet --slow-us 1000 & local pid=$!
   sleep 1; kill -INT "$pid"; wait "$pid"; local rc=$?
