@@ -22,8 +22,9 @@ int export_main(int argc, char **argv)
     snprintf(py, sizeof py, "%s/.venv/bin/python", root);
     snprintf(tool, sizeof tool, "%s/sil/tools/export.py", root);
     if (access(py, X_OK) != 0 || access(tool, R_OK) != 0) {
-        fprintf(stderr, "ade-sil export: %s or %s missing (run 'make deps'; set ADE_SIL_ROOT to the project)\n",
-                py, tool);
+        fprintf(stderr,
+                "ade-sil export: %s or %s missing (run 'make deps'; set ADE_SIL_ROOT to the project)\n", py,
+                tool);
         return 2;
     }
     if (argc > EXPORT_MAX_ARGS) {

@@ -44,7 +44,8 @@ int campaign_page_write(const char *out_dir)
     snprintf(tool, sizeof tool, "%s/sil/tools/campaign_report.py", root);
     snprintf(dir, sizeof dir, "%s", out_dir);
     if (access(py, X_OK) != 0 || access(tool, R_OK) != 0) {
-        fprintf(stderr, "ade-sil: note: campaign.html skipped (%s or %s missing; run 'make deps')\n", py, tool);
+        fprintf(stderr, "ade-sil: note: campaign.html skipped (%s or %s missing; run 'make deps')\n", py,
+                tool);
         return 1;
     }
     char *const argv[] = { py, tool, dir, NULL };
