@@ -67,7 +67,8 @@ def class_tables(d: Mapping[str, Any]) -> str:
     per_class = [agg_row(c["class"], "(all)", c) for c in classes]
     per_man = [agg_row(c["class"], m["manoeuvre"], m) for c in classes for m in c.get("per_manoeuvre", [])]
     return "\n".join([
-        "<h2>Per class</h2>", folded(_table(AGG_HEAD, per_class), len(per_class), "classes"),
+        # The per-class table is the campaign's answer: always open; the detail below folds.
+        "<h2>Per class</h2>", _table(AGG_HEAD, per_class),
         "<h2>Per class &times; manoeuvre</h2>",
         folded(_table(AGG_HEAD, per_man), len(per_man), "class × manoeuvre rows"),
     ])
