@@ -18,9 +18,10 @@ two foxglove.* topics so that its 3D panel shows them.
 from __future__ import annotations
 
 import csv
+import heapq
 import json
 from pathlib import Path
-from typing import Any
+from typing import Any, Iterator
 
 import yaml
 from mcap.writer import Writer
@@ -91,9 +92,8 @@ def _wheel_states(row: dict[str, float], ns: int) -> dict:
     return {"timestamp": _stamp(ns), "wheels": wheels}
 
 
-def _plant_messages(run_dir: Path, rover: rover_scene.Rover) -> list[tuple[int, str, Any]]:
-    """(time ns, topic, message) of /tf and /wheels, one set per signals.csv row."""
-    out = []
+def _plant_messages(run_dir: Path, rover: rover_scene.Rover) -> Iterator[tuple[int, str, Any]]:
+    """(time ns, topic, message) of /tf and /wheels, one set per signals.csv row, in time order."""
     spin = {w: 0.0 for w in rover_scene.WHEELS}
     prev_t = None
     for row in _rows(run_dir):
@@ -103,21 +103,18 @@ def _plant_messages(run_dir: Path, rover: rover_scene.Rover) -> list[tuple[int, 
         prev_t = row["t_s"]
         ns = round(row["t_s"] * 1e9)
         for parent, child, tr, q in rover.transforms(row, spin):
-            out.append((ns, "/tf", {"timestamp": _stamp(ns), "parent_frame_id": parent, "child_frame_id": child,
-                                    "translation": dict(zip("xyz", tr)), "rotation": dict(zip("xyzw", q))}))
-        out.append((ns, "/wheels", _wheel_states(row, ns)))
-    return out
+            yield (ns, "/tf", {"timestamp": _stamp(ns), "parent_frame_id": parent, "child_frame_id": child,
+                               "translation": dict(zip("xyz", tr)), "rotation": dict(zip("xyzw", q))})
+        yield (ns, "/wheels", _wheel_states(row, ns))
 
 
-def _can_messages(run_dir: Path) -> list[tuple[int, str, Any]]:
-    out = []
-    for bus, _chan, msgs in export_can.run_frames(run_dir):
-        for m in msgs:
-            ns = round(m.timestamp * 1e9)
-            out.append((ns, f"/can/{bus}", {"timestamp": _stamp(ns), "bus": bus, "id": m.arbitration_id,
-                                             "extended": m.is_extended_id, "fd": m.is_fd,
-                                             "brs": bool(m.bitrate_switch), "data_hex": bytes(m.data).hex()}))
-    return out
+def _can_messages(path: Path, bus: str) -> Iterator[tuple[int, str, Any]]:
+    """(time ns, topic, message) of every frame of one candump log, in its (time) order."""
+    for m in export_can.read_log(path):
+        ns = round(m.timestamp * 1e9)
+        yield (ns, f"/can/{bus}", {"timestamp": _stamp(ns), "bus": bus, "id": m.arbitration_id,
+                                    "extended": m.is_extended_id, "fd": m.is_fd,
+                                    "brs": bool(m.bitrate_switch), "data_hex": bytes(m.data).hex()})
 
 
 def write_mcap(run_dir: Path, out: Path, root: Path) -> int:
@@ -126,8 +123,14 @@ def write_mcap(run_dir: Path, out: Path, root: Path) -> int:
     rover = rover_scene.Rover(geometry)
     scene = {"deletions": [], "entities": rover_scene.rover_entities(rover)
              + rover_scene.terrain_entities(terrain, Path(terrain["_dir"]))}
-    msgs = [(0, "/scene", scene)] + _plant_messages(run_dir, rover) + _can_messages(run_dir)
-    msgs.sort(key=lambda m: m[0])  # stable: a row's transforms stay in tree order
+    # Every source is in time order already: merged as streams, so a long run is not held in memory
+    # (ties keep the sources' order: the scene, a row's transforms in tree order, then the buses).
+    sources = [iter([(0, "/scene", scene)]), _plant_messages(run_dir, rover)]
+    for bus, log, _dbc, _chan in export_can.BUSES:
+        p = export_can.log_path(run_dir, log)
+        if p is not None:
+            sources.append(_can_messages(p, bus))
+    msgs = heapq.merge(*sources, key=lambda m: m[0])
     with open(out, "wb") as fh:
         w = Writer(fh)
         w.start(profile="", library="ade-sil export")
@@ -142,4 +145,4 @@ def write_mcap(run_dir: Path, out: Path, root: Path) -> int:
                           data=json.dumps(msg, separators=(",", ":")).encode())
             seq += 1
         w.finish()
-    return len(msgs)
+    return seq
