@@ -14,6 +14,7 @@ from pathlib import Path
 import can
 
 ROOT = Path(__file__).resolve().parents[2]
+sys.dont_write_bytecode = True  # no __pycache__ left in the source tree
 sys.path.insert(0, str(ROOT / "sil" / "tools"))
 import export_can  # noqa: E402
 

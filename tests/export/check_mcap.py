@@ -19,6 +19,7 @@ from pathlib import Path
 from mcap.reader import make_reader
 
 ROOT = Path(__file__).resolve().parents[2]
+sys.dont_write_bytecode = True  # no __pycache__ left in the source tree
 sys.path.insert(0, str(ROOT / "sil" / "tools"))
 import export_can  # noqa: E402
 import rover_scene  # noqa: E402

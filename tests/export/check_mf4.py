@@ -17,6 +17,7 @@ import numpy as np
 from asammdf import MDF
 
 ROOT = Path(__file__).resolve().parents[2]
+sys.dont_write_bytecode = True  # no __pycache__ left in the source tree
 sys.path.insert(0, str(ROOT / "sil" / "tools"))
 import export_can  # noqa: E402
 
