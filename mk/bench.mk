@@ -18,10 +18,12 @@ BENCH_REC_BIN    := $(B)/bench/ade-sil-rec
 BENCH_REPLAY_BIN := $(B)/bench/fw_replay
 BENCH_LOOP_BIN   := $(B)/bench/sil_loop
 
-$(BENCH_REC_BIN): $(B)/obj/sil/apps/ade_sil_main.o $(B)/obj/sil/apps/soil_main.o $(B)/obj/bench/rec_wrap.o \
-                  $$(SIL_LINK_LIBS)
+# export_main.o: `ade-sil export` (issue 20), linked in beside the main program as in mk/sil.mk.
+$(BENCH_REC_BIN): $(B)/obj/sil/apps/ade_sil_main.o $(B)/obj/sil/apps/soil_main.o $(B)/obj/sil/apps/export_main.o \
+                  $(B)/obj/bench/rec_wrap.o $$(SIL_LINK_LIBS)
 	@mkdir -p $(@D)
-	$(CC) $(EXTRA_CFLAGS) -o $@ $< $(B)/obj/sil/apps/soil_main.o $(B)/obj/bench/rec_wrap.o $(SIL_LINK_LIBS) $(LDFLAGS) \
+	$(CC) $(EXTRA_CFLAGS) -o $@ $< $(B)/obj/sil/apps/soil_main.o $(B)/obj/sil/apps/export_main.o \
+	  $(B)/obj/bench/rec_wrap.o $(SIL_LINK_LIBS) $(LDFLAGS) \
 	  -Wl,--wrap=ade_step -Wl,--wrap=loco_seq_step $(SIL_LDLIBS)
 
 $(BENCH_REPLAY_BIN): $(B)/obj/bench/fw_replay.o $(FW_LIBS)

@@ -136,7 +136,9 @@ def sil_run(scenario, out_dir, profile=False):
     shutil.rmtree(out_dir, ignore_errors=True)
     clock = CpuClock()
     env = {"ADE_SIL_PROFILE": "1"} if profile else {"ADE_SIL_PROFILE": "0"}
-    rc, out, err, _, _ = run([ADE_SIL, "run", scenario, "--out", out_dir, "--no-report", "--quiet"], env=env,
+    # --io-log: the loop measured writes both buses' logs, as the recorded results did (issue 20 made
+    # io.log a request).
+    rc, out, err, _, _ = run([ADE_SIL, "run", scenario, "--out", out_dir, "--no-report", "--quiet", "--io-log"], env=env,
                              check=False)
     cpu = clock.lap()
     if rc not in (0, 1):
@@ -331,7 +333,7 @@ def bench_loop_instructions():
     out_file = os.path.join(WORK, "cg.loop")
     log("callgrind: the whole loop over the first 6 s of M4")
     run(["valgrind", "--tool=callgrind", "--callgrind-out-file=" + out_file, ADE_SIL, "run", sc, "--out",
-         os.path.join(WORK, "m4-segment"), "--no-report", "--quiet"])
+         os.path.join(WORK, "m4-segment"), "--no-report", "--quiet", "--io-log"])  # as recorded: both logs
     _, out, _, _, _ = run(["callgrind_annotate", "--inclusive=yes", "--auto=no", "--threshold=100", out_file])
     incl = {}
     for line in out.splitlines():
