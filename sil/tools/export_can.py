@@ -143,6 +143,19 @@ def _signals_csv(run_dir: Path) -> list:
     return sigs
 
 
+def _name_groups(mdf, n_raw: int) -> None:
+    """Names the channel groups after their bus (stacking renames them "CAN" and "stacked from ...")."""
+    dbc = {chan: name for _b, _l, name, chan in BUSES}
+    for i, g in enumerate(mdf.groups):
+        cg = g.channel_group
+        src = cg.acq_source.name if cg.acq_source else ""
+        if i < n_raw:
+            cg.acq_name = f"{src} bus"
+            cg.comment = f"every frame of the {src.split()[-1]} bus (CAN bus logging)"
+        elif src.startswith("CAN") and src[3:4].isdigit():
+            cg.comment = f"{src}, decoded with can_db/{dbc.get(int(src[3]), '?')}"
+
+
 def write_mf4(run_dir: Path, out: Path, can_db: Path) -> int:
     """Bus logging of both buses, their DBC-decoded signals and signals.csv; returns the frame count."""
     from asammdf import MDF
@@ -153,6 +166,7 @@ def write_mf4(run_dir: Path, out: Path, can_db: Path) -> int:
     decoded.header.start_time = T0
     merged = MDF.stack([raw, decoded])
     merged.header.start_time = T0
+    _name_groups(merged, len(raw.groups))
     merged.append(_signals_csv(run_dir), acq_name="plant truth",
                   comment="signals.csv: the plant's truth every 10 ms")
     merged.save(str(out), overwrite=True, compression=2)
