@@ -17,6 +17,8 @@ DEB_PACKAGES=(
   dpkg-dev fakeroot lintian strace
   # campaigns on Slurm (make test-slurm starts a single-node cluster of its own)
   slurm-wlm munge
+  # reports checked in a real browser (issue 20): headless Chromium, make test-export
+  chromium
 )
 
 SUDO=""
