@@ -8,7 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "rover_load.h"
+#include "data_dir.h"
 
 /* argv[0] (a path) run with argv, its stdout to /dev/null, no shell: 0 if it exited 0. */
 static int run_tool(char *const argv[])
@@ -38,17 +38,19 @@ static int run_tool(char *const argv[])
 
 int campaign_page_write(const char *out_dir)
 {
-    const char *root = rover_root();
-    char py[1024], tool[1024], dir[1100];
-    snprintf(py, sizeof py, "%s/.venv/bin/python", root);
-    snprintf(tool, sizeof tool, "%s/sil/tools/campaign_report.py", root);
+    data_dir_t data;
+    char py[DATA_DIR_MAX + 32], tool[DATA_DIR_MAX + 32], dir[1100];
+    data_dir_find(&data);
+    data_dir_python(&data, py, sizeof py);
+    (void)data_dir_path(&data, DATA_TOOLS, "campaign_report.py", tool, sizeof tool);
     snprintf(dir, sizeof dir, "%s", out_dir);
     if (access(py, X_OK) != 0 || access(tool, R_OK) != 0) {
         fprintf(stderr, "ade-sil: note: campaign.html skipped (%s or %s missing; run 'make deps')\n", py,
                 tool);
         return 1;
     }
-    char *const argv[] = { py, tool, dir, NULL };
+    /* -B: an installed copy's tools folder is not ours to write __pycache__ into. */
+    char *const argv[] = { py, "-B", tool, dir, NULL };
     if (run_tool(argv) != 0) {
         fprintf(stderr, "ade-sil: warning: %s failed for %s\n", tool, out_dir);
         return -1;

@@ -28,6 +28,10 @@ import export_can  # noqa: E402
 import export_mcap  # noqa: E402
 
 ROOT = Path(os.environ.get("ADE_SIL_ROOT") or Path(__file__).resolve().parents[2])
+# The data folders, as `ade-sil export` found them (hostlib/config/data_dir.h:
+# a source tree or an installed copy); the source-tree layout when run by hand.
+DBC_DIR = Path(os.environ.get("ADE_SIL_DBC_DIR") or ROOT / "can_db")
+ROVERS_DIR = Path(os.environ.get("ADE_SIL_ROVERS_DIR") or ROOT / "sil" / "rovers")
 
 
 def _needs(run_dir: Path, fmt: str) -> str | None:
@@ -57,13 +61,13 @@ def main(argv: list[str] | None = None) -> int:
         return 1
     out = args.out or args.run_dir / f"run.{args.fmt}"
     if args.fmt == "mf4":
-        n = export_can.write_mf4(args.run_dir, out, ROOT / "can_db")
+        n = export_can.write_mf4(args.run_dir, out, DBC_DIR)
         what = f"{n} CAN frames, decoded signals and signals.csv"
     elif args.fmt == "blf":
         n = export_can.write_blf(args.run_dir, out)
         what = f"{n} CAN frames (flight = CAN 1, io = CAN 2)"
     else:
-        n = export_mcap.write_mcap(args.run_dir, out, ROOT)
+        n = export_mcap.write_mcap(args.run_dir, out, ROOT, ROVERS_DIR)
         what = f"{n} messages"
     print(f"ade-sil export: {out}: {what}")
     return 0

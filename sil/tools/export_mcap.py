@@ -69,14 +69,15 @@ def _rows(run_dir: Path) -> list[dict[str, float]]:
         return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(fh)]
 
 
-def _scenario(run_dir: Path, root: Path) -> tuple[dict, dict]:
-    """The rover geometry and the scenario's terrain, found from summary.json."""
+def _scenario(run_dir: Path, root: Path, rovers: Path) -> tuple[dict, dict]:
+    """The rover geometry (rovers/<name>.yaml) and the scenario's terrain, found
+    from summary.json; a relative scenario path is taken from root."""
     summary = json.loads((run_dir / "summary.json").read_text(encoding="utf-8"))
     sc_path = Path(summary["scenario"])
     if not sc_path.is_absolute():
         sc_path = root / sc_path
     sc = yaml.safe_load(sc_path.read_text(encoding="utf-8"))
-    rover = yaml.safe_load((root / "sil" / "rovers" / f"{sc['rover']}.yaml").read_text(encoding="utf-8"))
+    rover = yaml.safe_load((rovers / f"{sc['rover']}.yaml").read_text(encoding="utf-8"))
     terrain = sc.get("terrain") or {"kind": "flat"}
     terrain["_dir"] = str(sc_path.parent)
     return rover["geometry"], terrain
@@ -117,9 +118,9 @@ def _can_messages(path: Path, bus: str) -> Iterator[tuple[int, str, Any]]:
                                     "brs": bool(m.bitrate_switch), "data_hex": bytes(m.data).hex()})
 
 
-def write_mcap(run_dir: Path, out: Path, root: Path) -> int:
+def write_mcap(run_dir: Path, out: Path, root: Path, rovers: Path | None = None) -> int:
     """The whole replay into out; returns the number of messages written."""
-    geometry, terrain = _scenario(run_dir, root)
+    geometry, terrain = _scenario(run_dir, root, rovers or root / "sil" / "rovers")
     rover = rover_scene.Rover(geometry)
     scene = {"deletions": [], "entities": rover_scene.rover_entities(rover)
              + rover_scene.terrain_entities(terrain, Path(terrain["_dir"]))}

@@ -104,7 +104,7 @@ def check(name, fmu_dir, sil, work):
     with open(path) as fp:
         sc = yaml.safe_load(fp)
     out = os.path.join(work, f"{name}-inprocess")
-    subprocess.run([sil, "run", path, "--out", out, "--no-report", "--quiet"], check=True)
+    subprocess.run([sil, "run", path, "--out", out, "--no-report", "--quiet", "--io-log"], check=True)
     with open(os.path.join(out, "summary.json")) as fp:
         summary = json.load(fp)
     end = float(sc["duration_s"])

@@ -78,7 +78,7 @@ check datadir_variable_overrides datadir_overrides
 # A run passes (exit 0, "PASS") and its logs have the sums the build tree's had.
 runs_and_matches() {  # runs_and_matches NAME SCENARIO
   local name=$1 scenario=$2
-  traced "$name" "$bin/ade-sil" run "$share/scenarios/$scenario" --out "$name" | tee /dev/stderr |
+  traced "$name" "$bin/ade-sil" run "$share/scenarios/$scenario" --out "$name" --io-log | tee /dev/stderr |
     grep -q ": PASS, " || return 1
   (cd "$run" && grep " $name/" "$top/tests/sil/output_sums.sha256" | sha256sum -c -)
 }
