@@ -60,6 +60,7 @@
 #include <stdint.h>
 
 #include "rover_model.h"
+#include "soil_model.h"
 
 #define PLANT_MAX_BOXES              32
 #define PLANT_PATH_MAX               512
@@ -110,6 +111,12 @@ typedef struct {
     double origin_x_m, origin_y_m;
     size_t n_boxes;
     plant_box_t boxes[PLANT_MAX_BOXES];
+    /* Deformable soil (plant_wheel_soil.h): when soil_on, the ground (flat,
+     * slope or height field, not the boxes, which stay rigid) is the
+     * Bekker–Wong soil `soil` instead of the rigid Coulomb contact of mu.
+     * Off by default (plant_terrain_flat). */
+    bool soil_on;
+    soil_model_t soil;
 } plant_terrain_t;
 
 /* Flat ground with friction mu and no obstacles. */
@@ -194,6 +201,10 @@ typedef struct {
     double force_world_n[3]; /* total contact force on the wheel, world frame */
     double slip_ratio;       /* (ω·r − v_long) / max(|ω·r|, |v_long|), 0 at rest */
     double slip_angle_rad;   /* atan2(v_lat, |v_long|), 0 at rest */
+    /* Soil ground only (terrain soil_on; 0 otherwise): depth of the rim below
+     * the ground surface. slip_ratio and slip_angle_rad are then the soil
+     * model's (regularised below 1 cm/s, plant_wheel_soil.h). */
+    double sinkage_m;
 } plant_contact_t;
 
 typedef struct {

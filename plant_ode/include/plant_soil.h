@@ -60,6 +60,7 @@ typedef struct {
     double load_n;         /* W: vertical force the soil carries */
     double drawbar_pull_n; /* DP: forward force, thrust minus compaction resistance */
     double torque_nm;      /* T: torque the soil resists the wheel with */
+    double lateral_force_n; /* F_y along the axle, against the slip angle (0 without one) */
     unsigned iterations;   /* solver steps (0 for plant_soil_forces) */
 } plant_soil_result_t;
 
@@ -95,6 +96,19 @@ double plant_soil_tau(const soil_model_t *soil, const plant_soil_wheel_t *wheel,
  * sand) and n = 0.13 (heavy clay) (docs/reference.md §6). */
 plant_soil_status_t plant_soil_forces(const soil_model_t *soil, const plant_soil_wheel_t *wheel, double slip,
                                       double theta1, plant_soil_result_t *out);
+
+/* The same integrals with panel_n (even, 2..4096) Simpson intervals per
+ * panel, and the lateral force of a slip angle beta given as tan_beta (its
+ * sign is the side the wheel slides to; the force opposes it). Lateral model:
+ * Ishigami's side shear (G. Ishigami et al., "Terramechanics-based model for
+ * steering maneuver of planetary exploration rovers on loose soil", J. Field
+ * Robotics 24(3), 2007), tau_y = (c + sigma tan phi)(1 - exp(-|j_y| / K)),
+ * j_y = r (1 - s) (theta1 - theta) tan beta, F_y = r b integral of tau_y over
+ * theta2..theta1, with K_y = K; the bulldozing force on the wheel's side wall
+ * is not modelled. The plant calls this with fewer intervals than the solver
+ * (plant_soil_contact.c gives the error that costs). */
+plant_soil_status_t plant_soil_contact(const soil_model_t *soil, const plant_soil_wheel_t *wheel, double slip,
+                                       double tan_beta, double theta1, unsigned panel_n, plant_soil_result_t *out);
 
 /* The quasi-static wheel: theta1 such that W(theta1) = load_n (> 0), by
  * bisection on [0, PLANT_SOIL_THETA1_MAX]; *out holds that contact.

@@ -114,6 +114,25 @@ static void setup_world(plant_t *p)
     p->contact_group = dJointGroupCreate(0);
 }
 
+/* The soil wheel of a soil terrain (the rover's wheel, the default c1, c2),
+ * checked with the soil itself against the model's ranges (plant_soil.h). */
+static int setup_soil(plant_t *p, char *err, size_t errlen)
+{
+    if (!p->terrain.desc.soil_on) {
+        return PLANT_OK;
+    }
+    p->soil_wheel.radius_m = p->cfg.geometry.wheel_radius_m;
+    p->soil_wheel.width_m = p->cfg.geometry.wheel_width_m;
+    p->soil_wheel.c1 = PLANT_SOIL_C1;
+    p->soil_wheel.c2 = PLANT_SOIL_C2;
+    const char *why = NULL;
+    if (plant_soil_check(&p->terrain.desc.soil, &p->soil_wheel, 0.0, &why) != PLANT_SOIL_OK) {
+        return plant_fail(err, errlen, PLANT_ETERRAIN, "plant: terrain soil '%s': %s", p->terrain.desc.soil.name,
+                          why);
+    }
+    return PLANT_OK;
+}
+
 int plant_create(const rover_model_t *cfg, const plant_terrain_t *terrain, const plant_pose_t *pose,
                  uint64_t seed, const plant_options_t *opt, plant_t **out, char *err, size_t errlen)
 {
@@ -151,6 +170,9 @@ int plant_create(const rover_model_t *cfg, const plant_terrain_t *terrain, const
     p->ode_initialised = true;
     (void)dAllocateODEDataForThread(dAllocateMaskAll);
     rc = plant_terrain_build(&p->terrain, terrain, err, errlen);
+    if (rc == PLANT_OK) {
+        rc = setup_soil(p, err, errlen);
+    }
     if (rc != PLANT_OK) {
         plant_destroy(p);
         return rc;
@@ -306,6 +328,43 @@ static void merge_contacts(plant_t *p, int w)
     p->n_contacts[w] = n;
 }
 
+/* Terrain geom g is soil (the ground of a soil terrain; boxes stay rigid). */
+static bool soil_geom(const plant_t *p, size_t g)
+{
+    return p->terrain.desc.soil_on && g == 0U && p->terrain.desc.ground != PLANT_GROUND_NONE;
+}
+
+/* The wheel's contact with the soil ground as one point (the deepest depth,
+ * the mean normal and point of what ODE reports: a sunk cylinder touches the
+ * plane along a line, a height field in a few cells), then the soil forces
+ * (plant_wheel_soil.h) on it. */
+static void soil_contact(plant_t *p, int w, dGeomID ground)
+{
+    dContactGeom buf[PLANT_MAX_CONTACTS_PER_WHEEL];
+    int n = dCollide(p->wheel_geom[w], ground, p->opt.contacts_per_wheel, buf, sizeof buf[0]);
+    if (n <= 0) {
+        return;
+    }
+    dContactGeom one = buf[0];
+    double nrm[3] = { 0.0, 0.0, 0.0 };
+    double pos[3] = { 0.0, 0.0, 0.0 };
+    for (int k = 0; k < n; k++) {
+        for (int i = 0; i < 3; i++) {
+            nrm[i] += buf[k].normal[i];
+            pos[i] += buf[k].pos[i];
+        }
+        one.depth = buf[k].depth > one.depth ? buf[k].depth : one.depth;
+    }
+    normalise(nrm);
+    for (int i = 0; i < 3; i++) {
+        one.normal[i] = (dReal)nrm[i];
+        one.pos[i] = (dReal)(pos[i] / n);
+    }
+    double axle[3];
+    wheel_axle(p, w, axle);
+    plant_wheel_soil_apply(&p->terrain.desc.soil, &p->soil_wheel, p->wheel[w], axle, &one, &p->soil[w]);
+}
+
 static void make_contact_joints(plant_t *p)
 {
     double h = p->opt.step_s;
@@ -313,9 +372,14 @@ static void make_contact_joints(plant_t *p)
     double kd = p->opt.contact_damping_nspm;
     for (int w = 0; w < ROVER_WHEELS; w++) {
         p->n_contacts[w] = 0;
+        p->soil[w].active = false;
         for (size_t g = 0; g < p->terrain.n_geoms; g++) {
             dGeomID tg = p->terrain.geoms[g];
             if (!aabb_overlap(p->wheel_geom[w], tg)) {
+                continue;
+            }
+            if (soil_geom(p, g)) {
+                soil_contact(p, w, tg);
                 continue;
             }
             dContactGeom buf[PLANT_MAX_CONTACTS_PER_WHEEL];
@@ -520,9 +584,8 @@ int plant_step(plant_t *p, const plant_command_t *cmd, double dt_s, char *err, s
 
 /* ---------------------------------------------------------------- truth */
 
-static void contact_truth(const plant_t *p, int w, plant_contact_t *c)
+static void rigid_contact_truth(const plant_t *p, int w, plant_contact_t *c)
 {
-    memset(c, 0, sizeof *c);
     int n = p->n_contacts[w];
     c->in_contact = n > 0;
     if (n == 0) {
@@ -558,6 +621,36 @@ static void contact_truth(const plant_t *p, int w, plant_contact_t *c)
     double ref = fmax(fabs(roll_speed), fabs(v_long));
     c->slip_ratio = ref > 1e-6 ? (roll_speed - v_long) / ref : 0.0;
     c->slip_angle_rad = (fabs(v_long) + fabs(v_lat)) > 1e-6 ? atan2(v_lat, fabs(v_long)) : 0.0;
+}
+
+/* Adds what the soil did to wheel w (terrain soil_on) to its contact truth:
+ * forces summed with any rigid (box) contact's, slip and slip angle the soil
+ * model's. */
+static void soil_truth(const plant_t *p, int w, plant_contact_t *c)
+{
+    const plant_wheel_soil_t *s = &p->soil[w];
+    if (!s->active) {
+        return;
+    }
+    c->in_contact = true;
+    c->normal_force_n += s->normal_n;
+    c->long_force_n += s->long_n;
+    c->lat_force_n += s->lat_n;
+    for (int i = 0; i < 3; i++) {
+        c->force_world_n[i] += s->force_world_n[i];
+    }
+    c->slip_ratio = s->slip;
+    c->slip_angle_rad = s->slip_angle_rad;
+    c->sinkage_m = s->sinkage_m;
+}
+
+static void contact_truth(const plant_t *p, int w, plant_contact_t *c)
+{
+    memset(c, 0, sizeof *c);
+    rigid_contact_truth(p, w, c);
+    if (p->terrain.desc.soil_on) {
+        soil_truth(p, w, c);
+    }
 }
 
 static void body_truth(const plant_t *p, plant_truth_t *t)

@@ -13,6 +13,7 @@
 #include "plant_error.h"
 #include "plant_faults.h"
 #include "plant_terrain.h"
+#include "plant_wheel_soil.h"
 
 enum { BOGIE_LEFT = 0, BOGIE_RIGHT = 1, BOGIE_REAR = 2, N_BOGIES = 3 };
 
@@ -48,6 +49,10 @@ struct plant {
     plant_sensors_t sensors;
     plant_faults_t faults; /* injected faults (plant_faults.c) */
     bool half_pending;     /* half-step sampling: ODE is 1/2 step ahead of time_s */
+    /* Deformable soil (terrain soil_on): the wheel as the soil model sees it,
+     * and what the soil did to each wheel in the last step. */
+    plant_soil_wheel_t soil_wheel;
+    plant_wheel_soil_t soil[ROVER_WHEELS];
 };
 
 /* Which bogie carries wheel w. */

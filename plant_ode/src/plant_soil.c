@@ -141,60 +141,92 @@ double plant_soil_tau(const soil_model_t *soil, const plant_soil_wheel_t *wheel,
 /* ------------------------------------------------------------------ integrals */
 
 typedef struct {
-    double w, dp, t; /* the three integrands' sums, before r b and r^2 b */
+    double w, dp, t, y; /* the four integrands' sums, before r b and r^2 b */
 } sums_t;
 
-/* Composite Simpson (PLANT_SOIL_PANEL_N intervals) of the integrands over the
- * panel between `edge` (where sigma vanishes like |theta - edge|^n) and `peak`,
+/* What one panel needs besides the soil and the wheel. */
+typedef struct {
+    double slip, theta1, theta_m;
+    double tan_beta; /* tangent of the slip angle (lateral shear), 0: none */
+    unsigned panel_n;
+} panel_t;
+
+/* Ishigami's lateral shear stress at theta (the source of the lateral model,
+ * plant_soil.h): Mohr–Coulomb strength times the Janosi–Hanamoto factor of the
+ * lateral displacement j_y = r (1 - s) (theta1 - theta) tan(beta), with the
+ * longitudinal K (no separate K_y is known for the shipped soils). */
+static double lateral_shear(const soil_model_t *s, const plant_soil_wheel_t *w, const panel_t *pn,
+                            double theta, double sigma)
+{
+    const double jy = w->radius_m * (1.0 - pn->slip) * (pn->theta1 - theta) * pn->tan_beta;
+    const double strength = s->c_pa + sigma * tan(s->phi_deg * DEG_TO_RAD);
+    return strength * (1.0 - exp(-fabs(jy) / s->k_m));
+}
+
+/* Composite Simpson (pn->panel_n intervals) of the integrands over the panel
+ * between `edge` (where sigma vanishes like |theta - edge|^n) and `peak`,
  * added into *acc. The panel is graded, theta = edge + (peak - edge) u^3 with u
  * uniform on [0, 1]: the integrand in u then vanishes like u^(3n + 2) at the
  * edge, smooth enough for Simpson's h^4 whatever n (docs/reference.md §6). */
-static void simpson_panel(const soil_model_t *s, const plant_soil_wheel_t *w, double slip, double theta1,
-                          double theta_m, double edge, double peak, sums_t *acc)
+static void simpson_panel(const soil_model_t *s, const plant_soil_wheel_t *w, const panel_t *pn, double edge,
+                          double peak, sums_t *acc)
 {
+    const unsigned last = pn->panel_n;
     const double span = peak - edge;
-    const double h = 1.0 / (double)PLANT_SOIL_PANEL_N;
-    sums_t p = { 0.0, 0.0, 0.0 };
-    for (unsigned i = 0U; i <= (unsigned)PLANT_SOIL_PANEL_N; i++) {
-        const double u = (i == (unsigned)PLANT_SOIL_PANEL_N) ? 1.0 : h * (double)i;
-        const double th = (i == (unsigned)PLANT_SOIL_PANEL_N) ? peak : edge + span * u * u * u;
-        const double weight = (i == 0U || i == (unsigned)PLANT_SOIL_PANEL_N) ? 1.0 : ((i & 1U) ? 4.0 : 2.0);
+    const double h = 1.0 / (double)last;
+    sums_t p = { 0.0, 0.0, 0.0, 0.0 };
+    for (unsigned i = 0U; i <= last; i++) {
+        const double u = (i == last) ? 1.0 : h * (double)i;
+        const double th = (i == last) ? peak : edge + span * u * u * u;
+        const double weight = (i == 0U || i == last) ? 1.0 : ((i & 1U) ? 4.0 : 2.0);
         const double dtheta_du = 3.0 * fabs(span) * u * u;
-        const double sg = plant_soil_sigma(s, w, theta1, theta_m, th);
-        const double tu = shear(s, w, slip, theta1, th, sg);
+        const double sg = plant_soil_sigma(s, w, pn->theta1, pn->theta_m, th);
+        const double tu = shear(s, w, pn->slip, pn->theta1, th, sg);
         const double c = cos(th);
         const double sn = sin(th);
         p.w += weight * dtheta_du * (sg * c + tu * sn);
         p.dp += weight * dtheta_du * (tu * c - sg * sn);
         p.t += weight * dtheta_du * tu;
+        if (pn->tan_beta != 0.0) {
+            p.y += weight * dtheta_du * lateral_shear(s, w, pn, th, sg);
+        }
     }
     acc->w += p.w * h / 3.0;
     acc->dp += p.dp * h / 3.0;
     acc->t += p.t * h / 3.0;
+    acc->y += p.y * h / 3.0;
+}
+
+plant_soil_status_t plant_soil_contact(const soil_model_t *soil, const plant_soil_wheel_t *wheel, double slip,
+                                       double tan_beta, double theta1, unsigned panel_n, plant_soil_result_t *out)
+{
+    if (out == NULL || plant_soil_check(soil, wheel, slip, NULL) != PLANT_SOIL_OK ||
+        !(theta1 >= 0.0 && theta1 <= PLANT_SOIL_THETA1_MAX) || !isfinite(tan_beta) || panel_n < 2U ||
+        panel_n > 4096U || (panel_n & 1U) != 0U) {
+        return PLANT_SOIL_EINPUT;
+    }
+    const double r = wheel->radius_m;
+    const panel_t pn = { slip, theta1, (wheel->c1 + wheel->c2 * slip) * theta1, tan_beta, panel_n };
+    sums_t acc = { 0.0, 0.0, 0.0, 0.0 };
+    if (theta1 > 0.0) {
+        simpson_panel(soil, wheel, &pn, 0.0, pn.theta_m, &acc);    /* exit edge */
+        simpson_panel(soil, wheel, &pn, theta1, pn.theta_m, &acc); /* entry edge */
+    }
+    out->theta1_rad = theta1;
+    out->theta_m_rad = pn.theta_m;
+    out->sinkage_m = r * (1.0 - cos(theta1));
+    out->load_n = r * wheel->width_m * acc.w;
+    out->drawbar_pull_n = r * wheel->width_m * acc.dp;
+    out->torque_nm = r * r * wheel->width_m * acc.t;
+    out->lateral_force_n = tan_beta > 0.0 ? -r * wheel->width_m * acc.y : r * wheel->width_m * acc.y;
+    out->iterations = 0U;
+    return PLANT_SOIL_OK;
 }
 
 plant_soil_status_t plant_soil_forces(const soil_model_t *soil, const plant_soil_wheel_t *wheel, double slip,
                                       double theta1, plant_soil_result_t *out)
 {
-    if (out == NULL || plant_soil_check(soil, wheel, slip, NULL) != PLANT_SOIL_OK ||
-        !(theta1 >= 0.0 && theta1 <= PLANT_SOIL_THETA1_MAX)) {
-        return PLANT_SOIL_EINPUT;
-    }
-    const double r = wheel->radius_m;
-    const double theta_m = (wheel->c1 + wheel->c2 * slip) * theta1;
-    sums_t acc = { 0.0, 0.0, 0.0 };
-    if (theta1 > 0.0) {
-        simpson_panel(soil, wheel, slip, theta1, theta_m, 0.0, theta_m, &acc);    /* exit edge */
-        simpson_panel(soil, wheel, slip, theta1, theta_m, theta1, theta_m, &acc); /* entry edge */
-    }
-    out->theta1_rad = theta1;
-    out->theta_m_rad = theta_m;
-    out->sinkage_m = r * (1.0 - cos(theta1));
-    out->load_n = r * wheel->width_m * acc.w;
-    out->drawbar_pull_n = r * wheel->width_m * acc.dp;
-    out->torque_nm = r * r * wheel->width_m * acc.t;
-    out->iterations = 0U;
-    return PLANT_SOIL_OK;
+    return plant_soil_contact(soil, wheel, slip, 0.0, theta1, (unsigned)PLANT_SOIL_PANEL_N, out);
 }
 
 /* ------------------------------------------------------------------ solver */
