@@ -17,8 +17,14 @@ static const char *const SOIL_KEYS[] = { "source",  "n",  "kc_n_per_m_n1", "kphi
 /* One soil mapping into *s (its name is the mapping's key). */
 static int read_soil(const ydoc_t *doc, const ydoc_node_t *map, soil_model_t *s, char *err, size_t errlen)
 {
+    return soil_read_map(doc, map, true, s, err, errlen);
+}
+
+int soil_read_map(const ydoc_t *doc, const ydoc_node_t *map, bool source_required, soil_model_t *s, char *err,
+                  size_t errlen)
+{
     int rc = ydoc_check_keys(doc, map, SOIL_KEYS, COUNT(SOIL_KEYS), err, errlen);
-    if (rc == YDOC_OK) {
+    if (rc == YDOC_OK && (source_required || ydoc_find(map, "source") != NULL)) {
         char source[256]; /* checked to be text, kept only in the file */
         rc = ydoc_get_string(doc, map, "source", source, sizeof source, err, errlen);
     }

@@ -10,9 +10,11 @@
 #ifndef SOIL_LOAD_H
 #define SOIL_LOAD_H
 
+#include <stdbool.h>
 #include <stddef.h>
 
 #include "soil_model.h"
+#include "yaml_doc.h"
 
 #define SOIL_OK      0
 #define SOIL_EFILE   (-1) /* the file cannot be opened or read */
@@ -21,6 +23,14 @@
 
 /* Loads soil `name` from the file at path into *out (zeroed on failure). */
 int soil_load(const char *path, const char *name, soil_model_t *out, char *err, size_t errlen);
+
+/* One soil's parameters from `map` of doc (the keys above, "source" optional
+ * unless source_required), every range checked as for a soil file: the
+ * parser of both the soil file and a scenario's explicit terrain soil.
+ * YDOC_OK or a YDOC_E* code with "file:line:column: message" in err. The
+ * name is left to the caller. */
+int soil_read_map(const ydoc_t *doc, const ydoc_node_t *map, bool source_required, soil_model_t *s, char *err,
+                  size_t errlen);
 
 /* The shipped soil file, <ADE_SIL_ROOT or .>/sil/rovers/soils.yaml, into buf;
  * returns buf. */

@@ -61,6 +61,10 @@ typedef struct {
     double drawbar_pull_n; /* DP: forward force, thrust minus compaction resistance */
     double torque_nm;      /* T: torque the soil resists the wheel with */
     double lateral_force_n; /* F_y along the axle, against the slip angle (0 without one) */
+    /* plant_soil_contact_slopes only (else 0): d DP / d s and |d F_y / d tan(beta)|,
+     * theta1 and theta_m held, for the plant's linearised contact rows. */
+    double dp_dslip_n;
+    double lateral_dtanb_n;
     unsigned iterations;   /* solver steps (0 for plant_soil_forces) */
 } plant_soil_result_t;
 
@@ -109,6 +113,11 @@ plant_soil_status_t plant_soil_forces(const soil_model_t *soil, const plant_soil
  * (plant_soil_contact.c gives the error that costs). */
 plant_soil_status_t plant_soil_contact(const soil_model_t *soil, const plant_soil_wheel_t *wheel, double slip,
                                        double tan_beta, double theta1, unsigned panel_n, plant_soil_result_t *out);
+
+/* As plant_soil_contact, with the slopes dp_dslip_n and lateral_dtanb_n. */
+plant_soil_status_t plant_soil_contact_slopes(const soil_model_t *soil, const plant_soil_wheel_t *wheel,
+                                              double slip, double tan_beta, double theta1, unsigned panel_n,
+                                              plant_soil_result_t *out);
 
 /* The quasi-static wheel: theta1 such that W(theta1) = load_n (> 0), by
  * bisection on [0, PLANT_SOIL_THETA1_MAX]; *out holds that contact.

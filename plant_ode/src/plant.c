@@ -362,7 +362,8 @@ static void soil_contact(plant_t *p, int w, dGeomID ground)
     }
     double axle[3];
     wheel_axle(p, w, axle);
-    plant_wheel_soil_apply(&p->terrain.desc.soil, &p->soil_wheel, p->wheel[w], axle, &one, &p->soil[w]);
+    const plant_wheel_soil_ctx_t ctx = { &p->terrain.desc.soil, &p->soil_wheel, p->world, p->contact_group };
+    plant_wheel_soil_apply(&ctx, p->wheel[w], axle, &one, &p->soil[w]);
 }
 
 static void make_contact_joints(plant_t *p)

@@ -4,6 +4,7 @@
 #include "plant_soil.h"
 
 #include <math.h>
+#include <stdbool.h>
 #include <stddef.h>
 
 #define DEG_TO_RAD 0.017453292519943295
@@ -140,8 +141,13 @@ double plant_soil_tau(const soil_model_t *soil, const plant_soil_wheel_t *wheel,
 
 /* ------------------------------------------------------------------ integrals */
 
+static plant_soil_status_t contact(const soil_model_t *soil, const plant_soil_wheel_t *wheel, double slip,
+                                   double tan_beta, double theta1, unsigned panel_n, bool slopes,
+                                   plant_soil_result_t *out);
+
 typedef struct {
     double w, dp, t, y; /* the four integrands' sums, before r b and r^2 b */
+    double dp_ds, y_dtanb; /* the slopes' sums (panel_t.slopes only) */
 } sums_t;
 
 /* What one panel needs besides the soil and the wheel. */
@@ -149,6 +155,8 @@ typedef struct {
     double slip, theta1, theta_m;
     double tan_beta; /* tangent of the slip angle (lateral shear), 0: none */
     unsigned panel_n;
+    bool slopes; /* also the slopes of DP with slip and F_y with tan(beta) */
+    double tan_phi, sin_theta1; /* cached: the same values at every point */
 } panel_t;
 
 /* Ishigami's lateral shear stress at theta (the source of the lateral model,
@@ -156,11 +164,31 @@ typedef struct {
  * lateral displacement j_y = r (1 - s) (theta1 - theta) tan(beta), with the
  * longitudinal K (no separate K_y is known for the shipped soils). */
 static double lateral_shear(const soil_model_t *s, const plant_soil_wheel_t *w, const panel_t *pn,
-                            double theta, double sigma)
+                            double theta, double sigma, double *dtau_dtanb)
 {
-    const double jy = w->radius_m * (1.0 - pn->slip) * (pn->theta1 - theta) * pn->tan_beta;
-    const double strength = s->c_pa + sigma * tan(s->phi_deg * DEG_TO_RAD);
-    return strength * (1.0 - exp(-fabs(jy) / s->k_m));
+    const double djy = w->radius_m * (1.0 - pn->slip) * (pn->theta1 - theta);
+    const double jy = djy * pn->tan_beta;
+    const double strength = s->c_pa + sigma * pn->tan_phi;
+    const double e = exp(-fabs(jy) / s->k_m);
+    *dtau_dtanb = strength * e / s->k_m * djy;
+    return strength * (1.0 - e);
+}
+
+/* tau at theta as shear() computes it (the same operations, so the same
+ * bits), from the panel's cached tan(phi) and sin(theta1), and, when
+ * pn->slopes, its slope with slip into *slope (theta_m held: the slope is for
+ * the plant's linearised contact rows, plant_wheel_soil.h, and need not be
+ * exact): strength exp(-|j| / K) / K dj/ds, dj/ds = r (sin theta1 - sin theta). */
+static double panel_shear(const soil_model_t *s, const plant_soil_wheel_t *w, const panel_t *pn, double theta,
+                          double sin_theta, double sigma, double *slope)
+{
+    const double djds = w->radius_m * (pn->sin_theta1 - sin_theta);
+    const double j = w->radius_m * ((pn->theta1 - theta) - (1.0 - pn->slip) * (pn->sin_theta1 - sin_theta));
+    const double strength = s->c_pa + sigma * pn->tan_phi;
+    const double e = exp(-fabs(j) / s->k_m);
+    const double mobilised = 1.0 - e;
+    *slope = pn->slopes ? strength * e / s->k_m * djds : 0.0;
+    return j < 0.0 ? -strength * mobilised : strength * mobilised;
 }
 
 /* Composite Simpson (pn->panel_n intervals) of the integrands over the panel
@@ -174,31 +202,51 @@ static void simpson_panel(const soil_model_t *s, const plant_soil_wheel_t *w, co
     const unsigned last = pn->panel_n;
     const double span = peak - edge;
     const double h = 1.0 / (double)last;
-    sums_t p = { 0.0, 0.0, 0.0, 0.0 };
+    sums_t p = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
     for (unsigned i = 0U; i <= last; i++) {
         const double u = (i == last) ? 1.0 : h * (double)i;
         const double th = (i == last) ? peak : edge + span * u * u * u;
         const double weight = (i == 0U || i == last) ? 1.0 : ((i & 1U) ? 4.0 : 2.0);
         const double dtheta_du = 3.0 * fabs(span) * u * u;
         const double sg = plant_soil_sigma(s, w, pn->theta1, pn->theta_m, th);
-        const double tu = shear(s, w, pn->slip, pn->theta1, th, sg);
         const double c = cos(th);
         const double sn = sin(th);
+        double slope = 0.0;
+        const double tu = panel_shear(s, w, pn, th, sn, sg, &slope);
         p.w += weight * dtheta_du * (sg * c + tu * sn);
         p.dp += weight * dtheta_du * (tu * c - sg * sn);
         p.t += weight * dtheta_du * tu;
-        if (pn->tan_beta != 0.0) {
-            p.y += weight * dtheta_du * lateral_shear(s, w, pn, th, sg);
+        if (pn->tan_beta != 0.0 || pn->slopes) {
+            double dy = 0.0;
+            p.y += weight * dtheta_du * lateral_shear(s, w, pn, th, sg, &dy);
+            p.y_dtanb += weight * dtheta_du * dy;
         }
+        p.dp_ds += weight * dtheta_du * slope * c;
     }
     acc->w += p.w * h / 3.0;
     acc->dp += p.dp * h / 3.0;
     acc->t += p.t * h / 3.0;
     acc->y += p.y * h / 3.0;
+    acc->dp_ds += p.dp_ds * h / 3.0;
+    acc->y_dtanb += p.y_dtanb * h / 3.0;
 }
 
 plant_soil_status_t plant_soil_contact(const soil_model_t *soil, const plant_soil_wheel_t *wheel, double slip,
                                        double tan_beta, double theta1, unsigned panel_n, plant_soil_result_t *out)
+{
+    return contact(soil, wheel, slip, tan_beta, theta1, panel_n, false, out);
+}
+
+plant_soil_status_t plant_soil_contact_slopes(const soil_model_t *soil, const plant_soil_wheel_t *wheel,
+                                              double slip, double tan_beta, double theta1, unsigned panel_n,
+                                              plant_soil_result_t *out)
+{
+    return contact(soil, wheel, slip, tan_beta, theta1, panel_n, true, out);
+}
+
+static plant_soil_status_t contact(const soil_model_t *soil, const plant_soil_wheel_t *wheel, double slip,
+                                   double tan_beta, double theta1, unsigned panel_n, bool slopes,
+                                   plant_soil_result_t *out)
 {
     if (out == NULL || plant_soil_check(soil, wheel, slip, NULL) != PLANT_SOIL_OK ||
         !(theta1 >= 0.0 && theta1 <= PLANT_SOIL_THETA1_MAX) || !isfinite(tan_beta) || panel_n < 2U ||
@@ -206,8 +254,9 @@ plant_soil_status_t plant_soil_contact(const soil_model_t *soil, const plant_soi
         return PLANT_SOIL_EINPUT;
     }
     const double r = wheel->radius_m;
-    const panel_t pn = { slip, theta1, (wheel->c1 + wheel->c2 * slip) * theta1, tan_beta, panel_n };
-    sums_t acc = { 0.0, 0.0, 0.0, 0.0 };
+    const panel_t pn = { slip,   theta1, (wheel->c1 + wheel->c2 * slip) * theta1, tan_beta, panel_n,
+                         slopes, tan(soil->phi_deg * DEG_TO_RAD), sin(theta1) };
+    sums_t acc = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
     if (theta1 > 0.0) {
         simpson_panel(soil, wheel, &pn, 0.0, pn.theta_m, &acc);    /* exit edge */
         simpson_panel(soil, wheel, &pn, theta1, pn.theta_m, &acc); /* entry edge */
@@ -219,6 +268,8 @@ plant_soil_status_t plant_soil_contact(const soil_model_t *soil, const plant_soi
     out->drawbar_pull_n = r * wheel->width_m * acc.dp;
     out->torque_nm = r * r * wheel->width_m * acc.t;
     out->lateral_force_n = tan_beta > 0.0 ? -r * wheel->width_m * acc.y : r * wheel->width_m * acc.y;
+    out->dp_dslip_n = r * wheel->width_m * acc.dp_ds;
+    out->lateral_dtanb_n = r * wheel->width_m * acc.y_dtanb;
     out->iterations = 0U;
     return PLANT_SOIL_OK;
 }

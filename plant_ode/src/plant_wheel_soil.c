@@ -12,6 +12,8 @@
 typedef struct {
     double n[3], heading[3], lateral[3];
     double v_long, v_lat, v_pen, rim;
+    double speed;         /* max(|rim|, |v_long|) */
+    double u_long, u_lat; /* the contact point's velocity along heading and lateral */
 } wheel_kin_t;
 
 static double dot3(const double a[3], const double b[3])
@@ -53,6 +55,12 @@ static void kinematics(dBodyID body, const double axle[3], const dContactGeom *c
     k->v_lat = dot3(vv, k->lateral);
     k->v_pen = -dot3(vv, k->n);
     k->rim = dot3(ov, axle) * radius_m;
+    k->speed = fmax(fabs(k->rim), fabs(k->v_long));
+    dVector3 vp;
+    dBodyGetPointVel(body, c->pos[0], c->pos[1], c->pos[2], vp);
+    const double vpv[3] = { vp[0], vp[1], vp[2] };
+    k->u_long = dot3(vpv, k->heading);
+    k->u_lat = dot3(vpv, k->lateral);
 }
 
 static double clamp(double x, double lo, double hi)
@@ -66,13 +74,17 @@ static double soil_forces(const soil_model_t *soil, const plant_soil_wheel_t *wh
                           double z, plant_soil_result_t *res, double *slip)
 {
     const double vr = PLANT_WHEEL_SOIL_V_REG_MPS;
-    const double speed = fmax(fabs(k->rim), fabs(k->v_long));
+    const double speed = k->speed;
     const double lead = fabs(k->rim) >= fabs(k->v_long) ? k->rim : k->v_long;
     const double dir = lead < 0.0 ? -1.0 : 1.0;
-    *slip = clamp(dir * (k->rim - k->v_long) / fmax(speed, vr), -1.0, 1.0);
+    const double raw = dir * (k->rim - k->v_long) / fmax(speed, vr);
+    *slip = clamp(raw, -1.0, 1.0);
     const double tan_beta = k->v_lat / fmax(fabs(k->v_long), vr);
     const double theta1 = plant_soil_theta1_of_sinkage(z, wheel->radius_m);
-    (void)plant_soil_contact(soil, wheel, *slip, tan_beta, theta1, PLANT_WHEEL_SOIL_PANEL_N, res);
+    (void)plant_soil_contact_slopes(soil, wheel, *slip, tan_beta, theta1, PLANT_WHEEL_SOIL_PANEL_N, res);
+    if (raw != *slip) {
+        res->dp_dslip_n = 0.0; /* clamped: DP no longer follows the velocity */
+    }
     if (speed < vr) {
         /* Near rest: fade out what the model gives at zero slip. */
         plant_soil_result_t rest;
@@ -84,18 +96,73 @@ static double soil_forces(const soil_model_t *soil, const plant_soil_wheel_t *wh
     return dir;
 }
 
-void plant_wheel_soil_apply(const soil_model_t *soil, const plant_soil_wheel_t *wheel, dBodyID body,
-                            const double axle[3], const dContactGeom *c, plant_wheel_soil_t *out)
+/* Peak shear force the contact can carry (N): c over the contact patch plus
+ * sigma tan(phi) over the load; bounds the contact rows' forces and scales
+ * their linearisation. */
+static double shear_capacity_n(const soil_model_t *soil, const plant_soil_wheel_t *wheel, double theta1,
+                               double load_n)
+{
+    return soil->c_pa * wheel->width_m * wheel->radius_m * theta1 +
+           fmax(load_n, 0.0) * tan(soil->phi_deg * 0.017453292519943295);
+}
+
+/* The contact row of one tangential direction: force f now (the model's),
+ * slope estimate c = -df/du (> 0) against the contact point's velocity u
+ * along the row, so that the solver's force is f - c (u' - u) at the step's
+ * end velocity u' (ODE: force = (motion - J v) / slip, docs of dContact). */
+static void set_row(double f, double u, double c, double *motion, double *slip)
+{
+    *slip = 1.0 / c;
+    *motion = u + f / c;
+}
+
+/* The contact joint that carries DP and F_y implicitly (plant_wheel_soil.h):
+ * its normal row is made inert (no error correction, a huge softness), so
+ * the load stays the explicit W. */
+static void soil_joint(const plant_soil_wheel_t *wheel, const soil_model_t *soil, dWorldID world,
+                       dJointGroupID group, dBodyID body, const wheel_kin_t *k, const dContactGeom *c,
+                       const plant_soil_result_t *slopes, plant_wheel_soil_t *f)
+{
+    dContact jc;
+    memset(&jc, 0, sizeof jc);
+    jc.geom = *c;
+    jc.surface.mode = dContactFDir1 | dContactMu2 | dContactSlip1 | dContactSlip2 | dContactMotion1 |
+                      dContactMotion2 | dContactSoftERP | dContactSoftCFM;
+    jc.surface.soft_erp = 0.0;
+    jc.surface.soft_cfm = PLANT_WHEEL_SOIL_INERT_CFM;
+    const double theta1 = plant_soil_theta1_of_sinkage(f->sinkage_m, wheel->radius_m);
+    const double cap = shear_capacity_n(soil, wheel, theta1, f->normal_n) + 1.0;
+    const double vr = PLANT_WHEEL_SOIL_V_REG_MPS;
+    /* The model's slopes: slip is -u_long over the speed, tan(beta) u_lat
+     * over |v_long|. A row no stiffer than the model keeps the iterative
+     * solver's few sweeps close to the row's solution. */
+    const double c1 = fmax(slopes->dp_dslip_n / fmax(k->speed, vr), PLANT_WHEEL_SOIL_ROW_C_MIN);
+    const double c2 = fmax(slopes->lateral_dtanb_n / fmax(fabs(k->v_long), vr), PLANT_WHEEL_SOIL_ROW_C_MIN);
+    jc.surface.mu = fabs(f->long_n) + cap;
+    jc.surface.mu2 = fabs(f->lat_n) + cap;
+    set_row(f->long_n, k->u_long, c1, &jc.surface.motion1, &jc.surface.slip1);
+    set_row(f->lat_n, k->u_lat, c2, &jc.surface.motion2, &jc.surface.slip2);
+    for (int i = 0; i < 3; i++) {
+        jc.fdir1[i] = k->heading[i];
+    }
+    dJointID j = dJointCreateContact(world, group, &jc);
+    dJointAttach(j, body, 0);
+    dJointSetFeedback(j, &f->joint_force);
+}
+
+void plant_wheel_soil_apply(const plant_wheel_soil_ctx_t *ctx, dBodyID body, const double axle[3],
+                            const dContactGeom *c, plant_wheel_soil_t *out)
 {
     memset(out, 0, sizeof *out);
     if (!(c->depth > 0.0)) {
         return;
     }
+    const plant_soil_wheel_t *wheel = ctx->wheel;
     wheel_kin_t k;
     kinematics(body, axle, c, wheel->radius_m, &k);
     plant_soil_result_t res;
     double slip = 0.0;
-    const double dir = soil_forces(soil, wheel, &k, c->depth, &res, &slip);
+    const double dir = soil_forces(ctx->soil, wheel, &k, c->depth, &res, &slip);
     out->active = true;
     out->sinkage_m = res.sinkage_m;
     out->slip = slip;
@@ -104,14 +171,18 @@ void plant_wheel_soil_apply(const soil_model_t *soil, const plant_soil_wheel_t *
     out->long_n = dir * res.drawbar_pull_n;
     out->lat_n = res.lateral_force_n;
     out->torque_nm = dir * res.torque_nm;
-    double centre[3];
-    double side[3];
     for (int i = 0; i < 3; i++) {
-        centre[i] = out->normal_n * k.n[i] + out->long_n * k.heading[i];
-        side[i] = out->lat_n * k.lateral[i];
-        out->force_world_n[i] = centre[i] + side[i];
+        out->force_world_n[i] = out->normal_n * k.n[i] + out->long_n * k.heading[i] + out->lat_n * k.lateral[i];
     }
-    dBodyAddForce(body, centre[0], centre[1], centre[2]);
-    dBodyAddForceAtPos(body, side[0], side[1], side[2], c->pos[0], c->pos[1], c->pos[2]);
-    dBodyAddTorque(body, -out->torque_nm * axle[0], -out->torque_nm * axle[1], -out->torque_nm * axle[2]);
+    dBodyAddForce(body, out->normal_n * k.n[0], out->normal_n * k.n[1], out->normal_n * k.n[2]);
+    /* The joint puts DP at the contact point; the model has it at the centre
+     * with the torque T: add T and take back DP's moment about the centre. */
+    const dReal *ctr = dBodyGetPosition(body);
+    const double arm[3] = { c->pos[0] - ctr[0], c->pos[1] - ctr[1], c->pos[2] - ctr[2] };
+    const double dp[3] = { out->long_n * k.heading[0], out->long_n * k.heading[1], out->long_n * k.heading[2] };
+    double dp_moment[3];
+    cross3(arm, dp, dp_moment);
+    dBodyAddTorque(body, -out->torque_nm * axle[0] - dp_moment[0], -out->torque_nm * axle[1] - dp_moment[1],
+                   -out->torque_nm * axle[2] - dp_moment[2]);
+    soil_joint(wheel, ctx->soil, ctx->world, ctx->group, body, &k, c, &res, out);
 }

@@ -45,6 +45,8 @@
 #define PLANT_WHEEL_SOIL_V_REG_MPS  0.01   /* slip regularisation speed */
 #define PLANT_WHEEL_SOIL_DAMP_NSPM  1000.0 /* numerical normal damping */
 #define PLANT_WHEEL_SOIL_PANEL_N    16U    /* Simpson intervals per panel in the plant */
+#define PLANT_WHEEL_SOIL_INERT_CFM  1e6    /* the soil joint's normal row carries no load */
+#define PLANT_WHEEL_SOIL_ROW_C_MIN  10.0   /* N s/m: softest linearised row (a clamped slip) */
 
 /* What the soil did to one wheel in the last step. */
 typedef struct {
@@ -57,13 +59,23 @@ typedef struct {
     double lat_n;      /* along lateral */
     double torque_nm;  /* about the axle, resisting (applied as -torque) */
     double force_world_n[3];
+    dJointFeedback joint_force; /* what the soil joint carried in the step (ODE fills it) */
 } plant_wheel_soil_t;
 
-/* Evaluates the soil forces on `body` (a wheel of `wheel`'s size whose
+/* The soil, the wheel, and where the soil joint goes (emptied every step). */
+typedef struct {
+    const soil_model_t *soil;
+    const plant_soil_wheel_t *wheel;
+    dWorldID world;
+    dJointGroupID group;
+} plant_wheel_soil_ctx_t;
+
+/* Evaluates the soil forces on `body` (a wheel of ctx->wheel's size whose
  * positive spin about unit `axle` rolls it forward) touching the ground at
- * contact c (normal out of the ground), adds them to the body and records
- * them in *out. Inputs are the plant's, checked when the terrain was built. */
-void plant_wheel_soil_apply(const soil_model_t *soil, const plant_soil_wheel_t *wheel, dBodyID body,
-                            const double axle[3], const dContactGeom *c, plant_wheel_soil_t *out);
+ * contact c (normal out of the ground), applies them (explicit load and
+ * torque, the soil joint for DP and F_y) and records them in *out. Inputs are
+ * the plant's, checked when the terrain was built. */
+void plant_wheel_soil_apply(const plant_wheel_soil_ctx_t *ctx, dBodyID body, const double axle[3],
+                            const dContactGeom *c, plant_wheel_soil_t *out);
 
 #endif /* PLANT_WHEEL_SOIL_H */

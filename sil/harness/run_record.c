@@ -44,6 +44,8 @@ void run_record(run_t *r, double t_s)
         row.rate_ref_radps[w] = ref ? ref->rate_radps[w] : 0.0;
         row.drv_current_a[w] = tr.drive_current_a[w];
         row.str_current_a[w] = tr.steer_current_a[w];
+        row.sinkage_m[w] = tr.contact[w].sinkage_m;
+        row.slip[w] = tr.contact[w].slip_ratio;
     }
     row.seq_state = (int)obc_emu_seq_state(r->w.obc);
     sig_append(&r->sig, &row);

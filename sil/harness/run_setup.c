@@ -66,7 +66,7 @@ static int open_outputs(run_t *r, char *err, size_t errlen)
     r->w.flight_log = &r->flight_log;
     r->w.io_log = &r->io_log;
     sil_bus_set_observer(r->w.io_bus, log_io, &r->io_log);
-    if (sig_open(&r->sig, run_out_path(r, "signals.csv")) != 0) {
+    if (sig_open_soil(&r->sig, run_out_path(r, "signals.csv"), r->sc->terrain.soil_on) != 0) {
         snprintf(err, errlen, "%s: %s", r->path, strerror(errno));
         return -1;
     }

@@ -1,5 +1,6 @@
 /* scenario.c — SIL scenario loader; see scenario.h for the schema. */
 #include "scenario.h"
+#include "scenario_soil.h"
 
 #include <libgen.h>
 #include <math.h>
@@ -160,11 +161,11 @@ static int parse_terrain(const ydoc_t *doc, const ydoc_node_t *m, const char *di
 {
     static const char *const keys[] = { "kind",       "mu",     "rise_x_deg",     "rise_y_deg",
                                         "file",       "cell_m", "height_scale_m", "origin_x_m",
-                                        "origin_y_m", "boxes" };
+                                        "origin_y_m", "boxes",  "soil" };
     static const char *const kinds[] = { "flat", "slope", "heightfield" };
     size_t kind = 0;
     double mu = 0.8;
-    int rc = ydoc_check_keys(doc, m, keys, 10, err, errlen);
+    int rc = ydoc_check_keys(doc, m, keys, 11, err, errlen);
     if (rc == 0) {
         rc = ydoc_get_enum(doc, m, "kind", kinds, 3, &kind, err, errlen);
     }
@@ -186,6 +187,10 @@ static int parse_terrain(const ydoc_t *doc, const ydoc_node_t *m, const char *di
     const ydoc_node_t *boxes = ydoc_find(m, "boxes");
     if (rc == 0 && boxes) {
         rc = parse_boxes(doc, boxes, t, err, errlen);
+    }
+    const ydoc_node_t *soil = ydoc_find(m, "soil"); /* issue 16: deformable ground */
+    if (rc == 0 && soil) {
+        rc = scenario_parse_soil(doc, soil, t, err, errlen);
     }
     return rc;
 }

@@ -31,6 +31,8 @@
  *     file: terrain.csv             heightfield: PGM or CSV, relative to the scenario file
  *     cell_m: 0.05, height_scale_m: 0.001, origin_x_m: -5, origin_y_m: -5
  *     boxes: [ {x_m, y_m, yaw_deg (opt.), length_m, width_m, height_m}, ... ]
+ *     soil: dry_sand_lll            optional: deformable ground instead of mu (a soil of
+ *                                   sil/rovers/soils.yaml or its parameters, scenario_soil.h)
  *   start:                          optional: x_m, y_m, yaw_deg (default 0)
  *   locomotion: true                optional; false: the OBC runs no sequencer and sends
  *                                   no axis commands (only the script's node and raw

@@ -23,7 +23,13 @@ static int fail(sig_table_t *t)
 
 int sig_open(sig_table_t *t, const char *csv_path)
 {
+    return sig_open_soil(t, csv_path, false);
+}
+
+int sig_open_soil(sig_table_t *t, const char *csv_path, bool soil_columns)
+{
     memset(t, 0, sizeof(*t));
+    t->soil_columns = soil_columns;
     if (!csv_path) {
         return 0;
     }
@@ -42,12 +48,18 @@ int sig_open(sig_table_t *t, const char *csv_path)
                 "drv_current_%s_a,str_current_%s_a",
                 n, n, n, n, n, n);
     }
-    fputs(",seq_state\n", t->csv);
+    fputs(",seq_state", t->csv);
+    for (int w = 0; soil_columns && w < ROVER_WHEELS; w++) {
+        const char *n = rover_wheel_name(w);
+        fprintf(t->csv, ",sinkage_%s_m,slip_%s", n, n);
+    }
+    fputs("\n", t->csv);
     return ferror(t->csv) ? fail(t) : 0;
 }
 
-/* One row: 1 time column, 11 pose columns, 6 per wheel, the sequencer state. */
-#define ROW_NUMS (1 + 11 + 6 * ROVER_WHEELS)
+/* One row: 1 time column, 11 pose columns, 6 per wheel, the sequencer state,
+ * and 2 per wheel with soil. */
+#define ROW_NUMS (1 + 11 + 8 * ROVER_WHEELS)
 #define ROW_MAX  (ROW_NUMS * (CSV_NUM_MAX + 1) + 16)
 
 /* What "%d" writes. */
@@ -77,7 +89,7 @@ static size_t put_g9(char *line, size_t k, double v)
     return k + csv_num_g9(line + k, v);
 }
 
-static int write_row(FILE *f, const sig_row_t *r)
+static int write_row(FILE *f, const sig_row_t *r, bool soil_columns)
 {
     /* %.9g keeps every float32-derived value exact and doubles to ~1e-9: enough
      * for plots and checks, and byte-identical run after run. csv_num writes
@@ -100,6 +112,10 @@ static int write_row(FILE *f, const sig_row_t *r)
     }
     line[k++] = ',';
     k += put_int(line + k, r->seq_state);
+    for (int w = 0; soil_columns && w < ROVER_WHEELS; w++) {
+        k = put_g9(line, k, r->sinkage_m[w]);
+        k = put_g9(line, k, r->slip[w]);
+    }
     line[k++] = '\n';
     return fwrite_unlocked(line, 1, k, f) == k ? 0 : -1;
 }
@@ -117,7 +133,7 @@ int sig_append(sig_table_t *t, const sig_row_t *row)
     }
     t->rows[t->n++] = *row;
     if (t->csv && !t->error) {
-        if (write_row(t->csv, row) != 0 || ferror(t->csv)) {
+        if (write_row(t->csv, row, t->soil_columns) != 0 || ferror(t->csv)) {
             return fail(t);
         }
     }

@@ -10,6 +10,9 @@
  *   steer_W_rad, steer_ref_W_rad, rate_W_radps, rate_ref_W_radps,
  *   drv_current_W_a, str_current_W_a,
  *   then seq_state (0 INIT 1 STOP 2 STEER 3 MOVE 4 BRAKE 5 REALIGN 6 FDIR).
+ * With soil columns (sig_open_soil; a terrain with soil, issue 16), after
+ * seq_state per wheel W: sinkage_W_m, slip_W (plant_contact_t: the soil
+ * model's sinkage and slip); without them the file is as it always was.
  * x..pitch are plant truth of the rover-frame origin (centre of the middle
  * axle); heading_rad is unwrapped (continuous through ±pi); *_ref are the
  * targets the OBC commanded. No wall-clock column: the file is a pure
@@ -18,6 +21,7 @@
 #ifndef SIGNALS_H
 #define SIGNALS_H
 
+#include <stdbool.h>
 #include <stddef.h>
 #include <stdio.h>
 
@@ -33,6 +37,7 @@ typedef struct {
     double rate_radps[ROVER_WHEELS], rate_ref_radps[ROVER_WHEELS];
     double drv_current_a[ROVER_WHEELS], str_current_a[ROVER_WHEELS];
     int seq_state;
+    double sinkage_m[ROVER_WHEELS], slip[ROVER_WHEELS]; /* written with soil columns only */
 } sig_row_t;
 
 typedef struct {
@@ -40,10 +45,14 @@ typedef struct {
     size_t n, cap;
     FILE *csv;
     int error;
+    bool soil_columns; /* sinkage_W_m, slip_W after seq_state */
 } sig_table_t;
 
 /* Opens csv_path (NULL: memory only) and writes the header. 0 or -1 (errno). */
 int sig_open(sig_table_t *t, const char *csv_path);
+
+/* As sig_open, with the soil columns when soil_columns. */
+int sig_open_soil(sig_table_t *t, const char *csv_path, bool soil_columns);
 
 /* Appends a row (heading must already be unwrapped by the caller). 0 or -1. */
 int sig_append(sig_table_t *t, const sig_row_t *row);

@@ -45,6 +45,7 @@ typedef struct {
     dBodyID sled, carriage, wheel;
     dJointID drive_x, lift_z, axle;
     dGeomID ground, rim;
+    dJointGroupID contacts;
     dJointFeedback fb_x, fb_axle;
 } bed_t;
 
@@ -63,6 +64,7 @@ static void bed_build(bed_t *b, double slip)
     const double r = WHEEL.radius_m;
     memset(b, 0, sizeof *b);
     b->world = dWorldCreate();
+    b->contacts = dJointGroupCreate(0);
     dWorldSetGravity(b->world, 0.0, 0.0, 0.0);
     b->sled = bed_body(b->world, 5.0, 0.1, r);
     b->carriage = bed_body(b->world, 5.0, 0.1, r);
@@ -95,6 +97,7 @@ static void bed_free(bed_t *b)
 {
     dGeomDestroy(b->rim);
     dGeomDestroy(b->ground);
+    dJointGroupDestroy(b->contacts);
     dWorldDestroy(b->world);
 }
 
@@ -105,9 +108,11 @@ static void bed_step(bed_t *b, const soil_model_t *soil, plant_wheel_soil_t *rec
     dContactGeom c[2];
     const int n = dCollide(b->rim, b->ground, 1, c, sizeof c[0]);
     memset(rec, 0, sizeof *rec);
+    dJointGroupEmpty(b->contacts);
     if (n > 0) {
         const double axle[3] = { 0.0, 1.0, 0.0 };
-        plant_wheel_soil_apply(soil, &WHEEL, b->wheel, axle, &c[0], rec);
+        const plant_wheel_soil_ctx_t ctx = { soil, &WHEEL, b->world, b->contacts };
+        plant_wheel_soil_apply(&ctx, b->wheel, axle, &c[0], rec);
     }
     (void)dWorldStep(b->world, STEP_S);
 }
