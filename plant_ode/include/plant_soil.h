@@ -61,10 +61,12 @@ typedef struct {
     double drawbar_pull_n; /* DP: forward force, thrust minus compaction resistance */
     double torque_nm;      /* T: torque the soil resists the wheel with */
     double lateral_force_n; /* F_y along the axle, against the slip angle (0 without one) */
-    /* plant_soil_contact_slopes only (else 0): d DP / d s and |d F_y / d tan(beta)|,
+    /* plant_soil_contact_slopes only (else 0): d DP / d s, d T / d s and |d F_y / d tan(beta)|,
      * theta1 and theta_m held, for the plant's linearised contact rows. */
     double dp_dslip_n;
+    double torque_dslip_nm;
     double lateral_dtanb_n;
+    double load_dsinkage_npm; /* d W / d z from the normal stress alone (an estimate) */
     unsigned iterations;   /* solver steps (0 for plant_soil_forces) */
 } plant_soil_result_t;
 
@@ -114,10 +116,16 @@ plant_soil_status_t plant_soil_forces(const soil_model_t *soil, const plant_soil
 plant_soil_status_t plant_soil_contact(const soil_model_t *soil, const plant_soil_wheel_t *wheel, double slip,
                                        double tan_beta, double theta1, unsigned panel_n, plant_soil_result_t *out);
 
-/* As plant_soil_contact, with the slopes dp_dslip_n and lateral_dtanb_n. */
-plant_soil_status_t plant_soil_contact_slopes(const soil_model_t *soil, const plant_soil_wheel_t *wheel,
-                                              double slip, double tan_beta, double theta1, unsigned panel_n,
-                                              plant_soil_result_t *out);
+/* The plant's contact: the same integrands on the same graded panels, by
+ * Gauss–Legendre with `nodes` (4 or 6) points per panel instead of Simpson,
+ * and with the slopes dp_dslip_n, torque_dslip_nm and lateral_dtanb_n. With 4
+ * nodes W, DP and T are within about 0.5 % of the load (T: of W r) of the
+ * 128-interval Simpson for the shipped sand and lunar soil at theta1 >= 0.3
+ * (plant_ode/README.md, "Soil contact"); the soil bed test checks the plant's
+ * steady forces against plant_soil_solve. */
+plant_soil_status_t plant_soil_contact_gauss(const soil_model_t *soil, const plant_soil_wheel_t *wheel,
+                                             double slip, double tan_beta, double theta1, unsigned nodes,
+                                             plant_soil_result_t *out);
 
 /* The quasi-static wheel: theta1 such that W(theta1) = load_n (> 0), by
  * bisection on [0, PLANT_SOIL_THETA1_MAX]; *out holds that contact.

@@ -389,6 +389,9 @@ static void make_contact_joints(plant_t *p)
                 keep_contact(p, w, &buf[k]);
             }
         }
+        if (!p->soil[w].active) {
+            p->soil[w].cache.valid = false; /* off the soil: no prediction from before */
+        }
         if (p->opt.merge_contacts) {
             merge_contacts(p, w);
         }

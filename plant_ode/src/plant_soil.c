@@ -147,7 +147,7 @@ static plant_soil_status_t contact(const soil_model_t *soil, const plant_soil_wh
 
 typedef struct {
     double w, dp, t, y; /* the four integrands' sums, before r b and r^2 b */
-    double dp_ds, y_dtanb; /* the slopes' sums (panel_t.slopes only) */
+    double dp_ds, t_ds, y_dtanb, w_dt1; /* the slopes' sums (panel_t.slopes only) */
 } sums_t;
 
 /* What one panel needs besides the soil and the wheel. */
@@ -156,8 +156,30 @@ typedef struct {
     double tan_beta; /* tangent of the slip angle (lateral shear), 0: none */
     unsigned panel_n;
     bool slopes; /* also the slopes of DP with slip and F_y with tan(beta) */
-    double tan_phi, sin_theta1; /* cached: the same values at every point */
+    double tan_phi, sin_theta1, cos_theta1; /* cached: the same values at every point */
+    double k_r_n; /* (kc / b + kphi) r^n, Bekker's factor */
+    double inv_k; /* 1 / K */
+    double mirror; /* (theta1 - theta_m) / theta_m: the rear part's angle map */
 } panel_t;
+
+/* sigma at theta (cos_theta its cosine) as plant_soil_sigma gives it, from
+ * the panel's cached factors: one pow per point, and one cos more behind the
+ * peak (the mirrored angle). */
+static double panel_sigma(const soil_model_t *s, const panel_t *pn, double theta, double cos_theta,
+                          double *dsigma_dtheta1)
+{
+    double c = cos_theta;
+    if (theta < pn->theta_m) {
+        c = cos(pn->theta1 - theta * pn->mirror);
+    }
+    const double d = c - pn->cos_theta1;
+    const double sigma = d > 0.0 ? pn->k_r_n * pow(d, s->n) : 0.0;
+    /* n sigma sin(theta1) / d: the front law's slope with the entry angle
+     * (the rear map's own dependence on theta1 is left out: for the plant's
+     * prediction between evaluations, plant_wheel_soil.h). */
+    *dsigma_dtheta1 = d > 0.0 ? s->n * sigma * pn->sin_theta1 / d : 0.0;
+    return sigma;
+}
 
 /* Ishigami's lateral shear stress at theta (the source of the lateral model,
  * plant_soil.h): Mohr–Coulomb strength times the Janosi–Hanamoto factor of the
@@ -169,8 +191,8 @@ static double lateral_shear(const soil_model_t *s, const plant_soil_wheel_t *w, 
     const double djy = w->radius_m * (1.0 - pn->slip) * (pn->theta1 - theta);
     const double jy = djy * pn->tan_beta;
     const double strength = s->c_pa + sigma * pn->tan_phi;
-    const double e = exp(-fabs(jy) / s->k_m);
-    *dtau_dtanb = strength * e / s->k_m * djy;
+    const double e = exp(-fabs(jy) * pn->inv_k);
+    *dtau_dtanb = strength * e * pn->inv_k * djy;
     return strength * (1.0 - e);
 }
 
@@ -185,10 +207,46 @@ static double panel_shear(const soil_model_t *s, const plant_soil_wheel_t *w, co
     const double djds = w->radius_m * (pn->sin_theta1 - sin_theta);
     const double j = w->radius_m * ((pn->theta1 - theta) - (1.0 - pn->slip) * (pn->sin_theta1 - sin_theta));
     const double strength = s->c_pa + sigma * pn->tan_phi;
-    const double e = exp(-fabs(j) / s->k_m);
+    const double e = exp(-fabs(j) * pn->inv_k);
     const double mobilised = 1.0 - e;
-    *slope = pn->slopes ? strength * e / s->k_m * djds : 0.0;
+    *slope = pn->slopes ? strength * e * pn->inv_k * djds : 0.0;
     return j < 0.0 ? -strength * mobilised : strength * mobilised;
+}
+
+/* Adds the integrands at theta = th, with quadrature weight wt (in theta),
+ * into *p. */
+static void add_point(const soil_model_t *s, const plant_soil_wheel_t *w, const panel_t *pn, double th,
+                      double wt, sums_t *p)
+{
+    const double c = cos(th);
+    const double sn = sin(th);
+    double dsg = 0.0;
+    const double sg = (th < 0.0 || th > pn->theta1) ? 0.0 : panel_sigma(s, pn, th, c, &dsg);
+    double slope = 0.0;
+    const double tu = panel_shear(s, w, pn, th, sn, sg, &slope);
+    p->w += wt * (sg * c + tu * sn);
+    p->dp += wt * (tu * c - sg * sn);
+    p->t += wt * tu;
+    if (pn->tan_beta != 0.0 || pn->slopes) {
+        double dy = 0.0;
+        p->y += wt * lateral_shear(s, w, pn, th, sg, &dy);
+        p->y_dtanb += wt * dy;
+    }
+    p->dp_ds += wt * slope * c;
+    p->t_ds += wt * slope;
+    p->w_dt1 += wt * dsg * c;
+}
+
+static void add_scaled(sums_t *acc, const sums_t *p, double k)
+{
+    acc->w += p->w * k;
+    acc->dp += p->dp * k;
+    acc->t += p->t * k;
+    acc->y += p->y * k;
+    acc->dp_ds += p->dp_ds * k;
+    acc->t_ds += p->t_ds * k;
+    acc->y_dtanb += p->y_dtanb * k;
+    acc->w_dt1 += p->w_dt1 * k;
 }
 
 /* Composite Simpson (pn->panel_n intervals) of the integrands over the panel
@@ -202,33 +260,42 @@ static void simpson_panel(const soil_model_t *s, const plant_soil_wheel_t *w, co
     const unsigned last = pn->panel_n;
     const double span = peak - edge;
     const double h = 1.0 / (double)last;
-    sums_t p = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+    sums_t p = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
     for (unsigned i = 0U; i <= last; i++) {
         const double u = (i == last) ? 1.0 : h * (double)i;
         const double th = (i == last) ? peak : edge + span * u * u * u;
         const double weight = (i == 0U || i == last) ? 1.0 : ((i & 1U) ? 4.0 : 2.0);
         const double dtheta_du = 3.0 * fabs(span) * u * u;
-        const double sg = plant_soil_sigma(s, w, pn->theta1, pn->theta_m, th);
-        const double c = cos(th);
-        const double sn = sin(th);
-        double slope = 0.0;
-        const double tu = panel_shear(s, w, pn, th, sn, sg, &slope);
-        p.w += weight * dtheta_du * (sg * c + tu * sn);
-        p.dp += weight * dtheta_du * (tu * c - sg * sn);
-        p.t += weight * dtheta_du * tu;
-        if (pn->tan_beta != 0.0 || pn->slopes) {
-            double dy = 0.0;
-            p.y += weight * dtheta_du * lateral_shear(s, w, pn, th, sg, &dy);
-            p.y_dtanb += weight * dtheta_du * dy;
-        }
-        p.dp_ds += weight * dtheta_du * slope * c;
+        add_point(s, w, pn, th, weight * dtheta_du, &p);
     }
-    acc->w += p.w * h / 3.0;
-    acc->dp += p.dp * h / 3.0;
-    acc->t += p.t * h / 3.0;
-    acc->y += p.y * h / 3.0;
-    acc->dp_ds += p.dp_ds * h / 3.0;
-    acc->y_dtanb += p.y_dtanb * h / 3.0;
+    add_scaled(acc, &p, h / 3.0);
+}
+
+/* Gauss–Legendre nodes and weights on [0, 1], 4 and 6 points. */
+static const double GL4_X[4] = { 0.0694318442029737, 0.3300094782075719, 0.6699905217924281,
+                                 0.9305681557970263 };
+static const double GL4_W[4] = { 0.1739274225687269, 0.3260725774312731, 0.3260725774312731,
+                                 0.1739274225687269 };
+static const double GL6_X[6] = { 0.0337652428984240, 0.1693953067668677, 0.3806904069584015,
+                                 0.6193095930415985, 0.8306046932331323, 0.9662347571015760 };
+static const double GL6_W[6] = { 0.0856622461895852, 0.1803807865240693, 0.2339569672863455,
+                                 0.2339569672863455, 0.1803807865240693, 0.0856622461895852 };
+
+/* The same graded panel by Gauss–Legendre in u (pn->panel_n = 4 or 6
+ * nodes): no end points, where the integrand is 0 anyway, so far fewer
+ * evaluations than Simpson for the plant's accuracy (plant_soil_contact_gauss). */
+static void gauss_panel(const soil_model_t *s, const plant_soil_wheel_t *w, const panel_t *pn, double edge,
+                        double peak, sums_t *acc)
+{
+    const double *x = pn->panel_n == 6U ? GL6_X : GL4_X;
+    const double *wt = pn->panel_n == 6U ? GL6_W : GL4_W;
+    const double span = peak - edge;
+    sums_t p = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+    for (unsigned i = 0U; i < pn->panel_n; i++) {
+        const double u = x[i];
+        add_point(s, w, pn, edge + span * u * u * u, wt[i] * 3.0 * fabs(span) * u * u, &p);
+    }
+    add_scaled(acc, &p, 1.0);
 }
 
 plant_soil_status_t plant_soil_contact(const soil_model_t *soil, const plant_soil_wheel_t *wheel, double slip,
@@ -237,11 +304,14 @@ plant_soil_status_t plant_soil_contact(const soil_model_t *soil, const plant_soi
     return contact(soil, wheel, slip, tan_beta, theta1, panel_n, false, out);
 }
 
-plant_soil_status_t plant_soil_contact_slopes(const soil_model_t *soil, const plant_soil_wheel_t *wheel,
-                                              double slip, double tan_beta, double theta1, unsigned panel_n,
-                                              plant_soil_result_t *out)
+plant_soil_status_t plant_soil_contact_gauss(const soil_model_t *soil, const plant_soil_wheel_t *wheel,
+                                             double slip, double tan_beta, double theta1, unsigned nodes,
+                                             plant_soil_result_t *out)
 {
-    return contact(soil, wheel, slip, tan_beta, theta1, panel_n, true, out);
+    if (nodes != 4U && nodes != 6U) {
+        return PLANT_SOIL_EINPUT;
+    }
+    return contact(soil, wheel, slip, tan_beta, theta1, nodes, true, out);
 }
 
 static plant_soil_status_t contact(const soil_model_t *soil, const plant_soil_wheel_t *wheel, double slip,
@@ -254,12 +324,25 @@ static plant_soil_status_t contact(const soil_model_t *soil, const plant_soil_wh
         return PLANT_SOIL_EINPUT;
     }
     const double r = wheel->radius_m;
-    const panel_t pn = { slip,   theta1, (wheel->c1 + wheel->c2 * slip) * theta1, tan_beta, panel_n,
-                         slopes, tan(soil->phi_deg * DEG_TO_RAD), sin(theta1) };
-    sums_t acc = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+    panel_t pn = { slip,
+                         theta1,
+                         (wheel->c1 + wheel->c2 * slip) * theta1,
+                         tan_beta,
+                         panel_n,
+                         slopes,
+                         tan(soil->phi_deg * DEG_TO_RAD),
+                         sin(theta1),
+                         cos(theta1),
+                         (soil->kc / wheel->width_m + soil->kphi) * pow(wheel->radius_m, soil->n),
+                         1.0 / soil->k_m,
+                         0.0 };
+    sums_t acc = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
     if (theta1 > 0.0) {
-        simpson_panel(soil, wheel, &pn, 0.0, pn.theta_m, &acc);    /* exit edge */
-        simpson_panel(soil, wheel, &pn, theta1, pn.theta_m, &acc); /* entry edge */
+        pn.mirror = (theta1 - pn.theta_m) / pn.theta_m;
+        void (*rule)(const soil_model_t *, const plant_soil_wheel_t *, const panel_t *, double, double,
+                     sums_t *) = slopes ? gauss_panel : simpson_panel;
+        rule(soil, wheel, &pn, 0.0, pn.theta_m, &acc);    /* exit edge */
+        rule(soil, wheel, &pn, theta1, pn.theta_m, &acc); /* entry edge */
     }
     out->theta1_rad = theta1;
     out->theta_m_rad = pn.theta_m;
@@ -269,7 +352,9 @@ static plant_soil_status_t contact(const soil_model_t *soil, const plant_soil_wh
     out->torque_nm = r * r * wheel->width_m * acc.t;
     out->lateral_force_n = tan_beta > 0.0 ? -r * wheel->width_m * acc.y : r * wheel->width_m * acc.y;
     out->dp_dslip_n = r * wheel->width_m * acc.dp_ds;
+    out->torque_dslip_nm = r * r * wheel->width_m * acc.t_ds;
     out->lateral_dtanb_n = r * wheel->width_m * acc.y_dtanb;
+    out->load_dsinkage_npm = theta1 > 0.0 ? wheel->width_m * acc.w_dt1 / sin(theta1) : 0.0;
     out->iterations = 0U;
     return PLANT_SOIL_OK;
 }

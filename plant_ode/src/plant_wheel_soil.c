@@ -68,10 +68,41 @@ static double clamp(double x, double lo, double hi)
     return x < lo ? lo : (x > hi ? hi : x);
 }
 
+/* The model at (dir, slip, tan_beta, z): evaluated, or predicted from the
+ * cache's last evaluation along its slopes (PLANT_WHEEL_SOIL_EVERY). */
+static void model_at(const soil_model_t *soil, const plant_soil_wheel_t *wheel, double dir, double slip,
+                     double tan_beta, double z, plant_wheel_soil_cache_t *cache, plant_soil_result_t *res)
+{
+    const bool near = cache->valid && cache->age + 1U < PLANT_WHEEL_SOIL_EVERY && cache->dir == dir &&
+                      fabs(slip - cache->slip) <= PLANT_WHEEL_SOIL_PREDICT_DS &&
+                      fabs(tan_beta - cache->tan_beta) <= PLANT_WHEEL_SOIL_PREDICT_DTANB &&
+                      fabs(z - cache->sinkage_m) <= PLANT_WHEEL_SOIL_PREDICT_DZ * cache->sinkage_m;
+    if (!near) {
+        const double theta1 = plant_soil_theta1_of_sinkage(z, wheel->radius_m);
+        (void)plant_soil_contact_gauss(soil, wheel, slip, tan_beta, theta1, PLANT_WHEEL_SOIL_NODES, &cache->res);
+        cache->valid = true;
+        cache->age = 0U;
+        cache->dir = dir;
+        cache->slip = slip;
+        cache->tan_beta = tan_beta;
+        cache->sinkage_m = z;
+        *res = cache->res;
+        return;
+    }
+    cache->age++;
+    *res = cache->res;
+    const double ds = slip - cache->slip;
+    res->drawbar_pull_n += res->dp_dslip_n * ds;
+    res->torque_nm += res->torque_dslip_nm * ds;
+    res->lateral_force_n -= res->lateral_dtanb_n * (tan_beta - cache->tan_beta);
+    res->load_n += res->load_dsinkage_npm * (z - cache->sinkage_m);
+    res->sinkage_m = z;
+}
+
 /* The model's forces for the kinematics k at sinkage z, in the travel
  * direction's frame, and the direction (+1 or -1) they are to be mirrored by. */
 static double soil_forces(const soil_model_t *soil, const plant_soil_wheel_t *wheel, const wheel_kin_t *k,
-                          double z, plant_soil_result_t *res, double *slip)
+                          double z, plant_wheel_soil_cache_t *cache, plant_soil_result_t *res, double *slip)
 {
     const double vr = PLANT_WHEEL_SOIL_V_REG_MPS;
     const double speed = k->speed;
@@ -80,18 +111,17 @@ static double soil_forces(const soil_model_t *soil, const plant_soil_wheel_t *wh
     const double raw = dir * (k->rim - k->v_long) / fmax(speed, vr);
     *slip = clamp(raw, -1.0, 1.0);
     const double tan_beta = k->v_lat / fmax(fabs(k->v_long), vr);
-    const double theta1 = plant_soil_theta1_of_sinkage(z, wheel->radius_m);
-    (void)plant_soil_contact_slopes(soil, wheel, *slip, tan_beta, theta1, PLANT_WHEEL_SOIL_PANEL_N, res);
+    model_at(soil, wheel, dir, *slip, tan_beta, z, cache, res);
     if (raw != *slip) {
-        res->dp_dslip_n = 0.0; /* clamped: DP no longer follows the velocity */
+        res->dp_dslip_n = 0.0; /* clamped: DP and T no longer follow the velocity */
+        res->torque_dslip_nm = 0.0;
     }
     if (speed < vr) {
-        /* Near rest: fade out what the model gives at zero slip. */
-        plant_soil_result_t rest;
-        (void)plant_soil_contact(soil, wheel, 0.0, 0.0, theta1, PLANT_WHEEL_SOIL_PANEL_N, &rest);
+        /* Near rest: fade out what the model gives at zero slip, taken from
+         * the slopes (|s| < 1 here and the model is smooth about s = 0). */
         const double fade = 1.0 - speed / vr;
-        res->drawbar_pull_n -= fade * rest.drawbar_pull_n;
-        res->torque_nm -= fade * rest.torque_nm;
+        res->drawbar_pull_n -= fade * (res->drawbar_pull_n - res->dp_dslip_n * *slip);
+        res->torque_nm -= fade * (res->torque_nm - res->torque_dslip_nm * *slip);
     }
     return dir;
 }
@@ -153,16 +183,18 @@ static void soil_joint(const plant_soil_wheel_t *wheel, const soil_model_t *soil
 void plant_wheel_soil_apply(const plant_wheel_soil_ctx_t *ctx, dBodyID body, const double axle[3],
                             const dContactGeom *c, plant_wheel_soil_t *out)
 {
+    plant_wheel_soil_cache_t cache = out->cache;
     memset(out, 0, sizeof *out);
     if (!(c->depth > 0.0)) {
-        return;
+        return; /* (out of contact: the cache is dropped) */
     }
+    out->cache = cache;
     const plant_soil_wheel_t *wheel = ctx->wheel;
     wheel_kin_t k;
     kinematics(body, axle, c, wheel->radius_m, &k);
     plant_soil_result_t res;
     double slip = 0.0;
-    const double dir = soil_forces(ctx->soil, wheel, &k, c->depth, &res, &slip);
+    const double dir = soil_forces(ctx->soil, wheel, &k, c->depth, &out->cache, &res, &slip);
     out->active = true;
     out->sinkage_m = res.sinkage_m;
     out->slip = slip;

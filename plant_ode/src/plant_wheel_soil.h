@@ -44,9 +44,28 @@
 
 #define PLANT_WHEEL_SOIL_V_REG_MPS  0.01   /* slip regularisation speed */
 #define PLANT_WHEEL_SOIL_DAMP_NSPM  1000.0 /* numerical normal damping */
-#define PLANT_WHEEL_SOIL_PANEL_N    16U    /* Simpson intervals per panel in the plant */
+#define PLANT_WHEEL_SOIL_NODES      6U     /* Gauss–Legendre nodes per panel in the plant */
 #define PLANT_WHEEL_SOIL_INERT_CFM  1e6    /* the soil joint's normal row carries no load */
 #define PLANT_WHEEL_SOIL_ROW_C_MIN  10.0   /* N s/m: softest linearised row (a clamped slip) */
+
+/* Every PLANT_WHEEL_SOIL_EVERY steps, or as soon as the wheel's state moved
+ * further than these from the last evaluation, the integrals are evaluated;
+ * in between, the forces are the last evaluation's carried along its slopes
+ * (dp_dslip_n, torque_dslip_nm, lateral_dtanb_n, load_dsinkage_npm): the
+ * integrals are four fifths of the plant's cost on soil otherwise, and a
+ * steady state is the model's exactly (bench/README.md, "Soil"). */
+#define PLANT_WHEEL_SOIL_EVERY         4U
+#define PLANT_WHEEL_SOIL_PREDICT_DS    0.02 /* slip */
+#define PLANT_WHEEL_SOIL_PREDICT_DTANB 0.02 /* tan(beta) */
+#define PLANT_WHEEL_SOIL_PREDICT_DZ    0.02 /* fraction of the sinkage */
+
+/* The last evaluation of the integrals for one wheel. */
+typedef struct {
+    bool valid;
+    unsigned age; /* steps since it was made */
+    double dir, slip, tan_beta, sinkage_m;
+    plant_soil_result_t res;
+} plant_wheel_soil_cache_t;
 
 /* What the soil did to one wheel in the last step. */
 typedef struct {
@@ -60,6 +79,7 @@ typedef struct {
     double torque_nm;  /* about the axle, resisting (applied as -torque) */
     double force_world_n[3];
     dJointFeedback joint_force; /* what the soil joint carried in the step (ODE fills it) */
+    plant_wheel_soil_cache_t cache; /* kept from step to step */
 } plant_wheel_soil_t;
 
 /* The soil, the wheel, and where the soil joint goes (emptied every step). */

@@ -195,6 +195,7 @@ static void apply_one(one_wheel_t *o, double depth, plant_wheel_soil_t *rec)
     c.depth = depth;
     const double axle[3] = { 0.0, 1.0, 0.0 };
     const plant_wheel_soil_ctx_t ctx = { &DRY_SAND, &WHEEL, o->world, o->group };
+    memset(rec, 0, sizeof *rec);
     plant_wheel_soil_apply(&ctx, o->wheel, axle, &c, rec);
 }
 

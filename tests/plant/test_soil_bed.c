@@ -107,7 +107,6 @@ static void bed_step(bed_t *b, const soil_model_t *soil, plant_wheel_soil_t *rec
     dBodyAddForce(b->carriage, 0.0, 0.0, -LOAD_N);
     dContactGeom c[2];
     const int n = dCollide(b->rim, b->ground, 1, c, sizeof c[0]);
-    memset(rec, 0, sizeof *rec);
     dJointGroupEmpty(b->contacts);
     if (n > 0) {
         const double axle[3] = { 0.0, 1.0, 0.0 };
@@ -126,8 +125,9 @@ static void bed_run(const soil_model_t *soil, double slip, bed_result_t *out)
     bed_t b;
     bed_build(&b, slip);
     memset(out, 0, sizeof *out);
+    plant_wheel_soil_t rec; /* kept from step to step, as the plant keeps it */
+    memset(&rec, 0, sizeof rec);
     for (int k = 0; k < RUN_STEPS; k++) {
-        plant_wheel_soil_t rec;
         bed_step(&b, soil, &rec);
         if (k >= RUN_STEPS - AVG_STEPS) {
             out->dp_n -= b.fb_x.f1[0] / AVG_STEPS; /* the motor holds the speed against DP */
