@@ -12,7 +12,9 @@ ADE_SIL_ROOT. Figures:
           ExoMars generic Ackermann on a height field; the share of the loop's
           wall time in plant, firmware, OBC, bus and logging (ADE_SIL_PROFILE,
           median of N runs, measured in the same runs as the plant-in-loop
-          figure); the plant alone (bench_plant, default settings, median).
+          figure); the plant alone (bench_plant, default settings, median);
+          the soil contact's cost: M4 on dry sand against rigid ground,
+          instructions per tick under callgrind (issue 16).
   fw      instructions per ade_step (both ADEs, six axes each) and per
           loco_seq_step over the IVBB M1 run, with callgrind on a replay of the
           recorded inputs (bench/fw_replay.c); exact and repeatable.
@@ -354,6 +356,39 @@ def bench_loop_instructions():
         "per 1 ms tick, %.0f k of them in dWorldQuickStep" % (total / 6000 / 1e3, ode / 6000 / 1e3))
 
 
+# issue 16 (deformable soil): the same M4 segment on Wong's dry sand against
+# rigid ground, whole-loop instructions per tick under callgrind (exact).
+def loop_instructions_per_tick(text, name):
+    sc = os.path.join(WORK, name + ".yaml")
+    with open(sc, "w") as f:
+        f.write(text)
+    out_file = os.path.join(WORK, "cg." + name)
+    run(["valgrind", "--tool=callgrind", "--callgrind-out-file=" + out_file, ADE_SIL, "run", sc, "--out",
+         os.path.join(WORK, name), "--no-report", "--quiet"])
+    _, out, _, _, _ = run(["callgrind_annotate", "--inclusive=yes", "--auto=no", "--threshold=100", out_file])
+    for line in out.splitlines():
+        m = re.match(r"\s*([\d,]+) \([^)]*\)\s+\S*?:harness_run[ .\[]", line)
+        if m:
+            return int(m.group(1).replace(",", "")) / 6000.0
+    return None
+
+
+def bench_soil_instructions():
+    """Soil contact against rigid ground on M4 (goal: at most +25 % per tick)."""
+    if not shutil.which("valgrind"):
+        return
+    log("callgrind: M4 segment on rigid ground and on dry sand")
+    rigid = loop_instructions_per_tick(M4_SEGMENT, "m4_rigid")
+    soil = loop_instructions_per_tick(M4_SEGMENT.replace("seed: 1\n", "seed: 1\nterrain: {kind: flat, soil: dry_sand_lll}\n"),
+                                      "m4_soil")
+    if not rigid or not soil:
+        return
+    extra = 100.0 * (soil / rigid - 1.0)
+    fig("soil contact cost on M4 (dry sand vs rigid ground, 6 s)", round(extra, 1), "% instructions per tick",
+        "<= +25", extra <= 25.0,
+        "callgrind, whole loop: %.0f k vs %.0f k instructions per 1 ms tick" % (soil / 1e3, rigid / 1e3))
+
+
 def callgrind(args, out_file, extra=()):
     cmd = ["valgrind", "--tool=callgrind", "--collect-atstart=no", "--dump-instr=no", "--dump-line=no",
            "--callgrind-out-file=" + out_file] + list(extra) + [REPLAY] + list(args)
@@ -540,6 +575,7 @@ def main():
         if part == "sil":
             bench_sil(a.runs)
             bench_loop_instructions()
+            bench_soil_instructions()  # issue 16
         elif part == "vcan":
             bench_vcan()
         elif part == "fw":

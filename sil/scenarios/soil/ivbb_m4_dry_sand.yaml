@@ -1,9 +1,5 @@
-# Validation run M4 of the IVBB breadboard (source 8.3, docs/reference.md §5): straight
-# at 3 cm/s for 100 s. The seed's rover travelled 2.44 m, its simulation
-# 2.91 m; the kinematic truth is 3.00 m minus the ramps. Here the command is
-# given at t = 1 s and the stop at t = 101 s; with the speed ramp of the rover
-# file (0.05 m/s^2, 0.6 s) the distance is 0.03 m/s times the time at speed
-# plus the two ramps = 0.03 * (101 - 1.05) = 2.9985 m.
+# Issue 16: ivbb_m4_straight of the validation set on Wong's dry sand (sil/rovers/soils.yaml)
+# instead of rigid ground. Compare with validation/ivbb_m4_straight.yaml.
 name: M4 straight on dry sand
 description: IVBB straight at 3 cm/s for 100 s on Wong's dry sand (issue 16)
 rover: ivbb
@@ -20,3 +16,17 @@ commands:
 terrain:
   kind: flat
   soil: dry_sand_lll
+expect:
+  - kind: distance
+    name: distance travelled on dry sand (rigid ground 2.9985 m)
+    expected: 0.810
+    tolerance_percent: 5
+    reference: {truth: "this plant on soil, README soil table"}
+  - kind: rate
+    name: steady wheel rate as on rigid ground
+    window_s: [10, 95]
+    values: [0.24, 0.24, 0.24, 0.24, 0.24, 0.24]
+    tolerance_percent: 1
+  - kind: lateral_drift
+    name: lateral drift
+    max: 0.02

@@ -1,0 +1,28 @@
+# mk/soil.mk — deformable soil in the plant (issue 16).
+#
+#   make test-soil   the self-checking soil scenarios (sil/scenarios/soil/*
+#                    that have expectations): IVBB M4 on dry sand and the
+#                    ExoMars traction loss on a 10 degree slope; part of
+#                    `make test` (about 4 s of CPU). The single-wheel test bed
+#                    (tests/plant/test_soil_bed.c) runs in make test-plant.
+#   make soil-runs   every scenario of sil/scenarios/soil (also the slope sweep)
+#                    and the README soil table's numbers (sil/tools/soil_results.py)
+#                    into build/soil-runs; not a test.
+
+SOIL_TEST_SCENARIOS := sil/scenarios/soil/ivbb_m4_dry_sand.yaml \
+                       sil/scenarios/soil/exomars_traction_loss_dry_sand.yaml
+
+.PHONY: test-soil soil-runs
+test-soil: $(ADE_SIL_BIN)
+	@ADE_SIL_ROOT=$(CURDIR) scripts/run_scenarios.sh $(ADE_SIL_BIN) $(B)/soil-tests $(SOIL_TEST_SCENARIOS)
+
+soil-runs: $(ADE_SIL_BIN)
+	@mkdir -p $(B)/soil-runs
+	@for f in $(sort $(wildcard sil/scenarios/soil/*.yaml)); do \
+	  n=$$(basename $$f .yaml); \
+	  ADE_SIL_ROOT=$(CURDIR) $(ADE_SIL_BIN) run $$f --out $(B)/soil-runs/$$n --no-report --quiet \
+	    > $(B)/soil-runs/$$n.txt 2>&1; \
+	done
+	@$(PY) sil/tools/soil_results.py $(B)/soil-runs/*/
+
+TEST_TARGETS += test-soil
