@@ -56,10 +56,10 @@ typedef struct {
 typedef struct {
     double theta1_rad;
     double theta_m_rad;
-    double sinkage_m;      /* r (1 - cos theta1) */
-    double load_n;         /* W: vertical force the soil carries */
-    double drawbar_pull_n; /* DP: forward force, thrust minus compaction resistance */
-    double torque_nm;      /* T: torque the soil resists the wheel with */
+    double sinkage_m;       /* r (1 - cos theta1) */
+    double load_n;          /* W: vertical force the soil carries */
+    double drawbar_pull_n;  /* DP: forward force, thrust minus compaction resistance */
+    double torque_nm;       /* T: torque the soil resists the wheel with */
     double lateral_force_n; /* F_y along the axle, against the slip angle (0 without one) */
     /* plant_soil_contact_slopes only (else 0): d DP / d s, d T / d s and |d F_y / d tan(beta)|,
      * theta1 and theta_m held, for the plant's linearised contact rows. */
@@ -67,7 +67,7 @@ typedef struct {
     double torque_dslip_nm;
     double lateral_dtanb_n;
     double load_dsinkage_npm; /* d W / d z from the normal stress alone (an estimate) */
-    unsigned iterations;   /* solver steps (0 for plant_soil_forces) */
+    unsigned iterations;      /* solver steps (0 for plant_soil_forces) */
 } plant_soil_result_t;
 
 /* PLANT_SOIL_OK, or PLANT_SOIL_EINPUT with *why (when why != NULL) naming the
@@ -114,7 +114,8 @@ plant_soil_status_t plant_soil_forces(const soil_model_t *soil, const plant_soil
  * is not modelled. The plant calls this with fewer intervals than the solver
  * (plant_soil_contact.c gives the error that costs). */
 plant_soil_status_t plant_soil_contact(const soil_model_t *soil, const plant_soil_wheel_t *wheel, double slip,
-                                       double tan_beta, double theta1, unsigned panel_n, plant_soil_result_t *out);
+                                       double tan_beta, double theta1, unsigned panel_n,
+                                       plant_soil_result_t *out);
 
 /* The plant's contact: the same integrands on the same graded panels, by
  * Gauss–Legendre with `nodes` (4 or 6) points per panel instead of Simpson,

@@ -127,8 +127,8 @@ static int setup_soil(plant_t *p, char *err, size_t errlen)
     p->soil_wheel.c2 = PLANT_SOIL_C2;
     const char *why = NULL;
     if (plant_soil_check(&p->terrain.desc.soil, &p->soil_wheel, 0.0, &why) != PLANT_SOIL_OK) {
-        return plant_fail(err, errlen, PLANT_ETERRAIN, "plant: terrain soil '%s': %s", p->terrain.desc.soil.name,
-                          why);
+        return plant_fail(err, errlen, PLANT_ETERRAIN, "plant: terrain soil '%s': %s",
+                          p->terrain.desc.soil.name, why);
     }
     return PLANT_OK;
 }

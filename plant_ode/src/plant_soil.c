@@ -146,7 +146,7 @@ static plant_soil_status_t contact(const soil_model_t *soil, const plant_soil_wh
                                    plant_soil_result_t *out);
 
 typedef struct {
-    double w, dp, t, y; /* the four integrands' sums, before r b and r^2 b */
+    double w, dp, t, y;                 /* the four integrands' sums, before r b and r^2 b */
     double dp_ds, t_ds, y_dtanb, w_dt1; /* the slopes' sums (panel_t.slopes only) */
 } sums_t;
 
@@ -155,11 +155,11 @@ typedef struct {
     double slip, theta1, theta_m;
     double tan_beta; /* tangent of the slip angle (lateral shear), 0: none */
     unsigned panel_n;
-    bool slopes; /* also the slopes of DP with slip and F_y with tan(beta) */
+    bool slopes;                            /* also the slopes of DP with slip and F_y with tan(beta) */
     double tan_phi, sin_theta1, cos_theta1; /* cached: the same values at every point */
-    double k_r_n; /* (kc / b + kphi) r^n, Bekker's factor */
-    double inv_k; /* 1 / K */
-    double mirror; /* (theta1 - theta_m) / theta_m: the rear part's angle map */
+    double k_r_n;                           /* (kc / b + kphi) r^n, Bekker's factor */
+    double inv_k;                           /* 1 / K */
+    double mirror;                          /* (theta1 - theta_m) / theta_m: the rear part's angle map */
 } panel_t;
 
 /* sigma at theta (cos_theta its cosine) as plant_soil_sigma gives it, from
@@ -299,7 +299,8 @@ static void gauss_panel(const soil_model_t *s, const plant_soil_wheel_t *w, cons
 }
 
 plant_soil_status_t plant_soil_contact(const soil_model_t *soil, const plant_soil_wheel_t *wheel, double slip,
-                                       double tan_beta, double theta1, unsigned panel_n, plant_soil_result_t *out)
+                                       double tan_beta, double theta1, unsigned panel_n,
+                                       plant_soil_result_t *out)
 {
     return contact(soil, wheel, slip, tan_beta, theta1, panel_n, false, out);
 }
@@ -325,17 +326,17 @@ static plant_soil_status_t contact(const soil_model_t *soil, const plant_soil_wh
     }
     const double r = wheel->radius_m;
     panel_t pn = { slip,
-                         theta1,
-                         (wheel->c1 + wheel->c2 * slip) * theta1,
-                         tan_beta,
-                         panel_n,
-                         slopes,
-                         tan(soil->phi_deg * DEG_TO_RAD),
-                         sin(theta1),
-                         cos(theta1),
-                         (soil->kc / wheel->width_m + soil->kphi) * pow(wheel->radius_m, soil->n),
-                         1.0 / soil->k_m,
-                         0.0 };
+                   theta1,
+                   (wheel->c1 + wheel->c2 * slip) * theta1,
+                   tan_beta,
+                   panel_n,
+                   slopes,
+                   tan(soil->phi_deg * DEG_TO_RAD),
+                   sin(theta1),
+                   cos(theta1),
+                   (soil->kc / wheel->width_m + soil->kphi) * pow(wheel->radius_m, soil->n),
+                   1.0 / soil->k_m,
+                   0.0 };
     sums_t acc = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
     if (theta1 > 0.0) {
         pn.mirror = (theta1 - pn.theta_m) / pn.theta_m;

@@ -79,7 +79,8 @@ static void model_at(const soil_model_t *soil, const plant_soil_wheel_t *wheel, 
                       fabs(z - cache->sinkage_m) <= PLANT_WHEEL_SOIL_PREDICT_DZ * cache->sinkage_m;
     if (!near) {
         const double theta1 = plant_soil_theta1_of_sinkage(z, wheel->radius_m);
-        (void)plant_soil_contact_gauss(soil, wheel, slip, tan_beta, theta1, PLANT_WHEEL_SOIL_NODES, &cache->res);
+        (void)plant_soil_contact_gauss(soil, wheel, slip, tan_beta, theta1, PLANT_WHEEL_SOIL_NODES,
+                                       &cache->res);
         cache->valid = true;
         cache->age = 0U;
         cache->dir = dir;
@@ -204,14 +205,16 @@ void plant_wheel_soil_apply(const plant_wheel_soil_ctx_t *ctx, dBodyID body, con
     out->lat_n = res.lateral_force_n;
     out->torque_nm = dir * res.torque_nm;
     for (int i = 0; i < 3; i++) {
-        out->force_world_n[i] = out->normal_n * k.n[i] + out->long_n * k.heading[i] + out->lat_n * k.lateral[i];
+        out->force_world_n[i] =
+            out->normal_n * k.n[i] + out->long_n * k.heading[i] + out->lat_n * k.lateral[i];
     }
     dBodyAddForce(body, out->normal_n * k.n[0], out->normal_n * k.n[1], out->normal_n * k.n[2]);
     /* The joint puts DP at the contact point; the model has it at the centre
      * with the torque T: add T and take back DP's moment about the centre. */
     const dReal *ctr = dBodyGetPosition(body);
     const double arm[3] = { c->pos[0] - ctr[0], c->pos[1] - ctr[1], c->pos[2] - ctr[2] };
-    const double dp[3] = { out->long_n * k.heading[0], out->long_n * k.heading[1], out->long_n * k.heading[2] };
+    const double dp[3] = { out->long_n * k.heading[0], out->long_n * k.heading[1],
+                           out->long_n * k.heading[2] };
     double dp_moment[3];
     cross3(arm, dp, dp_moment);
     dBodyAddTorque(body, -out->torque_nm * axle[0] - dp_moment[0], -out->torque_nm * axle[1] - dp_moment[1],

@@ -42,11 +42,11 @@
 
 #include "plant_soil.h"
 
-#define PLANT_WHEEL_SOIL_V_REG_MPS  0.01   /* slip regularisation speed */
-#define PLANT_WHEEL_SOIL_DAMP_NSPM  1000.0 /* numerical normal damping */
-#define PLANT_WHEEL_SOIL_NODES      6U     /* Gauss–Legendre nodes per panel in the plant */
-#define PLANT_WHEEL_SOIL_INERT_CFM  1e6    /* the soil joint's normal row carries no load */
-#define PLANT_WHEEL_SOIL_ROW_C_MIN  10.0   /* N s/m: softest linearised row (a clamped slip) */
+#define PLANT_WHEEL_SOIL_V_REG_MPS 0.01   /* slip regularisation speed */
+#define PLANT_WHEEL_SOIL_DAMP_NSPM 1000.0 /* numerical normal damping */
+#define PLANT_WHEEL_SOIL_NODES     6U     /* Gauss–Legendre nodes per panel in the plant */
+#define PLANT_WHEEL_SOIL_INERT_CFM 1e6    /* the soil joint's normal row carries no load */
+#define PLANT_WHEEL_SOIL_ROW_C_MIN 10.0   /* N s/m: softest linearised row (a clamped slip) */
 
 /* Every PLANT_WHEEL_SOIL_EVERY steps, or as soon as the wheel's state moved
  * further than these from the last evaluation, the integrals are evaluated;
@@ -73,12 +73,12 @@ typedef struct {
     double sinkage_m;
     double slip;
     double slip_angle_rad;
-    double normal_n;   /* along n */
-    double long_n;     /* along heading (DP, signed with the travel) */
-    double lat_n;      /* along lateral */
-    double torque_nm;  /* about the axle, resisting (applied as -torque) */
+    double normal_n;  /* along n */
+    double long_n;    /* along heading (DP, signed with the travel) */
+    double lat_n;     /* along lateral */
+    double torque_nm; /* about the axle, resisting (applied as -torque) */
     double force_world_n[3];
-    dJointFeedback joint_force; /* what the soil joint carried in the step (ODE fills it) */
+    dJointFeedback joint_force;     /* what the soil joint carried in the step (ODE fills it) */
     plant_wheel_soil_cache_t cache; /* kept from step to step */
 } plant_wheel_soil_t;
 

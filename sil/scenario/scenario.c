@@ -159,9 +159,10 @@ static int check_kind_keys(const ydoc_t *doc, const ydoc_node_t *m, size_t kind,
 static int parse_terrain(const ydoc_t *doc, const ydoc_node_t *m, const char *dir, plant_terrain_t *t,
                          char *err, size_t errlen)
 {
-    static const char *const keys[] = { "kind",       "mu",     "rise_x_deg",     "rise_y_deg",
-                                        "file",       "cell_m", "height_scale_m", "origin_x_m",
-                                        "origin_y_m", "boxes",  "soil" };
+    static const char *const keys[] = { "kind",           "mu",         "rise_x_deg",
+                                        "rise_y_deg",     "file",       "cell_m",
+                                        "height_scale_m", "origin_x_m", "origin_y_m",
+                                        "boxes",          "soil" };
     static const char *const kinds[] = { "flat", "slope", "heightfield" };
     size_t kind = 0;
     double mu = 0.8;

@@ -94,7 +94,8 @@ static void driven_rover_slips_and_advances_at_the_slipped_speed(void **state)
         assert_true(tr.contact[w].sinkage_m > 0.01);
     }
     const double v_expected = (1.0 - slip) * 0.24 * cfg.geometry.wheel_radius_m;
-    printf("# mean slip %.3f, speed %.5f m/s (from the slip %.5f m/s)\n", slip, tr.body_vel_mps[0], v_expected);
+    printf("# mean slip %.3f, speed %.5f m/s (from the slip %.5f m/s)\n", slip, tr.body_vel_mps[0],
+           v_expected);
     assert_true(slip > 0.3 && slip < 0.95);
     assert_true(fabs(tr.body_vel_mps[0] - v_expected) <= 0.05 * v_expected);
     plant_destroy(p);

@@ -37,8 +37,8 @@ static const plant_soil_wheel_t WHEEL = { 0.1425, 0.12, PLANT_SOIL_C1, PLANT_SOI
 #define LOAD_N      185.0
 #define WHEEL_RADPS 1.0
 #define STEP_S      1e-3
-#define RUN_STEPS   4000  /* 4 s: the sinkage settles in well under 1 s */
-#define AVG_STEPS   1000  /* the last second is averaged */
+#define RUN_STEPS   4000 /* 4 s: the sinkage settles in well under 1 s */
+#define AVG_STEPS   1000 /* the last second is averaged */
 
 typedef struct {
     dWorldID world;
@@ -130,7 +130,7 @@ static void bed_run(const soil_model_t *soil, double slip, bed_result_t *out)
     for (int k = 0; k < RUN_STEPS; k++) {
         bed_step(&b, soil, &rec);
         if (k >= RUN_STEPS - AVG_STEPS) {
-            out->dp_n -= b.fb_x.f1[0] / AVG_STEPS; /* the motor holds the speed against DP */
+            out->dp_n -= b.fb_x.f1[0] / AVG_STEPS;         /* the motor holds the speed against DP */
             out->torque_nm += b.fb_axle.t2[1] / AVG_STEPS; /* the motor's torque on the wheel */
             out->sinkage_m += (WHEEL.radius_m - dBodyGetPosition(b.wheel)[2]) / AVG_STEPS;
             out->slip += rec.slip / AVG_STEPS;
