@@ -5,6 +5,8 @@
 #                    ExoMars traction loss on a 10 degree slope; part of
 #                    `make test` (about 4 s of CPU). The single-wheel test bed
 #                    (tests/plant/test_soil_bed.c) runs in make test-plant.
+#   make soil-bed-plot  the test bed's DP/W and T/(W r) against slip over the
+#                    quasi-static curve -> build/soil-bed.png (sil/tools/soil_bed_plot.py)
 #   make soil-runs   every scenario of sil/scenarios/soil (also the slope sweep)
 #                    and the README soil table's numbers (sil/tools/soil_results.py)
 #                    into build/soil-runs; not a test.
@@ -12,7 +14,7 @@
 SOIL_TEST_SCENARIOS := sil/scenarios/soil/ivbb_m4_dry_sand.yaml \
                        sil/scenarios/soil/exomars_traction_loss_dry_sand.yaml
 
-.PHONY: test-soil soil-runs
+.PHONY: test-soil soil-runs soil-bed-plot
 test-soil: $(ADE_SIL_BIN)
 	@ADE_SIL_ROOT=$(CURDIR) scripts/run_scenarios.sh $(ADE_SIL_BIN) $(B)/soil-tests $(SOIL_TEST_SCENARIOS)
 
@@ -24,5 +26,9 @@ soil-runs: $(ADE_SIL_BIN)
 	    > $(B)/soil-runs/$$n.txt 2>&1; \
 	done
 	@$(PY) sil/tools/soil_results.py $(B)/soil-runs/*/
+
+soil-bed-plot: $(ADE_SIL_BIN) $(B)/tests/plant/test_soil_bed
+	@ADE_SIL_ROOT=$(CURDIR) $(PY) sil/tools/soil_bed_plot.py $(B)/tests/plant/test_soil_bed $(ADE_SIL_BIN) \
+	  $(B)/soil-bed.png
 
 TEST_TARGETS += test-soil
