@@ -100,6 +100,35 @@ static void model_at(const soil_model_t *soil, const plant_soil_wheel_t *wheel, 
     res->sinkage_m = z;
 }
 
+/* A wheel spinning against its travel (rim and centre speeds of opposite
+ * signs, a wheel driven up a slope it slides down): the model, written for one
+ * direction of travel, is slip +1 seen from the rim's direction and -1 (skid)
+ * seen from the centre's. The force is the two weighted by the two speeds, so
+ * it joins the driving form continuously at v = 0 and the skid form at
+ * r w = 0 (taking the larger speed's view alone jumped between the two, and a
+ * sliding rover sat on that jump). Evaluated every step, both views (rare). */
+static void against(const soil_model_t *soil, const plant_soil_wheel_t *wheel, const wheel_kin_t *k,
+                    double tan_beta, double z, plant_soil_result_t *res)
+{
+    const double theta1 = plant_soil_theta1_of_sinkage(z, wheel->radius_m);
+    plant_soil_result_t a;
+    plant_soil_result_t b;
+    (void)plant_soil_contact_gauss(soil, wheel, 1.0, tan_beta, theta1, PLANT_WHEEL_SOIL_NODES, &a);
+    (void)plant_soil_contact_gauss(soil, wheel, -1.0, tan_beta, theta1, PLANT_WHEEL_SOIL_NODES, &b);
+    const double da = k->rim < 0.0 ? -1.0 : 1.0; /* the rim's direction; the centre's is -da */
+    const double wa = fabs(k->rim) / (fabs(k->rim) + fabs(k->v_long));
+    const double wb = 1.0 - wa;
+    *res = a;
+    res->load_n = wa * a.load_n + wb * b.load_n;
+    res->drawbar_pull_n = da * (wa * a.drawbar_pull_n - wb * b.drawbar_pull_n);
+    res->torque_nm = da * (wa * a.torque_nm - wb * b.torque_nm);
+    res->lateral_force_n = wa * a.lateral_force_n + wb * b.lateral_force_n;
+    res->lateral_dtanb_n = wa * a.lateral_dtanb_n + wb * b.lateral_dtanb_n;
+    res->load_dsinkage_npm = wa * a.load_dsinkage_npm + wb * b.load_dsinkage_npm;
+    res->dp_dslip_n = 0.0;
+    res->torque_dslip_nm = 0.0;
+}
+
 /* The model's forces for the kinematics k at sinkage z, in the travel
  * direction's frame, and the direction (+1 or -1) they are to be mirrored by. */
 static double soil_forces(const soil_model_t *soil, const plant_soil_wheel_t *wheel, const wheel_kin_t *k,
@@ -112,6 +141,14 @@ static double soil_forces(const soil_model_t *soil, const plant_soil_wheel_t *wh
     const double raw = dir * (k->rim - k->v_long) / fmax(speed, vr);
     *slip = clamp(raw, -1.0, 1.0);
     const double tan_beta = k->v_lat / fmax(fabs(k->v_long), vr);
+    if (k->rim * k->v_long < 0.0 && speed >= vr) {
+        /* (Below vr the regularised slip is small and the two views agree
+         * once the rest fade has taken the s = 0 part out.) */
+        against(soil, wheel, k, tan_beta, z, res); /* already signed: direction +1 */
+        cache->valid = false;
+        *slip = 1.0; /* the wheel spins relative to its travel */
+        return 1.0;
+    }
     model_at(soil, wheel, dir, *slip, tan_beta, z, cache, res);
     if (raw != *slip) {
         res->dp_dslip_n = 0.0; /* clamped: DP and T no longer follow the velocity */

@@ -3,7 +3,8 @@
  * soil_on, plant_wheel_soil.h): it sinks to the quasi-static sinkage of its
  * wheel loads, it slips when driven, runs are bit-identical, rigid ground
  * reports no sinkage, a bad soil is refused, and the per-wheel contact
- * handles no contact and reverse travel.
+ * handles no contact, reverse travel, rest, side slip and a wheel spinning
+ * against its travel.
  */
 #include <math.h>
 #include <setjmp.h>
@@ -257,6 +258,32 @@ static void sideways_slide_is_resisted(void **state)
     one_wheel_free(&o);
 }
 
+/* Driven forward while sliding back: the force pushes forward (against the
+ * slide), the slip reads 1, and it joins the driving form at v = 0. */
+static void wheel_spinning_against_its_travel_is_continuous(void **state)
+{
+    (void)state;
+    one_wheel_t back;
+    one_wheel_t fwd;
+    one_wheel_t slide;
+    one_wheel(&back, -1e-7, 0.5);
+    one_wheel(&fwd, 1e-7, 0.5);
+    one_wheel(&slide, -0.03, 0.5);
+    plant_wheel_soil_t fb;
+    plant_wheel_soil_t ff;
+    plant_wheel_soil_t fs;
+    apply_one(&back, 0.03, &fb);
+    apply_one(&fwd, 0.03, &ff);
+    apply_one(&slide, 0.03, &fs);
+    assert_true(fs.slip == 1.0 && fs.long_n > 0.0);
+    assert_true(fs.long_n > ff.long_n); /* the skid view adds resistance to the slide */
+    assert_true(fabs(fb.long_n - ff.long_n) <= 1e-3 * fabs(ff.long_n) + 1e-6);
+    assert_true(fabs(fb.torque_nm - ff.torque_nm) <= 1e-3 * fabs(ff.torque_nm) + 1e-6);
+    one_wheel_free(&back);
+    one_wheel_free(&fwd);
+    one_wheel_free(&slide);
+}
+
 static int ode_up(void **state)
 {
     (void)state;
@@ -282,6 +309,7 @@ int main(void)
         cmocka_unit_test(reverse_travel_is_the_mirror_image),
         cmocka_unit_test(wheel_at_rest_feels_no_motion_resistance),
         cmocka_unit_test(sideways_slide_is_resisted),
+        cmocka_unit_test(wheel_spinning_against_its_travel_is_continuous),
     };
     return cmocka_run_group_tests(tests, ode_up, ode_down);
 }

@@ -1,8 +1,8 @@
 # Issue 16: traction loss. The ExoMars rover is told to drive straight up a 10
 # degree slope of Wong's dry sand at 3 cm/s. With these soil values its wheels
 # cannot make the drawbar pull the slope asks (DP/W of this sand stays below
-# about 0.1 at any slip, docs/reference.md §6): the front and middle wheels
-# spin at slip ~1, the rover slides down the slope while its wheels turn
+# 0.085 at any slip, docs/reference.md §6): every wheel spins at slip ~0.99
+# and the rover slides 0.18 m down the slope in 40 s while its wheels turn
 # forward, at the commanded rate.
 #
 # What the rover observes: nothing. The ADE rate loops hold every wheel at its
@@ -28,7 +28,7 @@ expect:
   - kind: direction
     name: the rover moves down the slope (backwards) while driving forwards
     window_s: [5, 40]
-    expected: -180
+    expected: 180
     tolerance: 10
   - kind: rate
     name: every wheel at its commanded rate (0.03 / 0.1425 rad/s)
