@@ -24,6 +24,10 @@
 /* Loads soil `name` from the file at path into *out (zeroed on failure). */
 int soil_load(const char *path, const char *name, soil_model_t *out, char *err, size_t errlen);
 
+/* The shipped soil file, <ADE_SIL_ROOT or .>/sil/rovers/soils.yaml, into buf;
+ * returns buf. */
+const char *soil_default_path(char *buf, size_t len);
+
 /* One soil's parameters from `map` of doc (the keys above, "source" optional
  * unless source_required), every range checked as for a soil file: the
  * parser of both the soil file and a scenario's explicit terrain soil.
@@ -31,9 +35,5 @@ int soil_load(const char *path, const char *name, soil_model_t *out, char *err, 
  * name is left to the caller. */
 int soil_read_map(const ydoc_t *doc, const ydoc_node_t *map, bool source_required, soil_model_t *s, char *err,
                   size_t errlen);
-
-/* The shipped soil file, <ADE_SIL_ROOT or .>/sil/rovers/soils.yaml, into buf;
- * returns buf. */
-const char *soil_default_path(char *buf, size_t len);
 
 #endif /* SOIL_LOAD_H */

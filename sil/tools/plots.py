@@ -196,6 +196,24 @@ def plot_currents(sig: Signals, title: str) -> Figure:
     return fig
 
 
+SOIL_PLOT = "soil.png"  # issue 16: only for runs on soil (signals.csv has the soil columns)
+
+
+def plot_soil(sig: Signals, title: str) -> Figure:
+    """Slip and sinkage of every wheel (the soil columns of signals.csv)."""
+    fig, (ax_s, ax_z) = _new_figure(2)
+    t = sig["t_s"]
+    for w in WHEELS:
+        ax_s.plot(t, sig[f"slip_{w}"], color=WHEEL_COLOURS[w], linewidth=1.0, label=w)
+        ax_z.plot(t, 1e3 * sig[f"sinkage_{w}_m"], color=WHEEL_COLOURS[w], linewidth=1.0, label=w)
+    _finish(ax_s, "slip [-]")
+    _finish(ax_z, "sinkage [mm]")
+    ax_s.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
+    ax_s.set_title(f"{title}: slip and sinkage per wheel")
+    ax_z.set_xlabel("time [s]")
+    return fig
+
+
 def _summary_or_empty(run_dir: Path) -> dict[str, Any]:
     # The plots need only signals.csv; a broken summary costs the title and
     # the fitted circle, not the plots.
@@ -209,7 +227,8 @@ def _summary_or_empty(run_dir: Path) -> dict[str, Any]:
 
 
 def make_plots(run_dir: Path | str) -> list[Path]:
-    """Writes the six PNGs into run_dir and returns their paths (in PLOT_FILES order).
+    """Writes the six PNGs into run_dir and returns their paths (in PLOT_FILES order),
+    and soil.png after them for a run on soil.
     Raises RunError if signals.csv is missing or malformed."""
     run_dir = Path(run_dir)
     sig = load_signals(run_dir, REQUIRED_COLUMNS)
@@ -223,6 +242,8 @@ def make_plots(run_dir: Path | str) -> list[Path]:
         ("heading.png", plot_heading(sig, title)),
         ("currents.png", plot_currents(sig, title)),
     )
+    if f"slip_{WHEELS[0]}" in sig:
+        figures += ((SOIL_PLOT, plot_soil(sig, title)),)
     written = []
     for name, fig in figures:
         out = run_dir / name

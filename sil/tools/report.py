@@ -193,7 +193,7 @@ def plots_section(run_dir: Path, plot_error: str | None) -> str:
     parts = []
     if plot_error:
         parts.append(f'<p class="error">Plots could not be made: {html.escape(plot_error)}</p>')
-    for name in PLOT_FILES:
+    for name in PLOT_FILES + ("soil.png",):  # soil.png: runs on soil only (plots.py)
         if (run_dir / name).is_file():
             caption = html.escape(PLOT_CAPTIONS.get(name, name))
             parts.append(f'<figure><img src="{html.escape(name)}" alt="{caption}">'
