@@ -56,11 +56,18 @@ typedef struct {
 typedef struct {
     double theta1_rad;
     double theta_m_rad;
-    double sinkage_m;      /* r (1 - cos theta1) */
-    double load_n;         /* W: vertical force the soil carries */
-    double drawbar_pull_n; /* DP: forward force, thrust minus compaction resistance */
-    double torque_nm;      /* T: torque the soil resists the wheel with */
-    unsigned iterations;   /* solver steps (0 for plant_soil_forces) */
+    double sinkage_m;       /* r (1 - cos theta1) */
+    double load_n;          /* W: vertical force the soil carries */
+    double drawbar_pull_n;  /* DP: forward force, thrust minus compaction resistance */
+    double torque_nm;       /* T: torque the soil resists the wheel with */
+    double lateral_force_n; /* F_y along the axle, against the slip angle (0 without one) */
+    /* plant_soil_contact_slopes only (else 0): d DP / d s, d T / d s and |d F_y / d tan(beta)|,
+     * theta1 and theta_m held, for the plant's linearised contact rows. */
+    double dp_dslip_n;
+    double torque_dslip_nm;
+    double lateral_dtanb_n;
+    double load_dsinkage_npm; /* d W / d z from the normal stress alone (an estimate) */
+    unsigned iterations;      /* solver steps (0 for plant_soil_forces) */
 } plant_soil_result_t;
 
 /* PLANT_SOIL_OK, or PLANT_SOIL_EINPUT with *why (when why != NULL) naming the
@@ -95,6 +102,31 @@ double plant_soil_tau(const soil_model_t *soil, const plant_soil_wheel_t *wheel,
  * sand) and n = 0.13 (heavy clay) (docs/reference.md §6). */
 plant_soil_status_t plant_soil_forces(const soil_model_t *soil, const plant_soil_wheel_t *wheel, double slip,
                                       double theta1, plant_soil_result_t *out);
+
+/* The same integrals with panel_n (even, 2..4096) Simpson intervals per
+ * panel, and the lateral force of a slip angle beta given as tan_beta (its
+ * sign is the side the wheel slides to; the force opposes it). Lateral model:
+ * Ishigami's side shear (G. Ishigami et al., "Terramechanics-based model for
+ * steering maneuver of planetary exploration rovers on loose soil", J. Field
+ * Robotics 24(3), 2007), tau_y = (c + sigma tan phi)(1 - exp(-|j_y| / K)),
+ * j_y = r (1 - s) (theta1 - theta) tan beta, F_y = r b integral of tau_y over
+ * theta2..theta1, with K_y = K; the bulldozing force on the wheel's side wall
+ * is not modelled. The plant calls this with fewer intervals than the solver
+ * (plant_soil_contact.c gives the error that costs). */
+plant_soil_status_t plant_soil_contact(const soil_model_t *soil, const plant_soil_wheel_t *wheel, double slip,
+                                       double tan_beta, double theta1, unsigned panel_n,
+                                       plant_soil_result_t *out);
+
+/* The plant's contact: the same integrands on the same graded panels, by
+ * Gauss–Legendre with `nodes` (4 or 6) points per panel instead of Simpson,
+ * and with the slopes dp_dslip_n, torque_dslip_nm and lateral_dtanb_n. With 4
+ * nodes W, DP and T are within about 0.5 % of the load (T: of W r) of the
+ * 128-interval Simpson for the shipped sand and lunar soil at theta1 >= 0.3
+ * (plant_ode/README.md, "Soil contact"); the soil bed test checks the plant's
+ * steady forces against plant_soil_solve. */
+plant_soil_status_t plant_soil_contact_gauss(const soil_model_t *soil, const plant_soil_wheel_t *wheel,
+                                             double slip, double tan_beta, double theta1, unsigned nodes,
+                                             plant_soil_result_t *out);
 
 /* The quasi-static wheel: theta1 such that W(theta1) = load_n (> 0), by
  * bisection on [0, PLANT_SOIL_THETA1_MAX]; *out holds that contact.
