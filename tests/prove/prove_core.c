@@ -1,0 +1,103 @@
+/*
+ * prove_core.c - Frama-C Eva analysis driver of the ADE core (firmware/core and
+ * the generated CAN codecs it calls), for `make prove` (mk/prove.mk).
+ *
+ * Not compiled into anything: Eva reads it together with the firmware sources
+ * and follows main() below. The driver is the most general port the core can
+ * have (issue 19, firmware/DEVIATIONS.md "Absence of runtime errors"):
+ * ade_init for either side, then ade_step for ever, where every input of each
+ * step is any value its C type allows, drawn afresh each step:
+ *   - the frames received: any count 0..UINT32_MAX (ade_step takes at most
+ *     ADE_RX_MAX and counts the rest), each frame any ID, any length byte
+ *     (0..255, not only 0..8), any data bytes;
+ *   - every sensor reading of ade_sensors_t, the stale flag, the port's
+ *     counters (overruns, worst step time) and the tick.
+ * Between steps, in any order, the driver also calls what the ports and the
+ * OBC side use of the core's interface: the telemetry snapshot and the
+ * counters, the acceptance filter, the parameter names, the E2E sender and
+ * the receive resynchronisation, each with any argument (firmware/port/...,
+ * sil/obc). So every function of firmware/core is analysed (make prove
+ * checks it).
+ * The one assumption the port makes true is that in->rx points to rx_count
+ * readable frames: the driver hands over a buffer of ADE_RX_MAX frames, all
+ * of which may be read, so a count above it is only seen as a count.
+ */
+#include "__fc_builtin.h"
+
+#include "ade.h"
+
+static ade_t ade;
+static ade_can_frame_t frames[ADE_RX_MAX];
+static ade_inputs_t in;
+static ade_outputs_t out;
+
+/* Any value of the type, from Eva's point of view. */
+static uint32_t any_u32(void)
+{
+    uint32_t v;
+    Frama_C_make_unknown((char *)&v, sizeof v);
+    return v;
+}
+
+static void any_inputs(void)
+{
+    Frama_C_make_unknown((char *)frames, sizeof frames);
+    Frama_C_make_unknown((char *)&in.sensors, sizeof in.sensors);
+    in.rx = frames;
+    in.rx_count = any_u32();
+    in.port_overruns = any_u32();
+    in.port_worst_step_us = any_u32();
+    in.sensors_stale = (Frama_C_interval(0, 1) != 0);
+}
+
+static uint8_t any_u8(void)
+{
+    uint8_t v;
+    Frama_C_make_unknown((char *)&v, sizeof v);
+    return v;
+}
+
+/* The rest of the interface, as the ports and the OBC side call it. */
+static void port_calls(void)
+{
+    axis_tm_t tm;
+    cmd_filter_t filter;
+    e2e_tx_t tx;
+    uint8_t data[E2E_FRAME_LEN];
+    const ade_side_t side = (Frama_C_interval(0, 1) != 0) ? ADE_SIDE_R : ADE_SIDE_L;
+    if (ade_axis_tm(&ade, any_u32(), &tm)) {
+        /* The telemetry snapshot is the core's float output (issue 19: no
+         * NaN or infinity reaches an output). */
+        /*@ assert tm_finite: \is_finite(tm.pos_rad) && \is_finite(tm.rate_radps) &&
+                   \is_finite(tm.current_a) && \is_finite(tm.ref_pos_rad) &&
+                   \is_finite(tm.ref_rate_radps) && \is_finite(tm.pos_err_rad) &&
+                   \is_finite(tm.cmd_current_a) && \is_finite(tm.keepgoing_a) &&
+                   \is_finite(tm.kick_a) && \is_finite(tm.emf_rate_radps); */
+    }
+    (void)ade_counters(&ade);
+    (void)ade_node_state(&ade);
+    cmd_filter(side, &filter);
+    (void)cmd_filter_match(side, any_u32());
+    (void)params_name(any_u8());
+    e2e_tx_init(&tx);
+    Frama_C_make_unknown((char *)data, sizeof data);
+    e2e_protect(&tx, (uint16_t)any_u32(), data);
+    if (Frama_C_nondet(0, 1) != 0) {
+        cmd_resync(&ade.rx);
+    }
+}
+
+int main(void)
+{
+    const ade_side_t side = (Frama_C_interval(0, 1) != 0) ? ADE_SIDE_R : ADE_SIDE_L;
+    ade_init(&ade, side);
+    /*@ loop invariant reached: \true; */
+    while (Frama_C_nondet(0, 1) != 0) {
+        any_inputs();
+        ade_step(&ade, any_u32(), &in, &out);
+        if (Frama_C_nondet(0, 1) != 0) {
+            port_calls();
+        }
+    }
+    return 0;
+}

@@ -1,0 +1,140 @@
+/*
+ * prove_loco.c - Frama-C Eva analysis driver of the locomotion library
+ * (firmware/locomotion), for `make prove` (mk/prove.mk).
+ *
+ * Not compiled into anything: Eva reads it together with the library's
+ * sources and follows main() below. Every argument of every entry point is
+ * any value its C type allows (issue 19): every float any bit pattern, NaN
+ * and both infinities included, every enum and mask any integer of its
+ * storage, drawn afresh for each call.
+ *   - the stateless functions (geometry, rover validation, the twists, both
+ *     IK entry points, odometry) on any arguments, each call after the last;
+ *   - the sequencer: loco_seq_init on any rover and any tuning; when it
+ *     accepts them (only then may the OBC step it, sequencer.h), an unbounded
+ *     loop of loco_seq_step with any time step, any request and any
+ *     telemetry, and loco_seq_report_faults with any mask, in any order;
+ *   - the name functions on any code.
+ * Pointers are always valid (the callers pass the addresses of their own
+ * objects); the NULL checks of the library are exercised by its unit tests.
+ */
+#include "__fc_builtin.h"
+
+#include "ik.h"
+#include "odometry.h"
+#include "sequencer.h"
+
+static loco_rover_t rover;
+static loco_seq_config_t cfg;
+static loco_seq_t seq;
+static loco_request_t req;
+static loco_wheels_t tm;
+static loco_seq_output_t seq_out;
+
+/* Any bytes in the object: any value of every member, floats and enums included. */
+static void any(void *p, size_t n)
+{
+    Frama_C_make_unknown((char *)p, n);
+}
+
+static float any_float(void)
+{
+    float v;
+    any(&v, sizeof v);
+    return v;
+}
+
+/* Every float of a result the library accepted must be finite (issue 19: no
+ * NaN or infinity reaches an output, whatever the command). */
+static void check_wheels(const loco_wheels_t *w)
+{
+    for (uint32_t i = 0U; i < LOCO_WHEEL_COUNT; i++) {
+        /*@ assert wheels_finite: \is_finite(w->steer_rad[i]) && \is_finite(w->rate_radps[i]); */
+    }
+}
+
+static void check_twist(const loco_twist_t *t)
+{
+    /*@ assert twist_finite: \is_finite(t->vx_mps) && \is_finite(t->vy_mps) &&
+               \is_finite(t->yaw_rate_radps); */
+}
+
+static void check_ik(loco_status_t st, const loco_ik_result_t *res)
+{
+    if (st == LOCO_OK) {
+        check_wheels(&res->wheels);
+        check_twist(&res->twist);
+        /*@ assert scale_finite: \is_finite(res->scale); */
+    }
+}
+
+static void stateless_calls(void)
+{
+    loco_geometry_t geom;
+    loco_twist_t shape;
+    loco_manoeuvre_t cmd;
+    float hold[LOCO_WHEEL_COUNT];
+    loco_ik_result_t res;
+    loco_wheels_t meas;
+    loco_odometry_t odo;
+    uint8_t mask;
+    loco_status_t st;
+
+    (void)loco_geometry_init(&geom, any_float(), any_float(), any_float(), any_float());
+    any(&rover, sizeof rover);
+    (void)loco_rover_validate(&rover);
+    shape = loco_twist_about_icr(any_float(), any_float());
+    shape = loco_twist_translation(any_float());
+    any(&shape, sizeof shape);
+    st = loco_ik_solve(&rover, &shape, any_float(), &res);
+    check_ik(st, &res);
+    any(&cmd, sizeof cmd);
+    any(hold, sizeof hold);
+    st = loco_ik_manoeuvre(&rover, &cmd, hold, &res);
+    check_ik(st, &res);
+    any(&geom, sizeof geom);
+    any(&meas, sizeof meas);
+    any(&mask, sizeof mask);
+    if (loco_odometry_estimate(&geom, &meas, mask, &odo) == LOCO_OK) {
+        check_twist(&odo.twist);
+        /*@ assert residual_finite: \is_finite(odo.residual_rms_mps); */
+    }
+    any(&st, sizeof st);
+    (void)loco_status_name(st);
+}
+
+static void sequencer_calls(void)
+{
+    loco_seq_state_t s;
+    loco_seq_reason_t r;
+    any(&rover, sizeof rover);
+    any(&cfg, sizeof cfg);
+    if (loco_seq_init(&seq, &rover, &cfg) == LOCO_OK) {
+        /*@ loop invariant reached: \true; */
+        while (Frama_C_nondet(0, 1) != 0) {
+            any(&req, sizeof req);
+            any(&tm, sizeof tm);
+            (void)loco_seq_step(&seq, any_float(), &req, &tm, &seq_out);
+            /* The wheel commands are output on every step, accepted or not. */
+            check_wheels(&seq_out.cmd);
+            check_twist(&seq_out.measured_twist);
+            /*@ assert seq_finite: \is_finite(seq_out.applied_scale) &&
+                       \is_finite(seq_out.applied_heading_rad) && \is_finite(seq_out.progress); */
+            if (Frama_C_nondet(0, 1) != 0) {
+                uint32_t faulty;
+                any(&faulty, sizeof faulty);
+                (void)loco_seq_report_faults(&seq, faulty);
+            }
+        }
+    }
+    any(&s, sizeof s);
+    any(&r, sizeof r);
+    (void)loco_seq_state_name(s);
+    (void)loco_seq_reason_name(r);
+}
+
+int main(void)
+{
+    stateless_calls();
+    sequencer_calls();
+    return 0;
+}
