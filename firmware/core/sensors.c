@@ -31,6 +31,32 @@ void sensors_enc_reset(sensors_enc_t *s)
     s->primed = false;
 }
 
+/* Moves a whole chunk between counts and chunks, so that |counts| stays below
+ * one chunk. chunks saturates at the ends of its range (2^51 counts, no
+ * mission gets near it) instead of overflowing on an unbounded run; counts
+ * then stays just inside its chunk, so the position holds at the extreme
+ * (a signed overflow found by make prove, whose driver steps for ever). */
+static void enc_carry(sensors_enc_t *s)
+{
+    if (s->counts >= SENSORS_ENC_CHUNK_COUNTS) {
+        if (s->chunks < INT32_MAX) {
+            s->counts -= SENSORS_ENC_CHUNK_COUNTS;
+            s->chunks++;
+        } else {
+            s->counts = SENSORS_ENC_CHUNK_COUNTS - 1;
+        }
+    } else if (s->counts <= -SENSORS_ENC_CHUNK_COUNTS) {
+        if (s->chunks > INT32_MIN) {
+            s->counts += SENSORS_ENC_CHUNK_COUNTS;
+            s->chunks--;
+        } else {
+            s->counts = 1 - SENSORS_ENC_CHUNK_COUNTS;
+        }
+    } else {
+        /* Still inside the present chunk. */
+    }
+}
+
 void sensors_enc_update(sensors_enc_t *s, const sensors_cal_t *cal, uint16_t counts, float dt_s,
                         sensors_meas_t *out)
 {
@@ -51,15 +77,7 @@ void sensors_enc_update(sensors_enc_t *s, const sensors_cal_t *cal, uint16_t cou
         } else {
             /* |dc| <= 32768 is far below a chunk, so one carry suffices. */
             s->counts += dc;
-            if (s->counts >= SENSORS_ENC_CHUNK_COUNTS) {
-                s->counts -= SENSORS_ENC_CHUNK_COUNTS;
-                s->chunks++;
-            } else if (s->counts <= -SENSORS_ENC_CHUNK_COUNTS) {
-                s->counts += SENSORS_ENC_CHUNK_COUNTS;
-                s->chunks--;
-            } else {
-                /* Still inside the present chunk. */
-            }
+            enc_carry(s);
             s->rate_radps = rate;
             out->delta_rad = delta;
         }

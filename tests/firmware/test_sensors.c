@@ -112,6 +112,32 @@ static void test_sensors_enc_accumulates_over_many_chunks_without_wrapping(void 
     assert_float_equal(m.pos_rad, (float)((double)counts * k_rad), 1e-5f);
 }
 
+/* make prove (issue 19): an unbounded run in one direction must saturate the
+ * chunk count, not overflow it (signed overflow is undefined behaviour). */
+static void test_sensors_enc_chunks_saturate_at_both_ends_of_their_range(void **s)
+{
+    (void)s;
+    sensors_cal_t cal = cal_default();
+    sensors_enc_t e;
+    sensors_meas_t m;
+    sensors_enc_reset(&e);
+    sensors_enc_update(&e, &cal, 0u, DT, &m);
+    e.chunks = INT32_MAX;
+    e.counts = SENSORS_ENC_CHUNK_COUNTS - 100;
+    sensors_enc_update(&e, &cal, 800u, DT, &m);
+    assert_int_equal(e.chunks, INT32_MAX);
+    assert_int_equal(e.counts, SENSORS_ENC_CHUNK_COUNTS - 1);
+    assert_true(isfinite(m.pos_rad) && (m.pos_rad > 0.0f));
+    sensors_enc_reset(&e);
+    sensors_enc_update(&e, &cal, 800u, DT, &m);
+    e.chunks = INT32_MIN;
+    e.counts = 100 - SENSORS_ENC_CHUNK_COUNTS;
+    sensors_enc_update(&e, &cal, 0u, DT, &m);
+    assert_int_equal(e.chunks, INT32_MIN);
+    assert_int_equal(e.counts, 1 - SENSORS_ENC_CHUNK_COUNTS);
+    assert_true(isfinite(m.pos_rad) && (m.pos_rad < 0.0f));
+}
+
 static void test_sensors_enc_rate_is_count_difference_per_rev_per_ratio_per_step(void **s)
 {
     (void)s;
@@ -273,6 +299,7 @@ int main(void)
         cmocka_unit_test(test_sensors_enc_delta_is_signed_modular_difference),
         cmocka_unit_test(test_sensors_enc_unwraps_across_the_counter_wrap_in_both_directions),
         cmocka_unit_test(test_sensors_enc_accumulates_over_many_chunks_without_wrapping),
+        cmocka_unit_test(test_sensors_enc_chunks_saturate_at_both_ends_of_their_range),
         cmocka_unit_test(test_sensors_enc_rate_is_count_difference_per_rev_per_ratio_per_step),
         cmocka_unit_test(test_sensors_enc_jump_is_flagged_rejected_and_rebased),
         cmocka_unit_test(test_sensors_enc_overspeed_is_flagged_but_used),
