@@ -324,7 +324,9 @@ static void rx_enqueue(ade_t *self, const ade_inputs_t *in)
  * node command), false for a heartbeat, a cyclic repeat or a rejected frame. */
 static bool dispatch(ade_t *self, const ade_can_frame_t *frame, uint32_t rx_tick)
 {
-    cmd_msg_t msg;
+    /* cmd_receive fills only the part of msg its verdict uses; the rest starts
+     * defined, so no path can read an indeterminate field (make prove). */
+    cmd_msg_t msg = { 0 };
     bool changed = false;
     switch (cmd_receive(&self->rx, frame, &msg)) {
     case CMD_KIND_AXIS:

@@ -130,7 +130,7 @@ static bool e2e_accept(cmd_rx_t *rx, e2e_rx_t *e2e, const ade_can_frame_t *frame
 static cmd_kind_t decode_heartbeat(cmd_rx_t *rx, const ade_can_frame_t *frame, cmd_msg_t *msg)
 {
     cmd_kind_t kind = CMD_KIND_NONE;
-    struct flight_obc_heartbeat_t hb;
+    struct flight_obc_heartbeat_t hb = { 0 };
     (void)flight_obc_heartbeat_unpack(&hb, frame->data, frame->len);
     if (hb.obc_mode > (uint8_t)CMD_OBC_SAFE) {
         count_up(&rx->count.mode);
@@ -152,14 +152,14 @@ static cmd_kind_t decode_node(cmd_rx_t *rx, const ade_can_frame_t *frame, cmd_ms
     uint8_t param_id;
     float value;
     if (rx->side == ADE_SIDE_R) {
-        struct flight_node_cmd_r_t m;
+        struct flight_node_cmd_r_t m = { 0 };
         (void)flight_node_cmd_r_unpack(&m, frame->data, frame->len);
         command = m.command;
         axis = m.axis;
         param_id = m.param_id;
         value = m.value;
     } else {
-        struct flight_node_cmd_l_t m;
+        struct flight_node_cmd_l_t m = { 0 };
         (void)flight_node_cmd_l_unpack(&m, frame->data, frame->len);
         command = m.command;
         axis = m.axis;
@@ -193,7 +193,7 @@ typedef struct {
 /* cppcheck-suppress misra-c2012-20.10 ; D-004 */
 #define AXIS_UNPACK(msgname, dst, frame)                                   \
     do {                                                                   \
-        struct flight_##msgname##_t m_;                                    \
+        struct flight_##msgname##_t m_ = { 0 };                            \
         (void)flight_##msgname##_unpack(&m_, (frame)->data, (frame)->len); \
         (dst)->mode = m_.mode;                                             \
         (dst)->target = m_.target;                                         \
@@ -201,7 +201,11 @@ typedef struct {
         (dst)->accel_limit = m_.accel_limit;                               \
     } while (false)
 
-/* Unpacks with the generated function of the frame's own ID (false: not an axis command). */
+/* Unpacks with the generated function of the frame's own ID (false: not an axis command).
+ * Here and in the other decoders the message struct starts zeroed: a
+ * generated unpack writes nothing for a frame shorter than its message, and
+ * although the E2E check before it has already refused every such frame, the
+ * decoded fields must not depend on that order (make prove, issue 19). */
 static bool unpack_axis(uint32_t id, const ade_can_frame_t *frame, axis_raw_cmd_t *raw)
 {
     bool known = true;

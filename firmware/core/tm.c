@@ -17,15 +17,17 @@
 
 static float clampf(float v, float lo, float hi)
 {
-    float r = v;
-    if (!fw_is_finite(v)) {
+    float r;
+    /* fw_is_finite() written out and r set in each branch, so that make prove
+     * (Frama-C Eva) sees the range: no NaN or infinity reaches an encoder. */
+    if (!((v >= -FLT_MAX) && (v <= FLT_MAX))) {
         r = 0.0f;
     } else if (v < lo) {
         r = lo;
     } else if (v > hi) {
         r = hi;
     } else {
-        /* in range */
+        r = v;
     }
     return r;
 }

@@ -66,6 +66,25 @@ static void test_values_beyond_the_signal_range_saturate_and_nan_is_zero(void **
     assert_int_equal(m.reset_kind, 3);
 }
 
+/* make prove (issue 19): no infinity may reach a float-to-integer conversion
+ * of an encoder; an infinite value is sent as 0, like a NaN. */
+static void test_infinite_values_are_sent_as_zero_on_every_axis(void **state)
+{
+    (void)state;
+    for (uint8_t axis = 0U; axis < ADE_AXES; axis++) {
+        tm_axis_t tm = { INFINITY, -INFINITY, INFINITY, 0U, 0U, 0U, false };
+        ade_can_frame_t f;
+        tm_pack_axis(ADE_SIDE_L, axis, &tm, &f);
+        assert_int_equal(f.len, 8);
+        /* position, rate and current are bytes 2..7 of every TM_* message */
+        for (uint32_t b = 2U; b < 8U; b++) {
+            assert_int_equal(f.data[b], 0);
+        }
+    }
+    assert_float_equal(tm_wrap_pi(INFINITY), 0.0, 0.0);
+    assert_float_equal(tm_wrap_pi(-INFINITY), 0.0, 0.0);
+}
+
 static void test_drive_wheel_angle_is_sent_wrapped_into_plus_minus_pi(void **state)
 {
     (void)state;
@@ -146,6 +165,7 @@ int main(void)
         cmocka_unit_test(test_every_axis_of_both_sides_gets_its_own_identifier),
         cmocka_unit_test(test_axis_index_out_of_range_gives_an_empty_frame),
         cmocka_unit_test(test_values_beyond_the_signal_range_saturate_and_nan_is_zero),
+        cmocka_unit_test(test_infinite_values_are_sent_as_zero_on_every_axis),
         cmocka_unit_test(test_drive_wheel_angle_is_sent_wrapped_into_plus_minus_pi),
         cmocka_unit_test(test_status_and_errors_frames_carry_saturated_counters),
         cmocka_unit_test(test_parameter_response_carries_id_status_axis_and_value),

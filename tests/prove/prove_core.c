@@ -87,9 +87,28 @@ static void port_calls(void)
     }
 }
 
-int main(void)
+/* The functions only the unit tests call (they are part of the modules'
+ * tested interfaces): the integrator of every axis, which must stay finite
+ * (ctrl.h: bounded by its clamp), and the closed-form planner on any floats. */
+static void test_interface_calls(void)
 {
-    const ade_side_t side = (Frama_C_interval(0, 1) != 0) ? ADE_SIDE_R : ADE_SIDE_L;
+    planner_rtr_t rtr;
+    float f[4];
+    for (uint32_t i = 0U; i < ADE_AXES; i++) {
+        const float integ = ctrl_integrator_a(&ade.axis[i].ctrl);
+        /*@ assert integrator_finite: \is_finite(integ); */
+    }
+    Frama_C_make_unknown((char *)f, sizeof f);
+    if (planner_rest_to_rest(f[0], f[1], f[2], f[3], &rtr)) {
+        /*@ assert rtr_finite: \is_finite(rtr.duration_s) && \is_finite(rtr.accel_radps2) &&
+                   \is_finite(rtr.peak_rate_radps) && \is_finite(rtr.accel_time_s); */
+    }
+}
+
+/* One ADE of the given side for ever. Each side is its own call site, so Eva
+ * keeps the two apart (the side decides which IDs are ours). */
+static void run(ade_side_t side)
+{
     ade_init(&ade, side);
     /*@ loop invariant reached: \true; */
     while (Frama_C_nondet(0, 1) != 0) {
@@ -98,6 +117,18 @@ int main(void)
         if (Frama_C_nondet(0, 1) != 0) {
             port_calls();
         }
+        if (Frama_C_nondet(0, 1) != 0) {
+            test_interface_calls();
+        }
+    }
+}
+
+int main(void)
+{
+    if (Frama_C_nondet(0, 1) != 0) {
+        run(ADE_SIDE_L);
+    } else {
+        run(ADE_SIDE_R);
     }
     return 0;
 }
