@@ -13,6 +13,8 @@ DEB_PACKAGES=(
   gcovr valgrind can-utils
   qemu-system-x86 busybox-static cpio iproute2 kmod
   python3 python3-venv
+  # issue 19, make prove: Frama-C with the Eva plug-in (absence of runtime errors)
+  frama-c-base
 )
 
 SUDO=""
