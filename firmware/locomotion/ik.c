@@ -340,14 +340,24 @@ static loco_status_t ik_stop(const float hold_steer_rad[LOCO_WHEEL_COUNT], loco_
     return LOCO_OK;
 }
 
+/* Adds the clamps of a manoeuvre to a solved result. On an error the solver
+ * has left out untouched (possibly never written), so it is not read then:
+ * reading it was a use of an indeterminate value (found by make prove). */
+static loco_status_t add_warnings(loco_status_t st, uint32_t warn, loco_ik_result_t *out)
+{
+    if (st == LOCO_OK) {
+        out->warnings |= warn;
+    }
+    return st;
+}
+
 static loco_status_t ik_straight(const loco_rover_t *rover, loco_manoeuvre_t *m, loco_ik_result_t *out)
 {
     uint32_t warn = 0U;
     m->speed_mps = ik_clamp_abs(m->speed_mps, rover->limits.max_speed_mps, &warn, LOCO_WARN_SPEED);
     const loco_twist_t shape = loco_twist_translation(0.0f);
     const loco_status_t st = ik_solve_shape(rover, &shape, m->speed_mps, out);
-    out->warnings |= warn;
-    return st;
+    return add_warnings(st, warn, out);
 }
 
 /* Largest heading magnitude (on the side of `left`) the joint limit allows. */
@@ -381,8 +391,7 @@ static loco_status_t ik_ackermann(const loco_rover_t *rover, loco_manoeuvre_t *m
         shape.yaw_rate_radps = tanf(phi_rad) / a_m;
     }
     const loco_status_t st = ik_solve_shape(rover, &shape, m->speed_mps, out);
-    out->warnings |= warn;
-    return st;
+    return add_warnings(st, warn, out);
 }
 
 static loco_status_t ik_generic_ackermann(const loco_rover_t *rover, loco_manoeuvre_t *m,
@@ -418,8 +427,7 @@ static loco_status_t ik_generic_ackermann(const loco_rover_t *rover, loco_manoeu
     shape.vy_mps *= omega_per_speed;
     shape.yaw_rate_radps *= omega_per_speed;
     const loco_status_t st = ik_solve_shape(rover, &shape, m->speed_mps, out);
-    out->warnings |= warn;
-    return st;
+    return add_warnings(st, warn, out);
 }
 
 static loco_status_t ik_point_turn(const loco_rover_t *rover, loco_manoeuvre_t *m, bool generic,
@@ -439,8 +447,7 @@ static loco_status_t ik_point_turn(const loco_rover_t *rover, loco_manoeuvre_t *
         ik_clamp_abs(m->yaw_rate_radps, rover->limits.max_yaw_rate_radps, &warn, LOCO_WARN_YAW_RATE);
     const loco_twist_t shape = loco_twist_about_icr(m->icr_x_m, m->icr_y_m);
     const loco_status_t st = ik_solve_shape(rover, &shape, m->yaw_rate_radps, out);
-    out->warnings |= warn;
-    return st;
+    return add_warnings(st, warn, out);
 }
 
 static loco_status_t ik_crab(const loco_rover_t *rover, loco_manoeuvre_t *m, loco_ik_result_t *out)
@@ -457,8 +464,7 @@ static loco_status_t ik_crab(const loco_rover_t *rover, loco_manoeuvre_t *m, loc
     m->speed_mps = ik_clamp_abs(m->speed_mps, l->max_crab_speed_mps, &warn, LOCO_WARN_CRAB_SPEED);
     const loco_twist_t shape = loco_twist_translation(angle_rad);
     const loco_status_t st = ik_solve_shape(rover, &shape, m->speed_mps, out);
-    out->warnings |= warn;
-    return st;
+    return add_warnings(st, warn, out);
 }
 
 loco_status_t loco_ik_manoeuvre(const loco_rover_t *rover, const loco_manoeuvre_t *cmd,

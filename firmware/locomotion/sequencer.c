@@ -147,7 +147,8 @@ static loco_manoeuvre_t applied_manoeuvre(const loco_seq_t *seq)
 static bool command_active(loco_seq_t *seq)
 {
     const loco_manoeuvre_t m = applied_manoeuvre(seq);
-    loco_ik_result_t r;
+    /* Zeroed: the IK leaves it untouched on an error (see handle_request). */
+    loco_ik_result_t r = { 0 };
     const loco_status_t st = loco_ik_manoeuvre(&seq->rover, &m, NULL, &r);
     if (st == LOCO_OK) {
         seq->cmd = r.wheels;
@@ -351,7 +352,9 @@ static void handle_fdir_request(loco_seq_t *seq, step_ctx_t *ctx, bool is_stop)
 
 static void handle_request(loco_seq_t *seq, step_ctx_t *ctx, const loco_manoeuvre_t *req)
 {
-    loco_ik_result_t r;
+    /* Zeroed, so that no path can read what the IK left unwritten on an error
+     * (only the LOCO_OK path reads it; make prove checks every path). */
+    loco_ik_result_t r = { 0 };
     const loco_status_t st = loco_ik_manoeuvre(&seq->rover, req, seq->cmd.steer_rad, &r);
     seq->request_status = st;
     if (st != LOCO_OK) {

@@ -12,6 +12,7 @@
  */
 #include "__fc_builtin.h"
 
+#include <float.h>
 #include <math.h>
 
 /*@ requires finite_args: \is_finite(x) && \is_finite(y);
@@ -37,7 +38,14 @@ float hypotf(float x, float y)
     const float hi = (ax > ay) ? ax : ay;
     /* max(|x|, |y|) <= hypot(x, y) <= sqrt(2) max(|x|, |y|); one ulp of slack
      * each side for the library's rounding. */
-    return Frama_C_float_interval(hi * 0.99999988f, hi * 1.41421378f);
+    float r;
+    if (hi <= 2.0e38f) {
+        r = Frama_C_float_interval(hi * 0.99999988f, hi * 1.41421378f);
+    } else {
+        /* near FLT_MAX the true result may round up to infinity */
+        r = (Frama_C_nondet(0, 1) != 0) ? Frama_C_float_interval(hi * 0.99999988f, FLT_MAX) : INFINITY;
+    }
+    return r;
 }
 
 float fminf(float x, float y)

@@ -45,6 +45,15 @@ static float any_float(void)
 
 /* Every float of a result the library accepted must be finite (issue 19: no
  * NaN or infinity reaches an output, whatever the command). */
+/* Any rover: any bytes, but its one _Bool holds 0 or 1, as every _Bool a C
+ * program writes does (any other byte there is a trap representation no
+ * caller can produce). */
+static void any_rover(void)
+{
+    any(&rover, sizeof rover);
+    rover.limits.crab_forward_only = (Frama_C_nondet(0, 1) != 0);
+}
+
 static void check_wheels(const loco_wheels_t *w)
 {
     for (uint32_t i = 0U; i < LOCO_WHEEL_COUNT; i++) {
@@ -80,7 +89,7 @@ static void stateless_calls(void)
     loco_status_t st;
 
     (void)loco_geometry_init(&geom, any_float(), any_float(), any_float(), any_float());
-    any(&rover, sizeof rover);
+    any_rover();
     (void)loco_rover_validate(&rover);
     shape = loco_twist_about_icr(any_float(), any_float());
     shape = loco_twist_translation(any_float());
@@ -106,7 +115,7 @@ static void sequencer_calls(void)
 {
     loco_seq_state_t s;
     loco_seq_reason_t r;
-    any(&rover, sizeof rover);
+    any_rover();
     any(&cfg, sizeof cfg);
     if (loco_seq_init(&seq, &rover, &cfg) == LOCO_OK) {
         /*@ loop invariant reached: \true; */
@@ -119,6 +128,11 @@ static void sequencer_calls(void)
             check_twist(&seq_out.measured_twist);
             /*@ assert seq_finite: \is_finite(seq_out.applied_scale) &&
                        \is_finite(seq_out.applied_heading_rad) && \is_finite(seq_out.progress); */
+            if (Frama_C_nondet(0, 1) != 0) {
+                /* A corrupted state word (an upset): what internal_fault()
+                 * is there for; the unit tests reach it the same way. */
+                any(&seq.state, sizeof seq.state);
+            }
             if (Frama_C_nondet(0, 1) != 0) {
                 uint32_t faulty;
                 any(&faulty, sizeof faulty);
