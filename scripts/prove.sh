@@ -18,15 +18,16 @@
 # The options are the proof's assumptions (firmware/DEVIATIONS.md "Absence of
 # runtime errors"): the 32-bit machine model (x86_32: ILP32, little endian,
 # IEEE-754 binary32 floats, the closest to the Cortex-M4 this Frama-C has),
-# special float values not an alarm by themselves (-warn-special-float none:
-# with the default, Eva flags the mere read of a NaN the driver feeds in and
-# then goes on as if it could not be one, so the firmware's own isfinite
-# checks would never be tried on a NaN), but every NaN or infinity that
-# reaches an output is: each float-to-integer conversion (every CAN and motor
-# output of the core is one) is an alarm unless in range, and the drivers
-# assert that every float output is finite;
+# every NaN or infinity an alarm where it is produced or read
+# (-warn-special-float non-finite). Eva 25 cannot take a NaN out of a value
+# by a comparison, so a NaN input is an alarm where the firmware first reads
+# it, which is its finiteness check; Eva goes on with the finite values. Each
+# such alarm is in the justified-alarms file with the unit test that feeds
+# that check a NaN and an infinity. The drivers assert, besides, that every
+# float output is finite;
 # signed overflow an alarm, unsigned wrap-around not (the firmware's tick
-# counters wrap by design; docs/design.md §2), and Eva's own float model:
+# counters wrap by design; docs/design.md §2), nor a signed downcast (gcc
+# defines it as modulo 2^N; the generated unpackers use it), and Eva's own float model:
 # each operation rounded on its own, no FMA contraction (gcc -std=c11 does
 # not contract either).
 set -uo pipefail
@@ -54,8 +55,8 @@ case $target in
 esac
 
 PRECISION=${PROVE_PRECISION:-1}
-EVA_OPTS=(-c11 -machdep x86_32 -warn-special-float none -warn-signed-overflow
-          -warn-signed-downcast -no-warn-unsigned-overflow -eva -eva-precision "$PRECISION"
+EVA_OPTS=(-c11 -machdep x86_32 -warn-special-float non-finite -warn-signed-overflow
+          -no-warn-unsigned-overflow -eva -eva-precision "$PRECISION"
           -eva-split-return auto -eva-no-show-progress)
 
 start=$(date +%s)

@@ -247,24 +247,31 @@ static float cot_steer_limit(const loco_limits_t *l)
     return fmaxf(cosf(l->max_steer_rad), 0.0f) / sinf(l->max_steer_rad);
 }
 
+/* The bound wheel i alone sets. */
+static float wheel_y_bound_m(const loco_geometry_t *g, uint32_t i, float icr_x_m, float cot_lim, bool left)
+{
+    const float reach_m = fabsf(g->x_m[i] - icr_x_m) * cot_lim;
+    return left ? (g->y_m[i] + reach_m) : (g->y_m[i] - reach_m);
+}
+
 /*
  * Nearest ICR y (on the side of `left`) at which no wheel needs more than the
  * joint limit, for an ICR at x = icr_x_m. Wheel i points at angle
  * atan(|x_i - x_c| / |y_c - y_i|) from the x axis, so the limit holds when
  * |y_c - y_i| >= |x_i - x_c| * cot(limit) for every wheel.
+ *
+ * Starts from wheel 0 rather than from an infinity (the same result: the
+ * maximum or minimum over the wheels), so no infinity is ever computed with
+ * (make prove).
  */
 static float icr_y_bound_m(const loco_rover_t *rover, float icr_x_m, bool left)
 {
     const loco_geometry_t *g = &rover->geometry;
     const float cot_lim = cot_steer_limit(&rover->limits);
-    float bound_m = left ? -INFINITY : INFINITY;
-    for (uint32_t i = 0U; i < LOCO_WHEEL_COUNT; i++) {
-        const float reach_m = fabsf(g->x_m[i] - icr_x_m) * cot_lim;
-        if (left) {
-            bound_m = fmaxf(bound_m, g->y_m[i] + reach_m);
-        } else {
-            bound_m = fminf(bound_m, g->y_m[i] - reach_m);
-        }
+    float bound_m = wheel_y_bound_m(g, 0U, icr_x_m, cot_lim, left);
+    for (uint32_t i = 1U; i < LOCO_WHEEL_COUNT; i++) {
+        const float b = wheel_y_bound_m(g, i, icr_x_m, cot_lim, left);
+        bound_m = left ? fmaxf(bound_m, b) : fminf(bound_m, b);
     }
     return bound_m;
 }
@@ -488,7 +495,9 @@ loco_status_t loco_ik_manoeuvre(const loco_rover_t *rover, const loco_manoeuvre_
     }
     /* Work on copies so that out is untouched on any error. */
     loco_manoeuvre_t m = *cmd;
-    loco_ik_result_t r;
+    /* Zeroed: a solver that fails leaves it partly unwritten, and the copy to
+     * out below must not depend on the analyser seeing which (make prove). */
+    loco_ik_result_t r = { 0 };
     switch (m.kind) {
     case LOCO_MAN_STOP:
         st = ik_stop(hold_steer_rad, &r);
