@@ -25,7 +25,7 @@ prove-core prove-loco:
 # The gate on the broken copy must exit 1 (not 0, not a tool error) and name
 # both planted defects.
 prove-selftest:
-	@scripts/run_check.sh $@ bash -c 'scripts/prove.sh selftest $(PROVE_OUT) >$(PROVE_OUT)/selftest.out 2>&1; \
+	@mkdir -p $(PROVE_OUT); scripts/run_check.sh $@ bash -c 'scripts/prove.sh selftest $(PROVE_OUT) >$(PROVE_OUT)/selftest.out 2>&1; \
 	  rc=$$?; cat $(PROVE_OUT)/selftest.out; \
 	  [ $$rc -eq 1 ] && grep -q "unjustified: .*broken_rx_cost: division_by_zero" $(PROVE_OUT)/selftest.out \
 	    && grep -q "unjustified: .*broken_rx_cost: index_bound" $(PROVE_OUT)/selftest.out \
