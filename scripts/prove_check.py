@@ -16,8 +16,10 @@ Reads the Report plug-in's CSV of every property Eva looked at and checks:
      driver and fails the gate.
   4. Eva's own "sure alarm" (status Invalid) or a degeneration always fails.
 
-Prints one summary line "prove T: N alarms (J justified, U unjustified), loop
-reached, F/F functions analysed, S s" and, above it, each unjustified alarm.
+Prints one summary line "prove T: N alarms (J justified, O listed as OPEN, U
+unlisted), loop reached, F/F functions analysed, S s" and, above it, each
+unlisted alarm. An OPEN entry (reason starting with OPEN) is a known alarm not
+yet fixed or shown false: it passes the gate but is counted apart.
 Exit status 0 when the gate passes, 1 when it fails, 2 on a usage error.
 
 Justified-alarms file: one alarm per line,
@@ -171,8 +173,10 @@ def main():
         print("  the driver's loop (loop invariant reached) was not reached")
     if degenerated:
         print("  the analysis degenerated")
-    print(f"prove {a.target}: {len(alarms)} alarms ({len(alarms) - len(unjust)} justified, "
-          f"{len(unjust)} unjustified), loop {'reached' if reached else 'NOT reached'}, "
+    listed = [justified[k] for k in alarms if k in justified]
+    n_open = sum(1 for reason in listed if reason.startswith("OPEN"))
+    print(f"prove {a.target}: {len(alarms)} alarms ({len(listed) - n_open} justified, {n_open} listed as OPEN, "
+          f"{len(unjust)} unlisted), loop {'reached' if reached else 'NOT reached'}, "
           f"{len(lib_fns) - len(dead)}/{len(lib_fns)} functions analysed, {a.seconds} s")
     ok = bad == [] and not unjust and not invalid and not dead and reached and not degenerated
     return 0 if ok else 1
