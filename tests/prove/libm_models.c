@@ -38,13 +38,10 @@ float hypotf(float x, float y)
     const float hi = (ax > ay) ? ax : ay;
     /* max(|x|, |y|) <= hypot(x, y) <= sqrt(2) max(|x|, |y|); one ulp of slack
      * each side for the library's rounding. */
-    float r;
-    if (hi <= 2.0e38f) {
-        r = Frama_C_float_interval(hi * 0.99999988f, hi * 1.41421378f);
-    } else {
-        /* near FLT_MAX the true result may round up to infinity */
-        r = (Frama_C_nondet(0, 1) != 0) ? Frama_C_float_interval(hi * 0.99999988f, FLT_MAX) : INFINITY;
-    }
+    /* Near FLT_MAX the true result may round up to infinity: that is an
+     * alarm here (the assertion), not a silent infinity. */
+    /*@ assert hypot_no_overflow: hi <= 2.0e38f; */
+    const float r = Frama_C_float_interval(hi * 0.99999988f, hi * 1.41421378f);
     return r;
 }
 
