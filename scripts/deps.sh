@@ -19,6 +19,8 @@ DEB_PACKAGES=(
   slurm-wlm munge
   # reports checked in a real browser (issue 20): headless Chromium, make test-export
   chromium
+  # issue 19, make prove: Frama-C with the Eva plug-in (absence of runtime errors)
+  frama-c-base
 )
 
 SUDO=""
