@@ -18,7 +18,10 @@ cd "$(dirname "$0")/.." || exit 2
 
 B=${1:-build}
 OUT=$B/cross
-XCC=arm-none-eabi-gcc
+# The flags (ARCH, OPT, WARN_FW, FW_INC, FW_FLAGS, GEN_FLAGS, XCC) are shared with
+# scripts/pil.sh (the PIL image, issue 15).
+# shellcheck source=scripts/cross_flags.sh
+. scripts/cross_flags.sh
 XAR=arm-none-eabi-ar
 XNM=arm-none-eabi-nm
 XSIZE=arm-none-eabi-size
@@ -26,15 +29,6 @@ for t in $XCC $XAR $XNM $XSIZE python3; do
   command -v "$t" >/dev/null 2>&1 || { echo "cross: $t not found (run make deps)" >&2; exit 2; }
 done
 
-ARCH=(-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard)
-OPT=(-O2 -ffunction-sections -fdata-sections -fstack-usage -fcallgraph-info=su)
-WARN_FW=(-Wall -Wextra -Werror -pedantic -Wconversion -Wsign-conversion -Wdouble-promotion
-         -Wswitch-enum -Wfloat-equal -Wshadow -Wundef)
-FW_INC=(-Ifirmware/include -Ifirmware/core -Ifirmware/locomotion -Ican_db/generated)
-FW_FLAGS=(-std=c11 "${ARCH[@]}" "${OPT[@]}" "${WARN_FW[@]}" "${FW_INC[@]}")
-# cantools output: -Werror, without the firmware-only extra warnings, as in
-# the host build (Makefile GEN_CFLAGS, DEVIATIONS.md D-GEN).
-GEN_FLAGS=(-std=c11 "${ARCH[@]}" "${OPT[@]}" -Wall -Wextra -Werror -Ican_db/generated)
 PORT=firmware/port/cortexm
 PORT_FLAGS=("${FW_FLAGS[@]}" -I"$PORT")
 
