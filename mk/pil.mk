@@ -21,3 +21,7 @@ test-pil: pil $(ADE_SIL_BIN)
 	@ADE_SIL_ROOT=$(CURDIR) scripts/run_check.sh pil tests/pil/run_pil_tests.sh $(ADE_SIL_BIN) $(PIL_IMG) $(B)/pil-tests
 
 TEST_TARGETS += test-pil
+
+# The harness's end of the link sees the image's protocol header.
+$(B)/obj/sil/harness/transport/pil_host.o $(B)/obj/sil/harness/transport/node_pil.o: \
+  CFLAGS_X = $(HOST_CFLAGS) -Ifirmware/port/mps2

@@ -30,7 +30,8 @@ static void usage(FILE *fp)
     fputs("usage: ade-sil run <scenario.yaml> [--out DIR] [--seed N] [--no-report] [--quiet]\n"
           "                   [--slow-us N] [--duration-s S] [--bus sim|vcan [--flight IF] [--io IF]\n"
           "                   [--external-ade] [--ade-fw PATH] [--realtime] [--motor-timeout-ms N]\n"
-          "                   [--external-obc]]\n"
+          "                   [--external-obc]] [--ade host|pil [--qemu PATH] [--pil-image ELF]\n"
+          "                   [--pil-timeout-ms N]]\n"
           "       ade-sil suite <dir | scenario.yaml ...> [--out DIR] [--no-report]\n"
           "       ade-sil campaign <campaign.yaml> [--jobs N] [--out DIR] [--seeds N] [--only CLASS,...]\n"
           "                        [--keep-unsafe]   (see ade-sil campaign --help)\n"
@@ -56,6 +57,12 @@ static void usage(FILE *fp)
           "           --bus vcan    run the two ADEs as ade-fw processes over SocketCAN (default\n"
           "                         --bus sim: in-process). The harness mirrors both buses in\n"
           "                         its bus model, so the logs equal the in-process run's.\n"
+          "           --ade pil     run each ADE as the Cortex-M4F image (make pil) on its own\n"
+          "                         emulated MPS2 AN386 board (qemu-system-arm), processor in the\n"
+          "                         loop, on the bus models as in-process (default --ade host)\n"
+          "           --qemu PATH   the qemu-system-arm to run (default: on PATH)\n"
+          "           --pil-image ELF  the image (default: ../pil/ade_pil.elf next to ade-sil)\n"
+          "           --pil-timeout-ms N  wait this long for a board's answer (default 2000)\n"
           "           --flight IF   flight-bus interface (default vcan0)\n"
           "           --io IF       SIL I/O-bus interface, CAN FD (default vcan1)\n"
           "           --external-ade  use ade-fw --lockstep processes already running on IF\n"
@@ -116,6 +123,9 @@ typedef struct {
     harness_options_t opt;
     harness_vcan_options_t vopt;
     bool bus_vcan;
+    pil_options_t popt; /* --ade pil: the emulated boards (issue 15) */
+    bool ade_pil;
+    bool pil_given; /* a --qemu, --pil-image or --pil-timeout-ms was given */
     const char *out;     /* --out, or NULL for the default folder */
     double duration_s;   /* --duration-s: > 0 replaces the scenario's duration_s (plant and OBC alike) */
     const char **inputs; /* the scenario files and folders, in command-line order */
@@ -193,7 +203,12 @@ enum {
     O_EXTERNAL_ADE,
     O_REALTIME,
     O_NO_REPORT,
-    O_QUIET
+    O_QUIET,
+    /* --ade pil (issue 15) */
+    O_ADE,
+    O_QEMU,
+    O_PIL_IMAGE,
+    O_PIL_TIMEOUT
 };
 
 static const struct option RUN_OPTS[] = {
@@ -211,6 +226,10 @@ static const struct option RUN_OPTS[] = {
     { "realtime", no_argument, NULL, O_REALTIME },
     { "no-report", no_argument, NULL, O_NO_REPORT },
     { "quiet", no_argument, NULL, O_QUIET },
+    { "ade", required_argument, NULL, O_ADE },
+    { "qemu", required_argument, NULL, O_QEMU },
+    { "pil-image", required_argument, NULL, O_PIL_IMAGE },
+    { "pil-timeout-ms", required_argument, NULL, O_PIL_TIMEOUT },
     { "help", no_argument, NULL, 'h' },
     { NULL, 0, NULL, 0 },
 };
@@ -244,6 +263,37 @@ static int take_number(int c, const char *arg, run_args_t *a)
     default: /* not an option of RUN_OPTS: getopt_long returns none other */
         return -1;
     }
+}
+
+/* The options of --ade pil (issue 15); 0, or -1 after the one-line message. */
+static int take_pil_option(int c, const char *arg, run_args_t *a)
+{
+    uint64_t v = 0;
+    switch (c) {
+    case O_ADE:
+        if (strcmp(arg, "pil") != 0 && strcmp(arg, "host") != 0) {
+            fprintf(stderr, "ade-sil: --ade is host or pil, not '%s'\n", arg);
+            return -1;
+        }
+        a->ade_pil = !strcmp(arg, "pil");
+        return 0;
+    case O_QEMU:
+        a->popt.qemu = arg;
+        break;
+    case O_PIL_IMAGE:
+        a->popt.image = arg;
+        break;
+    case O_PIL_TIMEOUT:
+        if (cli_num_u64("ade-sil", "--pil-timeout-ms", arg, 1, 600000, &v) != 0) {
+            return -1;
+        }
+        a->popt.timeout_ms = (uint32_t)v;
+        break;
+    default:
+        return take_number(c, arg, a);
+    }
+    a->pil_given = true;
+    return 0;
 }
 
 /* One option (or operand) of run/suite into ctx (a run_args_t); 0, or -1 after the message. */
@@ -289,7 +339,7 @@ static int take_option(void *ctx, int c, const char *arg)
         a->bus_vcan = !strcmp(arg, "vcan");
         break;
     default:
-        return take_number(c, arg, a);
+        return take_pil_option(c, arg, a);
     }
     return 0;
 }
@@ -302,6 +352,14 @@ static int check_vcan_options(const run_args_t *a)
                          v->motor_timeout_ms || v->external_obc)) {
         fprintf(stderr, "ade-sil: --flight, --io, --ade-fw, --external-ade, --external-obc, --realtime and "
                         "--motor-timeout-ms need --bus vcan\n");
+        return -1;
+    }
+    if (a->pil_given && !a->ade_pil) {
+        fprintf(stderr, "ade-sil: --qemu, --pil-image and --pil-timeout-ms need --ade pil\n");
+        return -1;
+    }
+    if (a->ade_pil && a->bus_vcan) {
+        fprintf(stderr, "ade-sil: --ade pil runs the boards on the bus models: not with --bus vcan\n");
         return -1;
     }
     if (v->external_obc && (!v->realtime || !v->external_ade)) {
@@ -485,6 +543,7 @@ static int run_or_suite(int argc, char **argv)
     int code = p > 0 ? 0 : 2;
     if (p == 0) {
         a.opt.vcan = a.bus_vcan ? &a.vopt : NULL;
+        a.opt.pil = a.ade_pil ? &a.popt : NULL;
         signal(SIGINT, on_signal);
         signal(SIGTERM, on_signal);
         code = !strcmp(argv[0], "run") ? cmd_run(&a) : cmd_suite(&a);

@@ -183,7 +183,7 @@ harness_status_t harness_run(const scenario_t *sc, const harness_options_t *opt,
     }
     r->sc = sc;
     r->opt = opt;
-    r->tp_ops = node_transport_select(opt->vcan);
+    r->tp_ops = node_transport_select(opt->vcan, opt->pil);
     err[0] = '\0';
     const double wall0 = harness_now_s();
     bool interrupted = false;

@@ -48,6 +48,7 @@
 #include "fault_inject.h"
 #include "ade_tm_watch.h"
 #include "harness_vcan.h"
+#include "pil_options.h"
 #include "obc_emu.h"
 #include "plant.h"
 #include "scenario.h"
@@ -89,6 +90,9 @@ typedef struct {
      * (harness_vcan.h); the bus models stay as the mirror that orders and times
      * the frames, so the logs are the same as in-process. */
     const harness_vcan_options_t *vcan;
+    /* Non-NULL (--ade pil, issue 15): the ADEs are the PIL image on emulated
+     * Cortex-M4F boards (node_pil.c), on the bus models as in-process. */
+    const pil_options_t *pil;
     harness_observe_fn observe; /* NULL: no per-tick observer (see above) */
     void *observe_ctx;
 } harness_options_t;

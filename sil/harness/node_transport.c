@@ -3,8 +3,11 @@
 
 #include <string.h>
 
-const node_transport_ops_t *node_transport_select(const harness_vcan_options_t *vcan)
+const node_transport_ops_t *node_transport_select(const harness_vcan_options_t *vcan, const pil_options_t *pil)
 {
+    if (pil) {
+        return &node_pil_ops; /* --ade pil (issue 15) */
+    }
     if (!vcan) {
         return &node_inproc_ops;
     }

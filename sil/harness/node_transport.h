@@ -9,7 +9,9 @@
  *                  (harness_vcan.h); the bus models stay as the mirror that
  *                  orders and times the frames, so the logs equal in-process;
  *   node_rt.c      the plant only, in real time (harness_rt.h): ADEs and OBC
- *                  are other processes on their own clocks, no bus model.
+ *                  are other processes on their own clocks, no bus model;
+ *   node_pil.c     the two ADEs as the PIL image on emulated Cortex-M4F
+ *                  boards, one QEMU each (pil_host.h), on the bus models.
  * A new way of running an ADE (an image on an emulated MCU, say) is one more
  * file that fills a node_transport_ops_t and one more case in
  * node_transport_select; the tick loop does not change.
@@ -53,6 +55,7 @@
 #include "harness_vcan.h"
 #include "json_out.h"
 #include "obc_emu.h"
+#include "pil_options.h"
 #include "plant.h"
 #include "scenario.h"
 
@@ -66,6 +69,7 @@ typedef struct {
 typedef struct {
     const scenario_t *sc;
     const harness_vcan_options_t *vcan; /* the SocketCAN options; NULL in-process */
+    const pil_options_t *pil;           /* --ade pil (node_pil.c): the boards; NULL otherwise */
     const char *out_dir;                /* NULL: nothing written */
     sil_bus_t *flight_bus, *io_bus;     /* the bus models */
     node_attach_t ade[2];               /* ADE-L, ADE-R on the models */
@@ -110,10 +114,11 @@ struct node_transport {
     node_wiring_t *w;
 };
 
-extern const node_transport_ops_t node_inproc_ops, node_vcan_ops, node_rt_ops;
+extern const node_transport_ops_t node_inproc_ops, node_vcan_ops, node_rt_ops, node_pil_ops;
 
-/* The transport of the options: in-process (NULL), vcan, or the plant-only real time (external_obc). */
-const node_transport_ops_t *node_transport_select(const harness_vcan_options_t *vcan);
+/* The transport of the options: in-process (both NULL), vcan, the plant-only real time (external_obc),
+ * or the PIL boards (pil, issue 15). */
+const node_transport_ops_t *node_transport_select(const harness_vcan_options_t *vcan, const pil_options_t *pil);
 
 /* NULL-safe wrappers (see the error contract above). */
 const ade_port_sil_t *node_transport_ade_port(const node_transport_t *t, int side);

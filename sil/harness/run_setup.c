@@ -146,6 +146,7 @@ int run_setup(run_t *r, char *err, size_t errlen)
     const sil_bus_config_t fc = { "flight", FLIGHT_BPS, 0 }, ic = { "io", IO_NOMINAL_BPS, IO_DATA_BPS };
     r->w.sc = r->sc;
     r->w.vcan = r->opt->vcan;
+    r->w.pil = r->opt->pil;
     r->w.out_dir = r->opt->out_dir;
     r->w.tm = &r->tm;
     r->w.flight_bus = sil_bus_create(&fc);

@@ -23,6 +23,18 @@ void mps2_uart_put(uint8_t b);
 /** Receives one byte (waits until one is there). */
 uint8_t mps2_uart_get(void);
 
+/** Chooses the link's byte channel: the shared-memory mailbox when the harness set it up, else UART0. */
+void mps2_chan_init(void);
+
+/** One byte of the link in (waits). */
+uint8_t mps2_chan_get(void);
+
+/** One byte of the link out (held until mps2_chan_flush on the mailbox). */
+void mps2_chan_put(uint8_t b);
+
+/** Hands what was put to the harness (the mailbox's doorbell; nothing to do on the UART). */
+void mps2_chan_flush(void);
+
 /** Starts SysTick free-running from the processor clock, 24-bit reload. */
 void mps2_cost_init(void);
 

@@ -219,6 +219,7 @@ static void serve(const uint8_t *p, uint16_t len)
 void pil_app_run(void)
 {
     mps2_uart_init();
+    mps2_chan_init();
     mps2_cost_init();
     ade_port_sil_init(&s_ade, ADE_SIDE_L);
     for (;;) {

@@ -1,5 +1,6 @@
 /*
- * Framing of the PIL link on the image's side (pil_proto.h): hunts for the
+ * Framing of the PIL link on the image's side (pil_proto.h), on the byte
+ * channel of mps2_mbox.c: hunts for the
  * two sync bytes, takes the length, the payload and the CRC. A frame whose
  * length is out of range or whose CRC does not match is reported to the
  * caller, which answers with a NAK instead of acting on it.
@@ -13,7 +14,7 @@ static void sync_hunt(void)
     bool synced = false;
     uint8_t prev = 0U;
     while (!synced) {
-        const uint8_t b = mps2_uart_get();
+        const uint8_t b = mps2_chan_get();
         synced = (prev == PIL_SYNC0) && (b == PIL_SYNC1);
         prev = b;
     }
@@ -24,15 +25,15 @@ bool pil_link_recv(uint8_t *buf, uint16_t *len)
     bool ok = false;
     uint8_t hdr[2];
     sync_hunt();
-    hdr[0] = mps2_uart_get();
-    hdr[1] = mps2_uart_get();
+    hdr[0] = mps2_chan_get();
+    hdr[1] = mps2_chan_get();
     const uint16_t n = (uint16_t)((uint16_t)hdr[0] | (uint16_t)((uint16_t)hdr[1] << 8U));
     if (n <= PIL_PAYLOAD_MAX) {
         for (uint16_t i = 0U; i < n; i++) {
-            buf[i] = mps2_uart_get();
+            buf[i] = mps2_chan_get();
         }
-        const uint8_t c0 = mps2_uart_get();
-        const uint8_t c1 = mps2_uart_get();
+        const uint8_t c0 = mps2_chan_get();
+        const uint8_t c1 = mps2_chan_get();
         const uint16_t got = (uint16_t)((uint16_t)c0 | (uint16_t)((uint16_t)c1 << 8U));
         const uint16_t want = pil_crc16(pil_crc16(0xFFFFU, hdr, 2U), buf, n);
         *len = n;
@@ -45,13 +46,14 @@ void pil_link_send(const uint8_t *buf, uint16_t len)
 {
     const uint8_t hdr[2] = { (uint8_t)(len & 0xFFU), (uint8_t)(len >> 8U) };
     const uint16_t crc = pil_crc16(pil_crc16(0xFFFFU, hdr, 2U), buf, len);
-    mps2_uart_put(PIL_SYNC0);
-    mps2_uart_put(PIL_SYNC1);
-    mps2_uart_put(hdr[0]);
-    mps2_uart_put(hdr[1]);
+    mps2_chan_put(PIL_SYNC0);
+    mps2_chan_put(PIL_SYNC1);
+    mps2_chan_put(hdr[0]);
+    mps2_chan_put(hdr[1]);
     for (uint16_t i = 0U; i < len; i++) {
-        mps2_uart_put(buf[i]);
+        mps2_chan_put(buf[i]);
     }
-    mps2_uart_put((uint8_t)(crc & 0xFFU));
-    mps2_uart_put((uint8_t)(crc >> 8U));
+    mps2_chan_put((uint8_t)(crc & 0xFFU));
+    mps2_chan_put((uint8_t)(crc >> 8U));
+    mps2_chan_flush();
 }

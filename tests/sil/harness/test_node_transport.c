@@ -18,10 +18,14 @@ static void test_the_options_select_the_transport(void **state)
     (void)state;
     harness_vcan_options_t v;
     memset(&v, 0, sizeof v);
-    assert_ptr_equal(node_transport_select(NULL), &node_inproc_ops);
-    assert_ptr_equal(node_transport_select(&v), &node_vcan_ops);
+    assert_ptr_equal(node_transport_select(NULL, NULL), &node_inproc_ops);
+    assert_ptr_equal(node_transport_select(&v, NULL), &node_vcan_ops);
     v.external_obc = true;
-    assert_ptr_equal(node_transport_select(&v), &node_rt_ops);
+    assert_ptr_equal(node_transport_select(&v, NULL), &node_rt_ops);
+    pil_options_t p;
+    memset(&p, 0, sizeof p);
+    assert_ptr_equal(node_transport_select(NULL, &p), &node_pil_ops);
+    assert_true(node_pil_ops.obc_in_process);
     assert_false(node_rt_ops.obc_in_process);
     assert_true(node_inproc_ops.obc_in_process && node_vcan_ops.obc_in_process);
 }
@@ -29,8 +33,8 @@ static void test_the_options_select_the_transport(void **state)
 static void test_every_transport_fills_every_operation(void **state)
 {
     (void)state;
-    const node_transport_ops_t *all[3] = { &node_inproc_ops, &node_vcan_ops, &node_rt_ops };
-    for (int i = 0; i < 3; i++) {
+    const node_transport_ops_t *all[4] = { &node_inproc_ops, &node_vcan_ops, &node_rt_ops, &node_pil_ops };
+    for (int i = 0; i < 4; i++) {
         const node_transport_ops_t *o = all[i];
         assert_non_null(o->name);
         assert_non_null(o->open);

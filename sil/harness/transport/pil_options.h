@@ -1,0 +1,18 @@
+/*
+ * pil_options.h — what `ade-sil run --ade pil` was told about the boards
+ * (pil_host.h runs them); apart from pil_host.h so that the harness's headers
+ * need not see the link protocol of the image.
+ */
+#ifndef PIL_OPTIONS_H
+#define PIL_OPTIONS_H
+
+#include <stdint.h>
+
+typedef struct {
+    const char *qemu;    /* NULL: qemu-system-arm on PATH */
+    const char *image;   /* NULL: ../pil/ade_pil.elf next to the running executable */
+    uint32_t timeout_ms; /* bounded wait for each answer (0: 2000; the first answer gets 5 s more) */
+    uint32_t icount_shift; /* QEMU -icount shift (the cost resolution: 40 >> shift instructions a count) */
+} pil_options_t;
+
+#endif /* PIL_OPTIONS_H */
