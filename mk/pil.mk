@@ -6,12 +6,16 @@
 #                   the board port firmware/port/mps2 (scripts/pil.sh)
 #   make test-pil   the PIL checks (tests/pil/run_pil_tests.sh): the image
 #                   answers, the cost counter against a loop of known length,
-#                   M4 and M2 under --ade pil byte-identical to in-process, the
-#                   fault scenarios' verdicts, and every error path of the link
+#                   M4 and M2 under --ade pil byte-identical to in-process, and
+#                   every error path of the link
+#                   (M4 and M2 for 10 s; about 2 minutes)
+#   make test-pil-full  M4, M2 and every fault scenario at full length under
+#                   --ade pil against in-process (tests/pil/run_pil_full.sh;
+#                   about 25 minutes: not in make test)
 
 PIL_IMG := $(B)/pil/ade_pil.elf
 
-.PHONY: pil test-pil
+.PHONY: pil test-pil test-pil-full
 pil:
 	@mkdir -p $(B)
 	@scripts/cross.sh $(B) >$(B)/pil-cross.txt 2>&1 || { cat $(B)/pil-cross.txt; exit 1; }
@@ -22,6 +26,12 @@ test-pil: pil $(ADE_SIL_BIN)
 
 TEST_TARGETS += test-pil
 
+test-pil-full: pil $(ADE_SIL_BIN)
+	@ADE_SIL_ROOT=$(CURDIR) tests/pil/run_pil_full.sh $(ADE_SIL_BIN) $(PIL_IMG) $(B)/pil-full
+
 # The harness's end of the link sees the image's protocol header.
 $(B)/obj/sil/harness/transport/pil_host.o $(B)/obj/sil/harness/transport/node_pil.o: \
   CFLAGS_X = $(HOST_CFLAGS) -Ifirmware/port/mps2
+
+# make bench's pil part (scripts/bench.py bench_pil) runs the image.
+bench-build: pil

@@ -513,6 +513,70 @@ def machine():
             "date": datetime.date.today().isoformat()}
 
 
+# ---------------------------------------------------------------- pil (issue 15)
+PIL_IMG = os.path.join(B, "pil", "ade_pil.elf")
+PIL_RE = re.compile(r"pil (ADE-[LR]) steps (\d+) ade_step_instr_mean ([\d.]+) ade_step_instr_max (\d+) "
+                    r"resolution_instr (\d+) stack_used_bytes (\d+) stack_bytes (\d+)")
+PIL_CLOCK_MHZ, PIL_CPI = 168.0, 1.25  # the projection's assumptions (a 168 MHz Cortex-M4F, cycles/instruction)
+
+
+def pil_run(scenario, name):
+    """One --ade pil run; returns ({side: figures}, summary, wall_s)."""
+    out = os.path.join(WORK, name)
+    shutil.rmtree(out, ignore_errors=True)
+    _, _, _, wall, _ = run([ADE_SIL, "run", scenario, "--ade", "pil", "--pil-image", PIL_IMG, "--out", out,
+                            "--no-report", "--quiet"])
+    with open(os.path.join(out, "pil.txt")) as f:
+        sides = {m.group(1): m.groups()[1:] for m in PIL_RE.finditer(f.read())}
+    with open(os.path.join(out, "summary.json")) as f:
+        summary = json.load(f)
+    return sides, summary, wall
+
+
+def host_figure(name):
+    """A host figure of bench/results.json (callgrind, make cross), for the note beside the PIL one."""
+    try:
+        with open(os.path.join(ROOT, "bench", "results.json")) as f:
+            for x in json.load(f)["figures"]:
+                if x["figure"] == name:
+                    return x["value"]
+    except (OSError, ValueError, KeyError):
+        pass
+    return "?"
+
+
+def bench_pil():
+    if not shutil.which("qemu-system-arm") or not os.path.exists(PIL_IMG):
+        fig("PIL ade_step instructions", "not measured", "", None, None, "qemu-system-arm or make pil missing")
+        return
+    log("PIL: M1 under --ade pil (the cost of ade_step on the Cortex-M4F, both ADEs)")
+    sides, _, _ = pil_run(M1, "pil-m1")
+    steps = sum(int(v[0]) for v in sides.values())
+    mean = sum(float(v[1]) * int(v[0]) for v in sides.values()) / max(steps, 1)
+    mx = max(int(v[2]) for v in sides.values())
+    res = max(int(v[3]) for v in sides.values())
+    stack = max(int(v[4]) for v in sides.values())
+    note = "QEMU mps2-an386 -icount shift=0, SysTick 25 MHz: %d instructions a count, %d steps (both ADEs)" % (
+        res, steps)
+    fig("PIL instructions per ade_step, Cortex-M4F, mean over M1", round(mean), "instructions", None, None,
+        note + "; host callgrind mean %s" % host_figure("instructions per ade_step, six axes, mean over M1"))
+    fig("PIL instructions per ade_step, Cortex-M4F, maximum over M1", mx, "instructions", "< 4000", mx < 4000,
+        note + "; host callgrind maximum %s" % host_figure("instructions per ade_step, maximum over M1"))
+    fig("PIL stack high-water mark (painted stack), ADE image", stack, "bytes", None, None,
+        "whole image (reset, link, SIL port, ade_step); static estimate of make cross (Reset_Handler -> "
+        "ade_step) %s bytes, libm frames not included" %
+        host_figure("worst stack depth, ADE (Reset_Handler -> ade_step path)"))
+    load = 100.0 * mx * PIL_CPI / (PIL_CLOCK_MHZ * 1000.0)
+    fig("projected CPU load of ade_step at 1 kHz, worst step", round(load, 2), "%", None, None,
+        "maximum over M1 x %.2f cycles/instruction (assumed) on a %.0f MHz Cortex-M4F" % (PIL_CPI, PIL_CLOCK_MHZ))
+    log("PIL: M4 under --ade pil (speed with two emulated ADEs)")
+    _, summary, wall = pil_run(M4, "pil-m4")
+    sim = float(summary.get("simulated_s", 110.0))
+    rtf = sim / wall if wall > 0 else 0.0
+    fig("PIL speed, IVBB M4, two emulated ADEs", round(rtf, 2), "x real time", ">= 5", rtf >= 5,
+        "simulated s per wall s, %.1f s in %.1f s wall (QEMU TCG, one doorbell byte per request)" % (sim, wall))
+
+
 def print_table(meta):
     print("\nmake bench — %s, %d cores, %s, %s (git %s, load %.1f at start)" % (
         meta["cpu"], meta["cores"], meta["os"], meta["date"], meta["git_head"], meta["load_avg_1min_at_start"]))
@@ -527,10 +591,10 @@ def print_table(meta):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--runs", type=int, default=5, help="repeats of each timed run (median)")
-    ap.add_argument("--only", choices=("sil", "vcan", "fw", "size", "bus"), action="append")
+    ap.add_argument("--only", choices=("sil", "vcan", "fw", "size", "bus", "pil"), action="append")
     ap.add_argument("--out", default=os.path.join(ROOT, "bench", "results.json"))
     a = ap.parse_args()
-    parts = a.only or ["sil", "vcan", "fw", "size", "bus"]
+    parts = a.only or ["sil", "vcan", "fw", "size", "bus", "pil"]
     os.makedirs(WORK, exist_ok=True)
     meta = machine()
     m1_out = None
@@ -548,6 +612,8 @@ def main():
             bench_size()
         elif part == "bus":
             bench_bus(m1_out)
+        elif part == "pil":
+            bench_pil()
     print_table(meta)
     for f in figures:
         f["measured"] = {"date": meta["date"], "git_head": meta["git_head"]}

@@ -125,7 +125,7 @@ typedef struct {
     bool bus_vcan;
     pil_options_t popt; /* --ade pil: the emulated boards (issue 15) */
     bool ade_pil;
-    bool pil_given; /* a --qemu, --pil-image or --pil-timeout-ms was given */
+    bool pil_given;      /* a --qemu, --pil-image or --pil-timeout-ms was given */
     const char *out;     /* --out, or NULL for the default folder */
     double duration_s;   /* --duration-s: > 0 replaces the scenario's duration_s (plant and OBC alike) */
     const char **inputs; /* the scenario files and folders, in command-line order */

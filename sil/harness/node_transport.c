@@ -3,7 +3,8 @@
 
 #include <string.h>
 
-const node_transport_ops_t *node_transport_select(const harness_vcan_options_t *vcan, const pil_options_t *pil)
+const node_transport_ops_t *node_transport_select(const harness_vcan_options_t *vcan,
+                                                  const pil_options_t *pil)
 {
     if (pil) {
         return &node_pil_ops; /* --ade pil (issue 15) */

@@ -118,7 +118,8 @@ extern const node_transport_ops_t node_inproc_ops, node_vcan_ops, node_rt_ops, n
 
 /* The transport of the options: in-process (both NULL), vcan, the plant-only real time (external_obc),
  * or the PIL boards (pil, issue 15). */
-const node_transport_ops_t *node_transport_select(const harness_vcan_options_t *vcan, const pil_options_t *pil);
+const node_transport_ops_t *node_transport_select(const harness_vcan_options_t *vcan,
+                                                  const pil_options_t *pil);
 
 /* NULL-safe wrappers (see the error contract above). */
 const ade_port_sil_t *node_transport_ade_port(const node_transport_t *t, int side);

@@ -25,7 +25,7 @@
 #define NVIC_ISER0    (*(volatile uint32_t *)0xE000E100U)
 #define NVIC_ICPR0    (*(volatile uint32_t *)0xE000E280U)
 #define NVIC_ALL      0xFFFFFFFFU /* any board interrupt wakes the core; none has a handler */
-#define BAUDDIV_MIN   16U /* the smallest divisor the UART accepts */
+#define BAUDDIV_MIN   16U         /* the smallest divisor the UART accepts */
 
 void mps2_uart_init(void)
 {

@@ -86,9 +86,9 @@ static void send_nak(void)
 static void put_step(pil_w_t *w, uint8_t rec)
 {
     const cmd_counters_t *c = ade_counters(&s_ade.ade);
-    const uint32_t cnt[PIL_NCOUNT] = { c->crc,        c->counter_repeat, c->counter_jump, c->length,
-                                       c->range,      c->mode,           c->unknown_id,   c->timeout,
-                                       c->accepted,   s_ade.steps,       s_ade.stale_sensor_ticks };
+    const uint32_t cnt[PIL_NCOUNT] = { c->crc,      c->counter_repeat, c->counter_jump,         c->length,
+                                       c->range,    c->mode,           c->unknown_id,           c->timeout,
+                                       c->accepted, s_ade.steps,       s_ade.stale_sensor_ticks };
     put_u8(w, rec);
     put_u32(w, s_out.tick);
     put_u32(w, s_cost.last);
@@ -107,7 +107,8 @@ static void put_step(pil_w_t *w, uint8_t rec)
 }
 
 /* One record of a TICK; returns false when it does not fit in the payload. */
-static bool take_record(const uint8_t *p, uint16_t len, uint16_t *at, uint8_t index, pil_w_t *w, uint8_t *steps)
+static bool take_record(const uint8_t *p, uint16_t len, uint16_t *at, uint8_t index, pil_w_t *w,
+                        uint8_t *steps)
 {
     bool ok = ((uint32_t)*at + 6U) <= len;
     if (ok) {

@@ -95,8 +95,8 @@ static bool build_request(node_pil_t *n, int s, uint64_t horizon, pil_req_t *q)
     q->p[0] = PIL_MSG_TICK;
     q->n = 2;
     q->recs = 0;
-    const fi_node_phase_t ph = fi_node_reset_phase(&n->base.w->sc->faults, s ? "ade_r" : "ade_l",
-                                                   horizon - TICK_NS, TICK_NS);
+    const fi_node_phase_t ph =
+        fi_node_reset_phase(&n->base.w->sc->faults, s ? "ade_r" : "ade_l", horizon - TICK_NS, TICK_NS);
     if (ph == FI_NODE_HELD) {
         while (can_port_recv(&a->io, &f, horizon, NULL)) {
         }
@@ -105,7 +105,8 @@ static bool build_request(node_pil_t *n, int s, uint64_t horizon, pil_req_t *q)
         return false;
     }
     if (ph == FI_NODE_RELEASE) {
-        req_add(q, PIL_REC_RESET, 0, NULL, 0);
+        const uint8_t none = 0;
+        req_add(q, PIL_REC_RESET, 0, &none, 0);
     }
     while (can_port_recv(&a->io, &f, horizon, &t_rx)) {
         if (f.id == SIL_IO_SIL_TICK_FRAME_ID) {

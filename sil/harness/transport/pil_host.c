@@ -17,8 +17,8 @@
 #include <time.h>
 #include <unistd.h>
 
-#define PIL_BUF          (2u * (PIL_PAYLOAD_MAX + 6u))
-#define PIL_TIMEOUT_MS   2000u
+#define PIL_BUF           (2u * (PIL_PAYLOAD_MAX + 6u))
+#define PIL_TIMEOUT_MS    2000u
 #define PIL_BOOT_EXTRA_MS 5000u
 
 /* The mailbox in the board's PSRAM (firmware/port/mps2/mps2_mbox.c): QEMU's
@@ -57,7 +57,8 @@ static void mb_store(pil_host_t *h, int w, uint32_t v)
 /* The shared file QEMU takes as the board's RAM, mapped here, with the magic that selects the mailbox. */
 static int mbox_create(pil_host_t *h, char *err, size_t errlen)
 {
-    const char *dir = access("/dev/shm", W_OK) == 0 ? "/dev/shm" : (getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp");
+    const char *dir =
+        access("/dev/shm", W_OK) == 0 ? "/dev/shm" : (getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp");
     snprintf(h->mem_path, sizeof h->mem_path, "%s/ade-sil-pil-XXXXXX", dir);
     const int fd = mkstemp(h->mem_path);
     if (fd < 0 || ftruncate(fd, MBOX_SIZE) != 0) {
@@ -130,8 +131,9 @@ static void child_exec(const char *qemu, const char *image, uint32_t shift, cons
     char icount[32], obj[PATH_MAX + 96];
     snprintf(icount, sizeof icount, "shift=%u", shift);
     snprintf(obj, sizeof obj, "memory-backend-file,id=pilmem,mem-path=%s,size=16M,share=on", mem);
-    execlp(qemu, qemu, "-M", "mps2-an386,memory-backend=pilmem", "-object", obj, "-nodefaults", "-display", "none", "-monitor", "none", "-nic", "none",
-           "-serial", "stdio", "-icount", icount, "-kernel", image, (char *)NULL);
+    execlp(qemu, qemu, "-M", "mps2-an386,memory-backend=pilmem", "-object", obj, "-nodefaults", "-display",
+           "none", "-monitor", "none", "-nic", "none", "-serial", "stdio", "-icount", icount, "-kernel",
+           image, (char *)NULL);
     fprintf(stderr, "ade-sil: cannot run %s: %s\n", qemu, strerror(errno));
     _exit(127);
 }
@@ -304,6 +306,7 @@ int pil_host_recv(pil_host_t *h, uint8_t want, uint8_t *buf, uint16_t *len, char
         ready = frame_ready(h, &flen);
     }
     if (ready < 0) {
+        h->n = 0; /* the link's bytes can no longer be trusted: nothing of them is taken later */
         snprintf(err, errlen, "link frame with a bad CRC or length from the board");
         return -1;
     }
@@ -314,8 +317,9 @@ int pil_host_recv(pil_host_t *h, uint8_t want, uint8_t *buf, uint16_t *len, char
     *len = n;
     if (n == 0 || buf[0] != want) {
         snprintf(err, errlen, "%s",
-                 n && buf[0] == PIL_MSG_NAK ? "the board rejected a link frame (bad CRC or request on its side)"
-                                            : "unexpected answer on the link");
+                 n && buf[0] == PIL_MSG_NAK
+                     ? "the board rejected a link frame (bad CRC or request on its side)"
+                     : "unexpected answer on the link");
         return -1;
     }
     return 0;
@@ -332,8 +336,8 @@ static int hello(pil_host_t *h, char *err, size_t errlen)
     rc = rc ? rc : pil_host_recv(h, PIL_MSG_HELLO_ACK, ans, &n, err, errlen);
     h->timeout_ms = t;
     if (rc == 0 && (n != 3 || ans[1] != PIL_VERSION || ans[2] != (uint8_t)h->side)) {
-        snprintf(err, errlen, "the board answered HELLO with version %u side %u (want %u, %d)", n > 1 ? ans[1] : 0,
-                 n > 2 ? ans[2] : 0, PIL_VERSION, h->side);
+        snprintf(err, errlen, "the board answered HELLO with version %d side %d (want %d, %d)",
+                 n > 1 ? (int)ans[1] : 0, n > 2 ? (int)ans[2] : 0, (int)PIL_VERSION, h->side);
         rc = -1;
     }
     if (rc != 0 && strstr(err, "no answer")) {
@@ -373,8 +377,8 @@ int pil_host_open(pil_host_t **out, const pil_options_t *opt, int side, const ch
     const char *bad = getenv("ADE_SIL_PIL_CORRUPT_RX");
     h->corrupt_at = bad ? (uint32_t)strtoul(bad, NULL, 10) : 0u;
     signal(SIGPIPE, SIG_IGN); /* a QEMU gone shows as EPIPE on the link, not as our death */
-    if (mbox_create(h, err, errlen) != 0 || spawn(h, qemu, image, opt->icount_shift, log_dir, err, errlen) != 0 ||
-        hello(h, err, errlen) != 0) {
+    if (mbox_create(h, err, errlen) != 0 ||
+        spawn(h, qemu, image, opt->icount_shift, log_dir, err, errlen) != 0 || hello(h, err, errlen) != 0) {
         pil_host_close(h);
         return -1;
     }

@@ -9,9 +9,9 @@
 #include <stdint.h>
 
 typedef struct {
-    const char *qemu;    /* NULL: qemu-system-arm on PATH */
-    const char *image;   /* NULL: ../pil/ade_pil.elf next to the running executable */
-    uint32_t timeout_ms; /* bounded wait for each answer (0: 2000; the first answer gets 5 s more) */
+    const char *qemu;      /* NULL: qemu-system-arm on PATH */
+    const char *image;     /* NULL: ../pil/ade_pil.elf next to the running executable */
+    uint32_t timeout_ms;   /* bounded wait for each answer (0: 2000; the first answer gets 5 s more) */
     uint32_t icount_shift; /* QEMU -icount shift (the cost resolution: 40 >> shift instructions a count) */
 } pil_options_t;
 
