@@ -12,6 +12,8 @@ DEB_PACKAGES=(
   gcc-arm-none-eabi libnewlib-arm-none-eabi
   gcovr valgrind can-utils
   qemu-system-x86 busybox-static cpio iproute2 kmod
+  # processor in the loop (issue 15): the emulated MPS2 AN386 board of --ade pil
+  qemu-system-arm
   python3 python3-venv
 )
 
