@@ -35,3 +35,6 @@ $(B)/obj/sil/harness/transport/pil_host.o $(B)/obj/sil/harness/transport/node_pi
 
 # make bench's pil part (scripts/bench.py bench_pil) runs the image.
 bench-build: pil
+
+# tests/sil/harness/test_pil_host.c (make test-harness) sees the protocol header too.
+$(B)/obj/tests/sil/harness/test_pil_host.o: CFLAGS_X = $(TEST_CFLAGS) -Ifirmware/port/mps2
