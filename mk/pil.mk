@@ -29,12 +29,5 @@ TEST_TARGETS += test-pil
 test-pil-full: pil $(ADE_SIL_BIN)
 	@ADE_SIL_ROOT=$(CURDIR) tests/pil/run_pil_full.sh $(ADE_SIL_BIN) $(PIL_IMG) $(B)/pil-full
 
-# The harness's end of the link sees the image's protocol header.
-$(B)/obj/sil/harness/transport/pil_host.o $(B)/obj/sil/harness/transport/node_pil.o: \
-  CFLAGS_X = $(HOST_CFLAGS) -Ifirmware/port/mps2
-
 # make bench's pil part (scripts/bench.py bench_pil) runs the image.
 bench-build: pil
-
-# tests/sil/harness/test_pil_host.c (make test-harness) sees the protocol header too.
-$(B)/obj/tests/sil/harness/test_pil_host.o: CFLAGS_X = $(TEST_CFLAGS) -Ifirmware/port/mps2

@@ -22,7 +22,8 @@ done
 
 BOARD=firmware/port/mps2
 FLAGS=("${FW_FLAGS[@]}" -I"$BOARD" -Ifirmware/port/sil)
-rm -rf "$OUT"
+# The image is replaced at the end (mv), never missing while runs use it.
+rm -rf "$OUT/obj"
 mkdir -p "$OUT/obj"
 objs=()
 for src in firmware/port/sil/ade_port_sil.c "$BOARD"/*.c; do
@@ -38,11 +39,12 @@ done
 IMG=$OUT/ade_pil.elf
 if ! $XCC "${ARCH[@]}" -nostartfiles --specs=nano.specs -T "$BOARD/mps2.ld" \
      -Wl,--gc-sections -Wl,--no-undefined -Wl,--fatal-warnings -Wl,--wrap=ade_step \
-     -Wl,-Map="$OUT/ade_pil.map" -o "$IMG" "${objs[@]}" \
+     -Wl,-Map="$OUT/ade_pil.map" -o "$IMG.new" "${objs[@]}" \
      -Wl,--start-group "$B/cross/libade_core.a" "$B/cross/libcandb.a" -lm -lc -Wl,--end-group \
      >"$OUT/link.log" 2>&1; then
   echo "pil: linking the PIL image failed:" >&2
   sed 's/^/    /' "$OUT/link.log" >&2
   exit 1
 fi
+mv -f "$IMG.new" "$IMG"
 arm-none-eabi-size "$IMG" | tail -1 | awk '{printf "pil: linked %s (text %d, data %d, bss %d bytes)\n", "'"$IMG"'", $1, $2, $3}'

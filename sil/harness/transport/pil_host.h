@@ -2,7 +2,8 @@
  * pil_host.h — the harness's end of the processor-in-the-loop link (issue 15):
  * one QEMU (qemu-system-arm -M mps2-an386) per ADE running the PIL image
  * (firmware/port/mps2), its UART0 on the child's stdin/stdout, and the framed
- * request/answer exchange of firmware/port/mps2/pil_proto.h over it.
+ * request/answer exchange of firmware/include/pil_proto.h over it (the bytes in a
+ * mailbox in the board's RAM, the UART carrying only the doorbells).
  *
  * Every failure is one line in err naming the side: QEMU not installed, the
  * image missing, no answer within the timeout, QEMU gone (its exit status or

@@ -2,7 +2,8 @@
  * @file pil_proto.h
  * @brief The processor-in-the-loop link between the harness and the ADE image
  *        on the emulated MPS2 board: framing, message types and the CRC, shared
- *        by the image (pil_link.c) and the harness (sil/harness/transport/pil_host.c)
+ *        by the image (firmware/port/mps2/pil_link.c) and the harness
+ *        (sil/harness/transport/pil_host.c)
  *        so that both ends agree by construction.
  *
  * A frame on the UART: 0xA5 0x5A, the payload length (u16, little-endian), the
