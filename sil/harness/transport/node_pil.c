@@ -151,7 +151,7 @@ static const uint8_t *apply_step(node_pil_t *n, int s, const uint8_t *p, const u
     p += 5 + mlen;
     uint32_t c[PIL_NCOUNT];
     for (uint32_t k = 0; k < PIL_NCOUNT; k++) {
-        c[k] = rd32(p + 4 * k);
+        c[k] = rd32(p + (size_t)4 * k);
     }
     const cmd_counters_t cc = { c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8] };
     n->mirror[s].ade.rx.count = cc;
@@ -160,7 +160,7 @@ static const uint8_t *apply_step(node_pil_t *n, int s, const uint8_t *p, const u
     n->cost[s].steps++;
     n->cost[s].sum += cost;
     n->cost[s].max = cost > n->cost[s].max ? cost : n->cost[s].max;
-    return p + 4 * PIL_NCOUNT;
+    return p + (size_t)4 * PIL_NCOUNT;
 }
 
 /* The answer of one ADE: every step, in order. 0, or -1 with err. */
