@@ -23,7 +23,7 @@ int harness_session_open(const scenario_t *sc, const harness_options_t *opt, har
     run_t *r = &s->run;
     r->sc = sc;
     r->opt = opt;
-    r->tp_ops = node_transport_select(opt->vcan);
+    r->tp_ops = node_transport_select(opt->vcan, opt->pil);
     if (run_setup(r, err, errlen) != 0) {
         run_teardown(r);
         free(s);

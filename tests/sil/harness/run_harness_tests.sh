@@ -93,7 +93,8 @@ check command_after_the_end_is_rejected_with_its_position bad command_after_end.
 check unknown_manoeuvre_is_rejected_with_its_position bad unknown_manoeuvre.yaml "moonwalk"
 check unknown_expectation_kind_is_rejected_with_its_position bad unknown_expectation.yaml "happiness"
 check plant_step_not_dividing_1ms_nor_2ms_is_rejected bad plant_step_1_5ms.yaml "or be 2"
-usage() { "$bin" --help | grep -q "ade-sil run" && ! "$bin" frobnicate 2>/dev/null; }
+# The help text read whole (grep -q would stop reading early: SIGPIPE under pipefail).
+usage() { "$bin" --help >"$out/help.txt" && grep -q "ade-sil run" "$out/help.txt" && ! "$bin" frobnicate 2>/dev/null; }
 check help_and_unknown_command usage
 
 echo "harness: $pass passed, $fail failed"
