@@ -89,3 +89,7 @@ test-fmu: fmu $(ADE_SIL_BIN) $(FMU_TEST_BIN)
 	  exit $$rc
 
 TEST_TARGETS += test-fmu
+
+# make install (mk/install.mk) builds the FMUs when one is missing.
+$(FMU_OUT)/plant.fmu $(FMU_OUT)/ade.fmu $(FMU_OUT)/rover.fmu &:
+	@$(MAKE) --no-print-directory fmu

@@ -38,7 +38,7 @@ INSTALL_PROGRAMS  = $(ADE_SIL_BIN) $(OBC_BIN) $(ADE_FW_BIN)
 #   INSTALL_TO_K     where they go (default $(pkgdatadir)/K)
 # Another fragment adds its own kind the same way (a PIL image, FMUs); a
 # built file is made by `make install` before it is copied.
-INSTALL_DATA_KINDS := rovers scenarios campaigns scripts tools can_db pyreq man
+INSTALL_DATA_KINDS := rovers scenarios campaigns scripts tools can_db pyreq man pil fmu
 
 INSTALL_FROM_rovers  := sil/rovers
 INSTALL_FILES_rovers := $(patsubst sil/rovers/%,%,$(wildcard sil/rovers/*.yaml))
@@ -65,6 +65,15 @@ INSTALL_FILES_can_db := flight.dbc sil_io.dbc
 INSTALL_FROM_pyreq  := .
 INSTALL_FILES_pyreq := requirements.txt
 INSTALL_TO_pyreq     = $(pkgdatadir)/tools
+
+# The PIL image (mk/pil.mk; Cortex-M4F code that QEMU runs, the same for every
+# host, so package data: sil/harness/transport/pil_host.c looks for it in
+# <pkgdatadir>/pil) and the three FMUs (mk/fmu.mk). Those fragments have the
+# rules that build them when missing.
+INSTALL_FROM_pil    = $(B)/pil
+INSTALL_FILES_pil  := ade_pil.elf
+INSTALL_FROM_fmu    = $(FMU_OUT)
+INSTALL_FILES_fmu  := plant.fmu ade.fmu rover.fmu
 
 # The manual pages of the three programs (make deb compresses them).
 INSTALL_FROM_man  := docs/man

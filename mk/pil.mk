@@ -31,3 +31,7 @@ test-pil-full: pil $(ADE_SIL_BIN)
 
 # make bench's pil part (scripts/bench.py bench_pil) runs the image.
 bench-build: pil
+
+# make install (mk/install.mk) builds the image when it is missing.
+$(PIL_IMG):
+	@$(MAKE) --no-print-directory pil

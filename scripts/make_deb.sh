@@ -68,6 +68,20 @@ shlibs=$(cd "$out" && dpkg-shlibdeps -O $(for p in debian/ade-sil/usr/bin/*; do 
          sed -n 's/^shlibs:Depends=//p')
 [ -n "$shlibs" ] || { echo "make_deb: dpkg-shlibdeps found no libraries" >&2; exit 1; }
 
+# The PIL image is Cortex-M4F code for qemu-system-arm, the same on every host,
+# so it is package data; lintian takes any ELF in /usr/share for a host binary.
+if [ -f "$root/usr/share/ade-sil/pil/ade_pil.elf" ]; then
+  install -d -m 755 "$root/usr/share/lintian/overrides"
+  cat >"$root/usr/share/lintian/overrides/ade-sil" <<'OVR'
+# Cortex-M4F firmware image run by qemu-system-arm (--ade pil), not a host program.
+ade-sil: arch-dependent-file-in-usr-share [usr/share/ade-sil/pil/ade_pil.elf]
+ade-sil: binary-from-other-architecture [usr/share/ade-sil/pil/ade_pil.elf]
+ade-sil: unstripped-binary-or-object [usr/share/ade-sil/pil/ade_pil.elf]
+ade-sil: statically-linked-binary [usr/share/ade-sil/pil/ade_pil.elf]
+OVR
+  chmod 644 "$root/usr/share/lintian/overrides/ade-sil"
+fi
+
 size=$(du -sk --exclude=DEBIAN "$root" | cut -f1)
 cat >"$root/DEBIAN/control" <<EOF
 Package: ade-sil
@@ -76,7 +90,7 @@ Architecture: $arch
 Maintainer: $maint
 Installed-Size: $size
 Depends: $shlibs, python3
-Recommends: python3-numpy, python3-matplotlib
+Recommends: python3-numpy, python3-matplotlib, qemu-system-arm, libode8
 Section: science
 Priority: optional
 Description: software-in-the-loop simulator of an ExoMars-class rover
@@ -86,7 +100,8 @@ Description: software-in-the-loop simulator of an ExoMars-class rover
  scenario's expectations. Includes ade-sil (scenarios, suites, campaigns),
  obc-emu (the OBC emulator) and ade-fw (one ADE on SocketCAN), with the rover
  files, DBCs and shipped scenarios. The HTML report and plots need python3
- with numpy and matplotlib.
+ with numpy and matplotlib; --ade pil runs the packaged Cortex-M4F image
+ under qemu-system-arm; the FMUs load the system's libode.
 EOF
 (cd "$root" && find usr -type f -print0 | sort -z | xargs -0 md5sum) >"$root/DEBIAN/md5sums"
 chmod 644 "$root/DEBIAN/control" "$root/DEBIAN/md5sums"

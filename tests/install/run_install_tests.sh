@@ -88,10 +88,23 @@ check installed_fault_scenario_passes_with_the_recorded_logs runs_and_matches he
 check installed_obc_emu_check_validates_the_script traced obc_check "$bin/obc-emu" check \
   "$share/scripts/example.yaml"
 
+# --ade pil of an installed copy takes the installed image (<pkgdatadir>/pil): 3 s of
+# M4 on two emulated boards end as a run does (0 or 1: expectations of the full
+# length may miss), not as a link failure (2). QEMU by path: env -i has no PATH.
+installed_pil_runs() {
+  local qemu; qemu=$(command -v qemu-system-arm) || { echo "qemu-system-arm missing (make deps)"; return 1; }
+  test -f "$share/pil/ade_pil.elf" && test -f "$share/fmu/rover.fmu" || { echo "no image or FMUs installed"; return 1; }
+  traced pil_m4 "$bin/ade-sil" run "$share/scenarios/validation/ivbb_m4_straight.yaml" --ade pil \
+    --qemu "$qemu" --duration-s 3 --out pil_m4 --no-report --quiet
+  local rc=$?
+  [ "$rc" -le 1 ] && grep -q "$share/pil/ade_pil.elf" "$out/pil_m4.trace" && test -s "$run/pil_m4/flight.log"
+}
+check installed_pil_run_takes_the_installed_image installed_pil_runs
+
 # The traces name the installed data (strace did trace) and nothing of the tree.
 nothing_from_the_source_tree() {
   local t
-  for t in ivbb_m4_straight heartbeat_loss_straight obc_check; do
+  for t in ivbb_m4_straight heartbeat_loss_straight obc_check pil_m4; do
     grep -q "$share/rovers/ivbb.yaml" "$out/$t.trace" || { echo "$t: the rover file is not in the trace"; return 1; }
     for p in "${tree_paths[@]}"; do
       if grep -F "$p" "$out/$t.trace"; then echo "$t: a file under $p"; return 1; fi

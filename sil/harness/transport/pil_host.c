@@ -17,6 +17,8 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "data_dir.h"
+
 #define PIL_BUF           (2u * (PIL_PAYLOAD_MAX + 6u))
 #define PIL_TIMEOUT_MS    2000u
 #define PIL_BOOT_EXTRA_MS 5000u
@@ -106,6 +108,8 @@ static int program_exists(const char *prog)
     return 0;
 }
 
+/* The image of make pil beside the program (build/bin/../pil in a build tree);
+ * else the installed copy's, <pkgdatadir>/pil (mk/install.mk, data_dir.h). */
 static void default_image(char *out, size_t n)
 {
     char self[PATH_MAX];
@@ -117,6 +121,11 @@ static void default_image(char *out, size_t n)
     }
     const int k2 = snprintf(out, n, "%.*s/../pil/ade_pil.elf", (int)(sizeof self - 32), self);
     (void)k2; /* a path this long is refused by access() later, with the message */
+    data_dir_t d;
+    data_dir_find(&d);
+    if (access(out, R_OK) != 0 && d.installed) {
+        (void)snprintf(out, n, "%s/pil/ade_pil.elf", d.root);
+    }
 }
 
 static void child_exec(const char *qemu, const char *image, uint32_t shift, const char *log, const char *mem)
