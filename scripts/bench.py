@@ -602,7 +602,7 @@ def machine():
 # ---------------------------------------------------------------- pil (issue 15)
 PIL_IMG = os.path.join(B, "pil", "ade_pil.elf")
 PIL_RE = re.compile(r"pil (ADE-[LR]) steps (\d+) ade_step_instr_mean ([\d.]+) ade_step_instr_max (\d+) "
-                    r"resolution_instr (\d+) stack_used_bytes (\d+) stack_bytes (\d+)")
+                    r"resolution_instr ([\d.]+) stack_used_bytes (\d+) stack_bytes (\d+)")
 PIL_CLOCK_MHZ, PIL_CPI = 168.0, 1.25  # the projection's assumptions (a 168 MHz Cortex-M4F, cycles/instruction)
 
 
@@ -640,9 +640,9 @@ def bench_pil():
     steps = sum(int(v[0]) for v in sides.values())
     mean = sum(float(v[1]) * int(v[0]) for v in sides.values()) / max(steps, 1)
     mx = max(int(v[2]) for v in sides.values())
-    res = max(int(v[3]) for v in sides.values())
+    res = max(float(v[3]) for v in sides.values())
     stack = max(int(v[4]) for v in sides.values())
-    note = "QEMU mps2-an386 -icount shift=0, SysTick 25 MHz: %d instructions a count, %d steps (both ADEs)" % (
+    note = "QEMU mps2-an386 -icount shift=6, SysTick 25 MHz: %.3g instructions a count, %d steps (both ADEs)" % (
         res, steps)
     fig("PIL instructions per ade_step, Cortex-M4F, mean over M1", round(mean), "instructions", None, None,
         note + "; host callgrind mean %s" % host_figure("instructions per ade_step, six axes, mean over M1"))

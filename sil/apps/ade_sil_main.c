@@ -545,6 +545,7 @@ static int run_or_suite(int argc, char **argv)
 {
     run_args_t a;
     memset(&a, 0, sizeof a);
+    a.popt.icount_shift = PIL_ICOUNT_SHIFT_DEFAULT;
     harness_options_default(&a.opt);
     a.opt.io_log = false; /* the command writes io.log on request (--io-log): it is most of a run's bytes */
     a.opt.stop = &g_stop;

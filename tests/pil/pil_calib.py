@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
-"""pil_calib.py IMAGE — the PIL image on its own (no harness): boots it under
-QEMU (mps2-an386, -icount shift=0) with the mailbox of firmware/port/mps2/
+"""pil_calib.py IMAGE [SHIFT] — the PIL image on its own (no harness): boots it
+under QEMU (mps2-an386, -icount shift=SHIFT, default 6 as ade-sil --ade pil:
+sil/harness/transport/pil_options.h) with the mailbox of firmware/port/mps2/
 mps2_mbox.c, says HELLO, times loops of known length with CALIB and checks the
-cost counter's scale (one SysTick count = 40 instructions at shift=0: the
-loop is 2 instructions an iteration), then reads STATS. Prints one line per
-figure; exit 1 when a figure is off."""
+cost counter's scale (one SysTick count = 40 / 2^SHIFT instructions: 40 at
+shift 0, 0.625 at shift 6; the loop is 2 instructions an iteration), then reads
+STATS. Prints one line per figure; exit 1 when a figure is off."""
 import mmap
 import os
 import select
@@ -13,6 +14,7 @@ import subprocess
 import sys
 import tempfile
 
+SHIFT = int(sys.argv[2]) if len(sys.argv) > 2 else 6
 MAGIC, RING, IN_OFF = 0x4D4C4950, 8192, 0x100
 OUT_OFF = IN_OFF + RING
 
@@ -37,7 +39,7 @@ class Board:
             ["qemu-system-arm", "-M", "mps2-an386,memory-backend=m", "-object",
              "memory-backend-file,id=m,mem-path=%s,size=16M,share=on" % self.path, "-nodefaults",
              "-display", "none", "-monitor", "none", "-nic", "none", "-serial", "stdio",
-             "-icount", "shift=0", "-kernel", image],
+             "-icount", "shift=%d" % SHIFT, "-kernel", image],
             stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
 
     def word(self, i, v=None):
@@ -84,11 +86,11 @@ def main():
         bad |= ack[:3] != bytes([0x81, 1, 1])
         for iters in (3000, 30000, 300000):
             counts = struct.unpack_from("<I", b.ask(bytes([0x04]) + struct.pack("<I", iters)), 1)[0]
-            want = 2 * iters / 40.0
+            want = 2 * iters * (1 << SHIFT) / 40.0
             ok = abs(counts - want) <= 2
             bad |= not ok
-            print("pil-calib: loop of %d instructions: %d counts (want %.0f +- 2; 40 instructions a count): %s"
-                  % (2 * iters, counts, want, "ok" if ok else "FAIL"))
+            print("pil-calib: loop of %d instructions: %d counts (want %.0f +- 2; %.3g instructions a count): %s"
+                  % (2 * iters, counts, want, 40.0 / (1 << SHIFT), "ok" if ok else "FAIL"))
         st = struct.unpack_from("<IIIIII", b.ask(bytes([0x03])), 1)
         print("pil-calib: STATS steps %d, stack used %d of %d bytes" % (st[0], st[4], st[5]))
         bad |= st[0] != 0 or not 0 < st[4] < st[5]

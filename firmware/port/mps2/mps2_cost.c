@@ -1,8 +1,9 @@
 /*
  * The cost counter of the PIL image: SysTick free-running from the processor
  * clock. Under QEMU's -icount shift=N each instruction advances virtual time
- * by 2^N ns and the MPS2 SysTick counts at 25 MHz, so one count is 40
- * instructions at shift=0 (the resolution of every cost figure);
+ * by 2^N ns and the MPS2 SysTick counts at 25 MHz, so one count is 40 / 2^N
+ * instructions: 40 at shift=0, 0.625 at shift=6 (what ade-sil --ade pil uses:
+ * exact to the instruction);
  * mps2_cost_calibrate() lets a test check that against a loop of known
  * length.
  */

@@ -250,7 +250,7 @@ static void report_side(node_pil_t *n, int s, FILE *fp)
     const uint64_t sum = (uint64_t)rd32(a + 5) | ((uint64_t)rd32(a + 9) << 32);
     const double k = instr_per_count(n);
     fprintf(fp,
-            "pil %s steps %u ade_step_instr_mean %.1f ade_step_instr_max %.0f resolution_instr %.0f "
+            "pil %s steps %u ade_step_instr_mean %.1f ade_step_instr_max %.0f resolution_instr %.3g "
             "stack_used_bytes %u stack_bytes %u\n",
             SIDE_NAME[s], steps, steps ? (double)sum / steps * k : 0.0, (double)max * k, k, stack, size);
 }

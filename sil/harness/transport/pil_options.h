@@ -8,11 +8,18 @@
 
 #include <stdint.h>
 
+/* QEMU's -icount shift for the boards: each instruction takes 2^6 = 64 ns of
+ * virtual time and the MPS2 SysTick counts every 40 ns, so a count is 0.625
+ * instructions and the cost of a step is exact to the instruction (shift 0
+ * would give 40 instructions a count). Lockstep runs on the harness's ticks,
+ * not on the boards' virtual time, so the shift changes no result. */
+#define PIL_ICOUNT_SHIFT_DEFAULT 6u
+
 typedef struct {
     const char *qemu;      /* NULL: qemu-system-arm on PATH */
     const char *image;     /* NULL: ../pil/ade_pil.elf next to the running executable */
     uint32_t timeout_ms;   /* bounded wait for each answer (0: 2000; the first answer gets 5 s more) */
-    uint32_t icount_shift; /* QEMU -icount shift (the cost resolution: 40 >> shift instructions a count) */
+    uint32_t icount_shift; /* QEMU -icount shift (the cost resolution: 40 / 2^shift instructions a count) */
 } pil_options_t;
 
 #endif /* PIL_OPTIONS_H */
