@@ -88,6 +88,7 @@ static int parse_class(const ydoc_t *doc, const ydoc_node_t *m, campaign_class_t
                           "a class must be a mapping with 'name' and 'faults'");
     }
     cl->line = ydoc_line(m);
+    cl->point = -1;
     int rc = ydoc_check_keys(doc, m, keys, 3, err, errlen);
     if (rc == 0) {
         rc = ydoc_get_string(doc, m, "name", cl->name, sizeof cl->name, err, errlen);
@@ -137,10 +138,99 @@ static int check_unique(const ydoc_t *doc, const ydoc_node_t *seq, const char *w
     return 0;
 }
 
+/* One class of the expanded sweep: fault class f (NULL: none) at point k, its faults copied. */
+static int sweep_class(const campaign_sweep_t *s, const campaign_class_t *f, size_t k, campaign_class_t *out)
+{
+    char label[CAMPAIGN_NAME_MAX];
+    memset(out, 0, sizeof *out);
+    if (!campaign_sweep_label(s, k, label, sizeof label) ||
+        snprintf(out->name, sizeof out->name, "%s%s%s", f ? f->name : "", f ? "+" : "", label) >=
+            (int)sizeof out->name) {
+        return YDOC_ERANGE;
+    }
+    out->point = (int)k;
+    if (f) {
+        snprintf(out->description, sizeof out->description, "%s", f->description);
+        out->line = f->line;
+        out->faults.items = calloc(f->faults.count ? f->faults.count : 1, sizeof *out->faults.items);
+        if (!out->faults.items) {
+            return YDOC_ENOMEM;
+        }
+        memcpy(out->faults.items, f->faults.items, f->faults.count * sizeof *out->faults.items);
+        out->faults.count = f->faults.count;
+    }
+    return 0;
+}
+
+/* The `sweep:` key, if any; its points then replace the classes: every fault class (or a nominal one
+ * without faults) times every point, point-major inside a class (campaign_sweep.h). */
+static int expand_sweep(const ydoc_t *doc, const ydoc_node_t *root, campaign_t *c, char *err, size_t errlen)
+{
+    const ydoc_node_t *node = ydoc_find(root, "sweep");
+    const size_t n_fault = c->n_cls ? c->n_cls : 1, np = c->sweep.n_points;
+    if (n_fault * np > CAMPAIGN_CLASSES_MAX) {
+        return ydoc_error(doc, node, true, YDOC_ERANGE, err, errlen,
+                          "%zu classes x %zu sweep points is more than %d classes", n_fault, np,
+                          CAMPAIGN_CLASSES_MAX);
+    }
+    campaign_class_t *faults = malloc(sizeof c->cls);
+    if (!faults) {
+        return YDOC_ENOMEM;
+    }
+    memcpy(faults, c->cls, sizeof c->cls);
+    const size_t n_old = c->n_cls;
+    int rc = 0;
+    c->n_cls = 0;
+    for (size_t i = 0; rc == 0 && i < n_fault * np; i++) {
+        rc = sweep_class(&c->sweep, n_old ? &faults[i / np] : NULL, i % np, &c->cls[i]);
+        c->n_cls = i + 1;
+    }
+    for (size_t f = 0; f < n_old; f++) {
+        fi_list_free(&faults[f].faults);
+    }
+    free(faults);
+    if (rc == YDOC_ERANGE) {
+        rc = ydoc_error(doc, node, true, YDOC_ERANGE, err, errlen,
+                        "a sweep class name is longer than %d characters (shorten the labels)",
+                        CAMPAIGN_NAME_MAX - 1);
+    }
+    return rc;
+}
+
+/* The sweep (if any) and the classes (required without a sweep); *n_cls and *clss for campaign_load. */
+static int parse_sweep_and_classes(const ydoc_t *doc, const ydoc_node_t *root, campaign_t *c, size_t *n_cls,
+                                   const ydoc_node_t **clss, char *err, size_t errlen)
+{
+    const ydoc_node_t *sw = ydoc_find(root, "sweep");
+    int rc = sw ? campaign_sweep_parse(doc, sw, &c->sweep, err, errlen) : 0;
+    *n_cls = 0;
+    if (rc == 0 && (!sw || ydoc_find(root, "classes"))) {
+        rc = parse_list(doc, root, "classes", CAMPAIGN_CLASSES_MAX, n_cls, clss, err, errlen);
+    }
+    return rc;
+}
+
+/* Every class x manoeuvre has at most 16 faults (the scenario's limit). */
+static int check_fault_counts(const ydoc_t *doc, const ydoc_node_t *root, const campaign_t *c, char *err,
+                              size_t errlen)
+{
+    for (size_t i = 0; i < c->n_cls; i++) {
+        for (size_t m = 0; m < c->n_man; m++) {
+            if (c->cls[i].faults.count + c->man[m].sc->faults.count > 16) {
+                const ydoc_node_t *clss = ydoc_find(root, "classes");
+                return ydoc_error(doc, c->sweep.on ? ydoc_find(root, "sweep") : ydoc_at(clss, i), false,
+                                  YDOC_ERANGE, err, errlen, "class '%s' with manoeuvre '%s' has more than 16 faults",
+                                  c->cls[i].name, c->man[m].name);
+            }
+        }
+    }
+    return 0;
+}
+
 int campaign_load(const char *path, campaign_t *c, char *err, size_t errlen)
 {
     static const char *const keys[] = {
-        "name", "description", "seeds", "first_seed", "manoeuvres", "classes"
+        "name", "description", "seeds", "first_seed", "manoeuvres", "classes", "sweep"
     };
     memset(c, 0, sizeof(*c));
     snprintf(c->path, sizeof c->path, "%s", path);
@@ -156,10 +246,10 @@ int campaign_load(const char *path, campaign_t *c, char *err, size_t errlen)
     long seeds = 0, first = 1;
     if (ydoc_kind(root) != YDOC_MAPPING) {
         rc = ydoc_error(doc, root, false, YDOC_ETYPE, err, errlen,
-                        "a campaign must be a mapping (name, seeds, manoeuvres, classes)");
+                        "a campaign must be a mapping (name, seeds, manoeuvres, classes | sweep)");
     }
     if (rc == 0) {
-        rc = ydoc_check_keys(doc, root, keys, 6, err, errlen);
+        rc = ydoc_check_keys(doc, root, keys, 7, err, errlen);
     }
     if (rc == 0) {
         rc = ydoc_get_string(doc, root, "name", c->name, sizeof c->name, err, errlen);
@@ -179,7 +269,7 @@ int campaign_load(const char *path, campaign_t *c, char *err, size_t errlen)
         rc = parse_list(doc, root, "manoeuvres", CAMPAIGN_MANOEUVRES_MAX, &n_man, &mans, err, errlen);
     }
     if (rc == 0) {
-        rc = parse_list(doc, root, "classes", CAMPAIGN_CLASSES_MAX, &n_cls, &clss, err, errlen);
+        rc = parse_sweep_and_classes(doc, root, c, &n_cls, &clss, err, errlen);
     }
     for (size_t i = 0; rc == 0 && i < n_man; i++) {
         rc = parse_manoeuvre(doc, ydoc_at(mans, i), dir, &c->man[i], err, errlen);
@@ -192,17 +282,14 @@ int campaign_load(const char *path, campaign_t *c, char *err, size_t errlen)
         rc = parse_class(doc, ydoc_at(clss, i), &c->cls[i], err, errlen);
         c->n_cls = i + 1;
     }
-    if (rc == 0) {
+    if (rc == 0 && n_cls) {
         rc = check_unique(doc, clss, "class", c->cls[0].name, sizeof c->cls[0], n_cls, err, errlen);
     }
-    for (size_t i = 0; rc == 0 && i < n_cls; i++) {
-        for (size_t m = 0; rc == 0 && m < n_man; m++) {
-            if (c->cls[i].faults.count + c->man[m].sc->faults.count > 16) {
-                rc = ydoc_error(doc, ydoc_at(clss, i), false, YDOC_ERANGE, err, errlen,
-                                "class '%s' with manoeuvre '%s' has more than 16 faults", c->cls[i].name,
-                                c->man[m].name);
-            }
-        }
+    if (rc == 0 && c->sweep.on) {
+        rc = expand_sweep(doc, root, c, err, errlen);
+    }
+    if (rc == 0) {
+        rc = check_fault_counts(doc, root, c, err, errlen);
     }
     c->seeds = (uint32_t)seeds;
     c->first_seed = (uint32_t)first;
@@ -300,5 +387,21 @@ int campaign_episode_scenario(const campaign_t *c, const campaign_episode_t *e, 
     }
     *t0_ns = t0 < end_of_run ? t0 : end_of_run;
     *t1_ns = t1 < end_of_run ? t1 : end_of_run;
+    if (cf->count == 0) { /* a sweep point without faults: an empty window at the end */
+        *t1_ns = *t0_ns;
+    }
+    const int point = c->cls[e->cls].point;
+    if (point >= 0 && campaign_sweep_apply(&c->sweep, (size_t)point, out, err, errlen) != 0) {
+        fi_list_free(&out->faults);
+        return -1;
+    }
     return 0;
+}
+
+void campaign_episode_release(const campaign_t *c, const campaign_episode_t *e, scenario_t *sc)
+{
+    fi_list_free(&sc->faults);
+    if (c->cls[e->cls].point >= 0) {
+        campaign_sweep_release(sc);
+    }
 }

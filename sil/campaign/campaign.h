@@ -16,7 +16,9 @@
  *                                    to the campaign file; its expectations are ignored
  *       fault_window_s: [5, 7]       required: each episode's fault start is drawn
  *                                    (seeded, uniform) in [a, b], 0 <= a <= b < duration_s
- *   classes:                         required, 1..64 entries
+ *   sweep: {...}                     optional: parameter sweep (campaign_sweep.h); its points
+ *                                    become classes
+ *   classes:                         required without a sweep, 1..64 entries
  *     - name: drop_obc_50            required, unique, [A-Za-z0-9_-]
  *       description: ...             optional
  *       faults: [...]                required: the scenario `faults:` schema verbatim
@@ -42,6 +44,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "campaign_sweep.h"
 #include "fault_inject.h"
 #include "scenario.h"
 
@@ -61,6 +64,7 @@ typedef struct {
     char description[256];
     fi_list_t faults; /* start_ns / end_ns relative to the drawn start */
     unsigned line;
+    int point; /* sweep point of this class (campaign_sweep.h), -1: none */
 } campaign_class_t;
 
 typedef struct {
@@ -72,6 +76,7 @@ typedef struct {
     size_t n_man;
     campaign_class_t cls[CAMPAIGN_CLASSES_MAX];
     size_t n_cls;
+    campaign_sweep_t sweep; /* .on false: a fault campaign */
 } campaign_t;
 
 /* Indices of one episode. */
@@ -99,5 +104,8 @@ uint64_t campaign_fault_start_ns(const campaign_t *c, size_t m, uint32_t seed);
  */
 int campaign_episode_scenario(const campaign_t *c, const campaign_episode_t *e, scenario_t *out,
                               uint64_t *t0_ns, uint64_t *t1_ns, char *err, size_t errlen);
+
+/* Frees what campaign_episode_scenario allocated in *sc. */
+void campaign_episode_release(const campaign_t *c, const campaign_episode_t *e, scenario_t *sc);
 
 #endif /* CAMPAIGN_H */

@@ -1,5 +1,6 @@
 /* campaign_report.c — campaign CSV, JSON, HTML and stdout table; see campaign_report.h. */
 #include "campaign_report.h"
+#include "campaign_sweep_report.h"
 
 #include <errno.h>
 #include <math.h>
@@ -89,8 +90,9 @@ static void write_csv(const campaign_t *c, const campaign_result_t *res, FILE *f
         "current_after_stop_a,"
         "bad_accept_ticks,envelope_travel_m,rate_excess_radps,steer_excess_rad,frames_faulted,frames_"
         "corrupted,rejected,"
-        "rejected_crc,counter_jumps,safe,clauses,reason\n",
+        "rejected_crc,counter_jumps,safe,clauses,reason",
         fp);
+    fputs(c->sweep.on ? "," CSWEEP_CSV_COLUMNS "\n" : "\n", fp); /* sweep columns: sweep campaigns only */
     const size_t n = campaign_episode_count(c);
     for (size_t i = 0; i < n; i++) {
         const campaign_result_t *r = &res[i];
@@ -118,7 +120,10 @@ static void write_csv(const campaign_t *c, const campaign_result_t *res, FILE *f
                 (unsigned long long)e->frames_corrupted, (unsigned long long)e->rejected,
                 (unsigned long long)e->rejected_crc, (unsigned long long)e->counter_jumps,
                 r->verdict.safe ? 1 : 0, r->verdict.clauses);
-        csv_str(fp, r->verdict.reason, true);
+        csv_str(fp, r->verdict.reason, !c->sweep.on);
+        if (c->sweep.on) {
+            campaign_sweep_csv_cols(fp, r);
+        }
     }
 }
 
@@ -232,6 +237,9 @@ static void json_episode(json_out_t *j, const campaign_t *c, const campaign_resu
     json_field_bool(j, "safe", r->verdict.safe);
     json_field_str(j, "reason", r->verdict.reason);
     json_field_num(j, "wall_s", r->wall_s);
+    if (c->sweep.on) {
+        campaign_sweep_json(j, c, r);
+    }
     json_obj_close(j);
 }
 
@@ -446,6 +454,9 @@ static void write_html(const campaign_t *c, const campaign_result_t *res, const 
                        FILE *fp)
 {
     html_head(c, res, info, fp);
+    if (c->sweep.on) {
+        campaign_sweep_html(c, res, info->out_dir, fp);
+    }
     html_agg_table(c, res, fp);
     html_corruption_table(c, res, fp);
     html_episode_table(c, res, fp);
@@ -458,6 +469,9 @@ int campaign_write_outputs(const campaign_t *c, const campaign_result_t *res,
     if (out_dir_create(info->out_dir) != 0) {
         snprintf(err, errlen, "%s: cannot create the output folder: %s", info->out_dir, strerror(errno));
         return -1;
+    }
+    if (c->sweep.on && campaign_sweep_write(c, res, info->out_dir, err, errlen) != 0) {
+        return -1; /* first: the html shows the plot it makes */
     }
     static const char *const names[3] = { "campaign.csv", "campaign.json", "campaign.html" };
     for (int k = 0; k < 3; k++) {

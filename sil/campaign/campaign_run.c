@@ -19,6 +19,19 @@ static double now_s(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* A sweep episode observes twice: the safety record and the step response. */
+typedef struct {
+    cobs_t *cobs;
+    csweep_obs_t sweep;
+} episode_obs_t;
+
+static void observe_both(void *ctx, const harness_tick_view_t *view)
+{
+    episode_obs_t *b = ctx;
+    cobs_observe(b->cobs, view);
+    csweep_obs_tick(&b->sweep, view);
+}
+
 void campaign_run_episode(const campaign_t *c, size_t index, const crule_limits_t *lim, const char *out_dir,
                           volatile sig_atomic_t *stop, campaign_result_t *out)
 {
@@ -39,6 +52,8 @@ void campaign_run_episode(const campaign_t *c, size_t index, const crule_limits_
     }
     const size_t first_class_fault = c->man[out->ep.man].sc->faults.count;
     cobs_init(o, sc->rover.geometry.wheel_radius_m, t0, t1, &sc->faults, first_class_fault);
+    episode_obs_t both = { o, { 0 } };
+    const bool sweep = c->sweep.on && csweep_obs_init(&both.sweep, &c->sweep, sc->duration_s) == 0;
     harness_options_t opt;
     harness_options_default(&opt);
     opt.report = false;
@@ -47,13 +62,16 @@ void campaign_run_episode(const campaign_t *c, size_t index, const crule_limits_
     opt.seed = out->ep.seed;
     opt.out_dir = out_dir;
     opt.stop = stop;
-    opt.observe = cobs_observe;
-    opt.observe_ctx = o;
+    opt.observe = sweep ? observe_both : cobs_observe;
+    opt.observe_ctx = sweep ? (void *)&both : (void *)o;
     harness_result_t res;
     char err[512];
     const harness_status_t st = harness_run(sc, &opt, &res, err, sizeof err);
     cobs_finish(o, res.plant_failed);
     out->rec = o->rec;
+    if (sweep) {
+        csweep_obs_finish(&both.sweep, &out->sweep);
+    }
     out->sim_s = res.sim_s;
     out->wall_s = res.wall_s;
     if (st == HARNESS_ERROR && !res.plant_failed) {
@@ -63,7 +81,7 @@ void campaign_run_episode(const campaign_t *c, size_t index, const crule_limits_
     /* An interrupted episode is not a result: it stays not done. */
     out->done = st != HARNESS_INTERRUPTED;
     crule_judge(&out->rec, lim, &out->verdict);
-    fi_list_free(&sc->faults);
+    campaign_episode_release(c, &out->ep, sc);
     free(sc);
     free(o);
 }

@@ -21,6 +21,7 @@
 #include "campaign.h"
 #include "campaign_observe.h"
 #include "campaign_rule.h"
+#include "campaign_sweep_observe.h"
 
 typedef struct {
     campaign_episode_t ep;
@@ -30,6 +31,7 @@ typedef struct {
     cobs_record_t rec;
     crule_verdict_t verdict;
     double sim_s, wall_s;
+    csweep_result_t sweep; /* sweep campaigns: the step response (zero otherwise) */
 } campaign_result_t;
 
 typedef struct {
