@@ -1,5 +1,6 @@
 /* campaign_merge.c — reading shard files and merging their episodes; see campaign_merge.h. */
 #include "campaign_merge.h"
+#include "campaign_sweep_shard.h"
 
 #include <errno.h>
 #include <stdlib.h>
@@ -251,6 +252,26 @@ static bool episode_line(campaign_merge_t *m, shard_reader_t *r, char *val)
     return campaign_shard_get_episode(tab + 1, res);
 }
 
+/* A sweep line "INDEX\tcolumns": the step response of the episode line just read (campaign_sweep_shard.h). */
+static bool sweep_line(campaign_merge_t *m, shard_reader_t *r, char *val)
+{
+    char *tab = strchr(val, '\t');
+    uint64_t i = 0;
+    char err[1200];
+    if (!tab || r->n_got == 0) {
+        return false;
+    }
+    if (!m->c->sweep.on && campaign_sweep_shard_spec(m->c, m->id.sha256, err, sizeof err) != 0) {
+        fprintf(stderr, "ade-sil: merge: %s\n", err);
+        return false;
+    }
+    *tab = '\0';
+    if (!get_u64(val, m->id.episodes - 1u, &i) || r->got[r->n_got - 1u] != i) {
+        return false;
+    }
+    return campaign_sweep_shard_get(tab + 1, &m->res[i].sweep);
+}
+
 /* The count of the done list, which must name the episode lines in order. */
 static bool done_line(shard_reader_t *r, char *val)
 {
@@ -284,6 +305,9 @@ static bool body_line(campaign_merge_t *m, shard_reader_t *r, const char *key, c
     }
     if (!strcmp(key, "episode")) {
         return episode_line(m, r, val);
+    }
+    if (!strcmp(key, "sweep")) {
+        return sweep_line(m, r, val);
     }
     if (!strcmp(key, "done")) {
         r->has_done = true;

@@ -1,6 +1,7 @@
 /* campaign_shard.c — the partition of a campaign into shards and the shard file's writing; see
  * campaign_shard.h. */
 #include "campaign_shard.h"
+#include "campaign_sweep_shard.h"
 
 #include <errno.h>
 #include <inttypes.h>
@@ -334,6 +335,11 @@ int campaign_shard_end(FILE *fp, const campaign_shard_id_t *id, const campaign_r
             fprintf(fp, "episode\t%zu\t", idx[j]);
             campaign_shard_put_episode(fp, r);
             fputc('\n', fp);
+            if (r->sweep.n > 0) { /* a sweep episode: its step response (campaign_sweep_shard.h) */
+                fprintf(fp, "sweep\t%zu\t", idx[j]);
+                campaign_sweep_shard_put(fp, &r->sweep);
+                fputc('\n', fp);
+            }
         }
     }
     fputs("done\t", fp);

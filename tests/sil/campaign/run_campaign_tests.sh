@@ -103,6 +103,42 @@ only() { "$bin" campaign "$here/small.yaml" --jobs 2 --seeds 1 --only corrupt_2b
          [ "$(wc -l <"$out/only/campaign.csv")" -eq 4 ] && ! "$bin" campaign "$here/small.yaml" --only nope --out "$out/nope"; }
 check only_and_seeds_select_episodes only
 
+# Sweeps (sil/campaign/campaign_sweep.h): a bad value is one file:line:column line; two gains of the drive P
+# sweep give identical outputs at --jobs 1 and 2, their metrics columns, the plot and its table, and the
+# metrics go the way the source 6.5.1 found (a larger kp: faster, less overshoot).
+check bad_sweep_value_is_named_with_its_position bad sweep_range.yaml "sweep_range.yaml:8:59: .*out of the range"
+"$bin" campaign "$here/sweep_small.yaml" --jobs 1 --out "$out/sw1" >"$out/sw1.txt" 2>&1; rs1=$?
+"$bin" campaign "$here/sweep_small.yaml" --jobs 2 --out "$out/sw2" >"$out/sw2.txt" 2>&1; rs2=$?
+sweep_jobs() {
+  [ "$rs1" -eq 0 ] && [ "$rs2" -eq 0 ] || return 1
+  for f in campaign.csv sweep.csv sweep_traces.csv; do cmp "$out/sw1/$f" "$out/sw2/$f" || return 1; done
+}
+check sweep_jobs_1_and_jobs_2_give_identical_outputs sweep_jobs
+sweep_outputs() {
+  head -1 "$out/sw1/campaign.csv" | grep -q ',reason,step_t_s,.*,peak_current_a$' || return 1
+  head -1 "$out/j1/campaign.csv" | grep -q ',reason$' || { echo "a fault campaign got sweep columns"; return 1; }
+  [ -s "$out/sw1/sweep.png" ] && [ "$(grep -c '^| kp=' "$out/sw1/sweep.md")" -eq 2 ] &&
+    grep -q '<h2>Sweep: step response of drv_fr</h2>' "$out/sw1/campaign.html" &&
+    grep -q 'img src="sweep.png"' "$out/sw1/campaign.html" || return 1
+  "$py" - "$out/sw1/campaign.json" <<'PY'
+import json, sys
+e = [x["sweep"] for x in json.load(open(sys.argv[1]))["episodes"]]
+lo, hi = e
+print("kp 1.5:", lo, "\nkp 15:", hi)
+assert lo["values"]["kp_a_per_radps"] == 1.5 and hi["values"]["kp_a_per_radps"] == 15
+assert lo["step_seen"] and hi["step_seen"] and abs(lo["step_to"] - 0.2105) < 1e-4
+assert hi["rise_s"] < lo["rise_s"] and hi["overshoot_pct"] < lo["overshoot_pct"]
+assert 0.05 < hi["rise_s"] < 0.5 and 0 < hi["peak_current_a"] <= 1.5
+PY
+}
+check sweep_outputs_hold_metrics_plot_and_table sweep_outputs
+sweep_shards() {  # two shards of the sweep merged: the same outputs as the single run (wall times apart)
+  for k in 1 2; do "$bin" campaign "$here/sweep_small.yaml" --jobs 1 --shard "$k/2" --out "$out/swshard$k" >/dev/null || return 1; done
+  "$bin" campaign merge "$out/swshard1" "$out/swshard2" --out "$out/swmerged" >/dev/null || return 1
+  for f in campaign.csv sweep.csv sweep_traces.csv sweep.md; do cmp "$out/sw2/$f" "$out/swmerged/$f" || return 1; done
+  diff <(wallmask "$out/sw2/campaign.json") <(wallmask "$out/swmerged/campaign.json")
+}
+check sweep_shards_merged_equal_the_single_run sweep_shards
 shipped() {
   local args=(campaign sil/campaigns/fault_tolerance.yaml --out "$out/shipped")
   [ -n "$seeds" ] && args+=(--seeds "$seeds")
