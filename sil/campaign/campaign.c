@@ -219,8 +219,9 @@ static int check_fault_counts(const ydoc_t *doc, const ydoc_node_t *root, const 
             if (c->cls[i].faults.count + c->man[m].sc->faults.count > 16) {
                 const ydoc_node_t *clss = ydoc_find(root, "classes");
                 return ydoc_error(doc, c->sweep.on ? ydoc_find(root, "sweep") : ydoc_at(clss, i), false,
-                                  YDOC_ERANGE, err, errlen, "class '%s' with manoeuvre '%s' has more than 16 faults",
-                                  c->cls[i].name, c->man[m].name);
+                                  YDOC_ERANGE, err, errlen,
+                                  "class '%s' with manoeuvre '%s' has more than 16 faults", c->cls[i].name,
+                                  c->man[m].name);
             }
         }
     }
@@ -229,9 +230,8 @@ static int check_fault_counts(const ydoc_t *doc, const ydoc_node_t *root, const 
 
 int campaign_load(const char *path, campaign_t *c, char *err, size_t errlen)
 {
-    static const char *const keys[] = {
-        "name", "description", "seeds", "first_seed", "manoeuvres", "classes", "sweep"
-    };
+    static const char *const keys[] = { "name",       "description", "seeds", "first_seed",
+                                        "manoeuvres", "classes",     "sweep" };
     memset(c, 0, sizeof(*c));
     snprintf(c->path, sizeof c->path, "%s", path);
     ydoc_t *doc = NULL;

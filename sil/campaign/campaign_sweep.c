@@ -18,13 +18,21 @@ typedef struct {
     double lo, hi;
 } rover_field_t;
 
-#define ACT(f, lo, hi) { #f, offsetof(rover_actuator_t, f), (lo), (hi) }
+#define ACT(f, lo, hi)                                \
+    {                                                 \
+#f, offsetof(rover_actuator_t, f), (lo), (hi) \
+    }
 static const rover_field_t ACT_FIELDS[] = {
-    ACT(torque_constant_nm_per_a, 1e-4, 10.0), ACT(current_limit_a, 0.01, 100.0),
-    ACT(rotor_inertia_kgm2, 1e-9, 1.0),        ACT(gear_ratio, 1.0, 1e5),
-    ACT(efficiency, 0.01, 1.0),                ACT(coulomb_friction_nm, 0.0, 10.0),
-    ACT(viscous_friction_nms_per_rad, 0.0, 1.0), ACT(detent_torque_nm, 0.0, 10.0),
-    ACT(stiction_rate_radps, 1e-3, 100.0),     ACT(winding_resistance_ohm, 0.01, 1000.0),
+    ACT(torque_constant_nm_per_a, 1e-4, 10.0),
+    ACT(current_limit_a, 0.01, 100.0),
+    ACT(rotor_inertia_kgm2, 1e-9, 1.0),
+    ACT(gear_ratio, 1.0, 1e5),
+    ACT(efficiency, 0.01, 1.0),
+    ACT(coulomb_friction_nm, 0.0, 10.0),
+    ACT(viscous_friction_nms_per_rad, 0.0, 1.0),
+    ACT(detent_torque_nm, 0.0, 10.0),
+    ACT(stiction_rate_radps, 1e-3, 100.0),
+    ACT(winding_resistance_ohm, 0.01, 1000.0),
 };
 #define N_ACT (sizeof ACT_FIELDS / sizeof ACT_FIELDS[0])
 
@@ -54,8 +62,8 @@ static bool firmware_pid_of(const char *name, uint8_t *pid)
 }
 
 /* One value of entry p, checked as the firmware or the field table would. */
-static int check_value(const ydoc_t *doc, const ydoc_node_t *v, const csweep_param_t *p, double *out, char *err,
-                       size_t errlen)
+static int check_value(const ydoc_t *doc, const ydoc_node_t *v, const csweep_param_t *p, double *out,
+                       char *err, size_t errlen)
 {
     int rc = ydoc_as_double(doc, v, -3.4e38, 3.4e38, out, err, errlen);
     if (rc != 0) {
@@ -218,7 +226,8 @@ int campaign_sweep_parse(const ydoc_t *doc, const ydoc_node_t *node, campaign_sw
     int rc = ydoc_check_keys(doc, node, keys, 3, err, errlen);
     const ydoc_node_t *grid = ydoc_find(node, "grid"), *list = ydoc_find(node, "list");
     if (rc == 0 && (grid == NULL) == (list == NULL)) {
-        rc = ydoc_error(doc, node, false, YDOC_EKEY, err, errlen, "'sweep' needs exactly one of 'grid' and 'list'");
+        rc = ydoc_error(doc, node, false, YDOC_EKEY, err, errlen,
+                        "'sweep' needs exactly one of 'grid' and 'list'");
     }
     s->grid = grid != NULL;
     if (rc == 0) {
@@ -285,7 +294,10 @@ int campaign_sweep_apply(const campaign_sweep_t *s, size_t k, scenario_t *sc, ch
         snprintf(err, errlen, "out of memory");
         return -1;
     }
-    size_t n = 0;
+    /* After the rover file's overrides (scenario.h), so that the swept values are the ones in force. */
+    const size_t n_rover = sc->fw_param_cmds;
+    memcpy(items, base.items, n_rover * sizeof *items);
+    size_t n = n_rover;
     for (size_t j = 0; j < s->n_params; j++) {
         const double v = campaign_sweep_value(s, k, j);
         if (s->p[j].kind == CSWEEP_FIRMWARE) {
@@ -294,14 +306,14 @@ int campaign_sweep_apply(const campaign_sweep_t *s, size_t k, scenario_t *sc, ch
         } else {
             const size_t f = s->p[j].rover_field;
             rover_actuator_t *act = f < N_ACT ? &sc->rover.drive : &sc->rover.steer;
-            *(double *)((char *)act + ACT_FIELDS[f % N_ACT].offset) = v;
+            memcpy((char *)act + ACT_FIELDS[f % N_ACT].offset, &v, sizeof v); /* a double field */
         }
     }
-    if (base.count > 0) {
-        memcpy(&items[n], base.items, base.count * sizeof *items);
+    if (base.count > n_rover) {
+        memcpy(&items[n], base.items + n_rover, (base.count - n_rover) * sizeof *items);
     }
     sc->script.commands.items = items;
-    sc->script.commands.count = n + base.count;
+    sc->script.commands.count = n + base.count - n_rover;
     return 0;
 }
 

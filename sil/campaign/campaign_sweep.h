@@ -30,8 +30,9 @@
  * so numbering, --jobs, --shard and --only work as for fault classes. A class
  * is named "LABEL=VALUE LABEL=VALUE" (%g), prefixed "FAULT+" under a fault class.
  * An episode applies its point to the manoeuvre's scenario: the rover numbers
- * in its rover model, the firmware ones as param_write commands at t = 0 ahead
- * of the scenario's own commands (the OBC sends them over the flight bus).
+ * in its rover model, the firmware ones as param_write commands at t = 0 after
+ * the rover file's own overrides and ahead of the scenario's commands (the OBC
+ * sends them over the flight bus).
  *
  * metrics: `axis` drv_fl .. drv_rr or str_fl .. str_rr; the step is the axis's
  * reference (OBC target) after step_s (default: the first change of it), from
@@ -56,24 +57,24 @@ typedef enum { CSWEEP_FIRMWARE = 0, CSWEEP_ROVER } csweep_kind_t;
 
 typedef struct {
     csweep_kind_t kind;
-    char name[48];              /* as written */
+    char name[48]; /* as written */
     char label[CSWEEP_LABEL_MAX];
-    uint8_t pid;                /* firmware: the parameter id */
-    bool str;                   /* firmware: steering axes (else drive) */
-    size_t rover_field;         /* rover: index in the field table (campaign_sweep.c) */
+    uint8_t pid;        /* firmware: the parameter id */
+    bool str;           /* firmware: steering axes (else drive) */
+    size_t rover_field; /* rover: index in the field table (campaign_sweep.c) */
     double values[CSWEEP_VALUES_MAX];
     size_t n_values;
 } csweep_param_t;
 
 typedef struct {
-    bool on;                    /* the file has a sweep */
-    bool grid;                  /* grid (cartesian) or list (zipped) */
+    bool on;   /* the file has a sweep */
+    bool grid; /* grid (cartesian) or list (zipped) */
     csweep_param_t p[CSWEEP_PARAMS_MAX];
     size_t n_params, n_points;
-    bool steer_axis;            /* metrics axis: steering (else drive) */
-    int wheel;                  /* metrics axis: ROVER_FL .. ROVER_RR */
+    bool steer_axis; /* metrics axis: steering (else drive) */
+    int wheel;       /* metrics axis: ROVER_FL .. ROVER_RR */
     char axis_name[8];
-    double step_s;              /* < 0: the first change of the reference */
+    double step_s; /* < 0: the first change of the reference */
     double tail_s;
 } campaign_sweep_t;
 

@@ -24,11 +24,11 @@
 
 /* What a sweep episode gives (part of campaign_result_t). */
 typedef struct {
-    bool valid;          /* the step was seen and the metrics computed */
+    bool valid; /* the step was seen and the metrics computed */
     double t_step_s, y0, y_final;
     step_metrics_t m;
-    unsigned n;          /* trace samples */
-    double dt_s;         /* their spacing, from t = 0 */
+    unsigned n;  /* trace samples */
+    double dt_s; /* their spacing, from t = 0 */
     float y[CSWEEP_TRACE_N];
     float i_a[CSWEEP_TRACE_N];
 } csweep_result_t;
@@ -37,7 +37,7 @@ typedef struct {
     const campaign_sweep_t *s;
     double *t, *y, *i_a;
     size_t n, cap;
-    double target;       /* in force */
+    double target; /* in force */
     bool stepped;
     double t_step_s, y0, y_final;
 } csweep_obs_t;

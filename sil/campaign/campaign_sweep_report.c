@@ -168,10 +168,12 @@ void campaign_sweep_html(const campaign_t *c, const campaign_result_t *res, cons
     snprintf(png, sizeof png, "%s/sweep.png", out_dir);
     fprintf(fp, "<h2>Sweep: step response of %s</h2>\n", c->sweep.axis_name);
     if (access(png, R_OK) == 0) {
-        fputs("<p><img src=\"sweep.png\" alt=\"family of step responses\" style=\"max-width:100%\"></p>\n", fp);
+        fputs("<p><img src=\"sweep.png\" alt=\"family of step responses\" style=\"max-width:100%\"></p>\n",
+              fp);
     }
     fputs("<table><tr><th>class</th><th>manoeuvre</th><th>seed</th><th>rise 10-90 % [s]</th>"
-          "<th>overshoot [%]</th><th>settling 2 % [s]</th><th>steady error [%]</th><th>peak current [A]</th></tr>\n",
+          "<th>overshoot [%]</th><th>settling 2 % [s]</th><th>steady error [%]</th><th>peak current "
+          "[A]</th></tr>\n",
           fp);
     for (size_t i = 0; i < campaign_episode_count(c); i++) {
         const campaign_result_t *r = &res[i];

@@ -11,8 +11,9 @@
 
 static void scalars(csweep_result_t *s, double *v[N_SCALARS])
 {
-    double *p[N_SCALARS] = { &s->t_step_s,     &s->y0,        &s->y_final, &s->m.rise_s,         &s->m.overshoot_pct,
-                             &s->m.settling_s, &s->m.sse,     &s->m.sse_pct, &s->m.peak_current_a, &s->dt_s };
+    double *p[N_SCALARS] = { &s->t_step_s,         &s->y0,           &s->y_final, &s->m.rise_s,
+                             &s->m.overshoot_pct,  &s->m.settling_s, &s->m.sse,   &s->m.sse_pct,
+                             &s->m.peak_current_a, &s->dt_s };
     memcpy(v, p, sizeof p);
 }
 
@@ -78,7 +79,7 @@ bool campaign_sweep_shard_get(char *cols, csweep_result_t *s)
 {
     memset(s, 0, sizeof *s);
     char *rest = cols, *col = next_col(&rest);
-    if (!col || (strcmp(col, "0") && strcmp(col, "1"))) {
+    if (!col || (strcmp(col, "0") != 0 && strcmp(col, "1") != 0)) {
         return false;
     }
     s->valid = col[0] == '1';
@@ -119,8 +120,8 @@ int campaign_sweep_shard_spec(campaign_t *c, const char *sha256, char *err, size
         return -1;
     }
     if (strcmp(hex, sha256) != 0) {
-        snprintf(err, errlen, "%s has changed since the shards ran (sha256 %.16s..., shards %.16s...)", c->path,
-                 hex, sha256);
+        snprintf(err, errlen, "%s has changed since the shards ran (sha256 %.16s..., shards %.16s...)",
+                 c->path, hex, sha256);
         return -1;
     }
     campaign_t *f = calloc(1, sizeof *f);

@@ -1,5 +1,6 @@
 /* scenario.c — SIL scenario loader; see scenario.h for the schema. */
 #include "scenario.h"
+#include "rover_fw_params.h"
 
 #include <libgen.h>
 #include <math.h>
@@ -311,6 +312,13 @@ int scenario_load(const char *path, scenario_t *sc, char *err, size_t errlen)
     sc->quickstep_iterations = (int)default_quickstep_iterations();
     sc->plant_step_s = SCENARIO_DEFAULT_PLANT_STEP_MS * 1e-3;
     rc = parse_sections(doc, root, dir, sc, rc, err, errlen);
+    if (rc == 0) {
+        char ferr[400];
+        if (rover_fw_prepend(&sc->rover, &sc->script.commands, &sc->fw_param_cmds, ferr, sizeof ferr) != 0) {
+            rc = ydoc_error(doc, ydoc_find(root, "rover"), false, YDOC_ERANGE, err, errlen, "rover '%s': %s",
+                            sc->rover_name, ferr);
+        }
+    }
     if (rc == 0) {
         obc_script_t *s = &sc->script;
         snprintf(s->rover, sizeof s->rover, "%s", sc->rover_name);

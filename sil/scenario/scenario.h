@@ -35,7 +35,9 @@
  *   locomotion: true                optional; false: the OBC runs no sequencer and sends
  *                                   no axis commands (only the script's node and raw
  *                                   messages, and heartbeats): single-axis runs
- *   commands: [...]                 required: obc_script.h command entries
+ *   commands: [...]                 required: obc_script.h command entries; the rover
+ *                                   file's firmware: overrides go in front of them as
+ *                                   param_writes at t = 0 (rover_fw_params.h)
  *   faults: [...]                   optional: bus faults (fault_inject.h)
  *   expect: [...]                   optional list of expectations (expect.h)
  *
@@ -75,7 +77,8 @@ typedef struct {
     int quickstep_iterations;
     plant_terrain_t terrain;
     plant_pose_t start;
-    obc_script_t script; /* commands, rates, rover as the OBC emulator takes them */
+    obc_script_t script;  /* commands, rates, rover as the OBC emulator takes them */
+    size_t fw_param_cmds; /* the first commands: the rover file's firmware overrides (rover_fw_params.h) */
     expect_list_t expect;
     fi_list_t faults;
 } scenario_t;

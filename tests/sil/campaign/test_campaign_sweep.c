@@ -20,7 +20,7 @@
 #include "params.h"
 
 #define TMP "build/tests/campaign-sweep/t.yaml"
-#define HEAD                                                                                                 \
+#define HEAD                                                                                                \
     "name: s\nseeds: 2\nmanoeuvres:\n  - {name: d, scenario: ../../../sil/campaigns/sweeps/drv_step.yaml, " \
     "fault_window_s: [0, 0]}\n"
 
@@ -74,13 +74,14 @@ static void test_a_list_takes_the_values_together_under_each_fault_class(void **
     (void)state;
     campaign_t *c = calloc(1, sizeof *c);
     char err[1024];
-    const int rc = load(HEAD "classes:\n  - name: lossy\n    faults: [{kind: drop, source: obc, duration_s: 1}]\n"
-                             "  - name: dup\n    faults: [{kind: duplicate}]\n"
-                             "sweep:\n  list:\n"
-                             "    - {firmware: kp_a_per_radps, axes: str, values: [0.5, 1.5]}\n"
-                             "    - {firmware: ki_a_per_rad, axes: str, values: [2, 7.5]}\n"
-                             "  metrics: {axis: str_mr, step_s: 1, tail_s: 1}\n",
-                        c, err, sizeof err);
+    const int rc =
+        load(HEAD "classes:\n  - name: lossy\n    faults: [{kind: drop, source: obc, duration_s: 1}]\n"
+                  "  - name: dup\n    faults: [{kind: duplicate}]\n"
+                  "sweep:\n  list:\n"
+                  "    - {firmware: kp_a_per_radps, axes: str, values: [0.5, 1.5]}\n"
+                  "    - {firmware: ki_a_per_rad, axes: str, values: [2, 7.5]}\n"
+                  "  metrics: {axis: str_mr, step_s: 1, tail_s: 1}\n",
+             c, err, sizeof err);
     assert_int_equal(rc, 0);
     assert_int_equal(c->n_cls, 4);
     assert_string_equal(c->cls[0].name, "lossy+kp_a_per_radps=0.5 ki_a_per_rad=2");
@@ -119,7 +120,7 @@ static void test_an_episode_gets_param_writes_first_and_its_rover_values(void **
     }
     assert_true(sc.rover.steer.efficiency == 0.5);
     assert_true(c->man[0].sc->rover.steer.efficiency != 0.5); /* the manoeuvre itself is unchanged */
-    assert_true(t0 == t1);                                   /* no faults: an empty window */
+    assert_true(t0 == t1);                                    /* no faults: an empty window */
     campaign_episode_release(c, &e, &sc);
     campaign_free(c);
     free(c);
@@ -137,7 +138,8 @@ static void test_bad_sweeps_name_file_line_column(void **state)
     expect_error(HEAD "sweep:\n  grid:\n    - {firmware: kp_a_per_radps, axes: both, values: [1]}\n"
                       "  metrics: {axis: drv_fl}\n",
                  "7:", "axes");
-    expect_error(HEAD "sweep:\n  grid:\n    - {rover: drive.colour, values: [1]}\n  metrics: {axis: drv_fl}\n",
+    expect_error(HEAD
+                 "sweep:\n  grid:\n    - {rover: drive.colour, values: [1]}\n  metrics: {axis: drv_fl}\n",
                  "7:15: ", "unknown rover parameter");
     expect_error(HEAD "sweep:\n  grid:\n    - {rover: drive.efficiency, values: [1.5]}\n"
                       "  metrics: {axis: drv_fl}\n",
@@ -153,13 +155,15 @@ static void test_bad_sweeps_name_file_line_column(void **state)
     expect_error(HEAD "sweep:\n  grid:\n    - {rover: drive.efficiency, values: [0.5], axes: drv}\n"
                       "  metrics: {axis: drv_fl}\n",
                  "7:", "'axes' belongs to a 'firmware' entry");
-    expect_error(HEAD "sweep:\n  grid:\n    - {firmware: kp_a_per_radps, axes: drv, values: [1, 2, 3, 4, 5, 6, 7, 8]}\n"
-                      "    - {firmware: ki_a_per_rad, axes: drv, values: [1, 2, 3, 4, 5, 6, 7, 8, 9]}\n"
-                      "  metrics: {axis: drv_fl}\n",
-                 "8:7: ", "more than 64 points");
+    expect_error(
+        HEAD
+        "sweep:\n  grid:\n    - {firmware: kp_a_per_radps, axes: drv, values: [1, 2, 3, 4, 5, 6, 7, 8]}\n"
+        "    - {firmware: ki_a_per_rad, axes: drv, values: [1, 2, 3, 4, 5, 6, 7, 8, 9]}\n"
+        "  metrics: {axis: drv_fl}\n",
+        "8:7: ", "more than 64 points");
     expect_error(HEAD "sweep: 3\n", "5:8: ", "'sweep' must be a mapping");
-    expect_error(HEAD "sweep:\n  grid:\n    - {values: [1]}\n  metrics: {axis: drv_fl}\n", "7:7: ",
-                 "exactly one of 'firmware' and 'rover'");
+    expect_error(HEAD "sweep:\n  grid:\n    - {values: [1]}\n  metrics: {axis: drv_fl}\n",
+                 "7:7: ", "exactly one of 'firmware' and 'rover'");
     expect_error(HEAD, "1:1: ", "classes");
 }
 

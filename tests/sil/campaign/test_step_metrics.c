@@ -80,7 +80,8 @@ static void test_underdamped_second_order_overshoot_matches_the_formula(void **s
     const double os = 100.0 * exp(-M_PI * zeta / sqrt(1.0 - zeta * zeta)); /* 16.30 % */
     assert_true(fabs(m.overshoot_pct - os) < 0.01);
     /* The 2 % envelope exp(-zeta wn t)/sqrt(1-zeta^2) = 0.02 bounds the settling time from above. */
-    assert_true(m.settling_s > 0.5 && m.settling_s <= -log(0.02 * sqrt(1.0 - zeta * zeta)) / (zeta * wn) + 1e-3);
+    assert_true(m.settling_s > 0.5 &&
+                m.settling_s <= -log(0.02 * sqrt(1.0 - zeta * zeta)) / (zeta * wn) + 1e-3);
     assert_true(m.rise_s > 0.1 && m.rise_s < 0.2); /* 0.164 s for zeta 0.5, wn 10 */
 }
 
@@ -113,7 +114,8 @@ static void test_errors_leave_every_metric_nan(void **state)
     (void)state;
     first_order(1.0, 0.0, 1.0, 0.1);
     step_metrics_t m;
-    const step_spec_t zero = { 1.0, 0.5, 0.5, 0.5 }, late = { 10.0, 0.0, 1.0, 0.5 }, ok = { 1.0, 0.0, 1.0, 0.5 };
+    const step_spec_t zero = { 1.0, 0.5, 0.5, 0.5 }, late = { 10.0, 0.0, 1.0, 0.5 },
+                      ok = { 1.0, 0.0, 1.0, 0.5 };
     const step_spec_t bad_tail = { 1.0, 0.0, 1.0, -1.0 };
     assert_int_equal(step_metrics_compute(t, y, cur, N, &zero, &m), -1);
     assert_true(isnan(m.rise_s) && isnan(m.overshoot_pct) && isnan(m.peak_current_a));

@@ -1,0 +1,17 @@
+# IVBB steering step for the re-tuning sweep: as str_step.yaml on the IVBB.
+name: IVBB STR step (sweep)
+description: every IVBB steering axis 0 -> pi/6 at 1 s, rover at rest
+rover: ivbb
+duration_s: 5
+locomotion: false
+commands:
+  - at: 0.0
+    param_write: {side: all, axis: all, name: cmd_timeout_s, value: 10}
+  - at: 0.0
+    enable: all
+  - {at: 1.0, message: CMD_STR_FL, signals: {Mode: POSITION, Target: 0.5236}}
+  - {at: 1.0, message: CMD_STR_FR, signals: {Mode: POSITION, Target: 0.5236}}
+  - {at: 1.0, message: CMD_STR_ML, signals: {Mode: POSITION, Target: 0.5236}}
+  - {at: 1.0, message: CMD_STR_MR, signals: {Mode: POSITION, Target: 0.5236}}
+  - {at: 1.0, message: CMD_STR_RL, signals: {Mode: POSITION, Target: 0.5236}}
+  - {at: 1.0, message: CMD_STR_RR, signals: {Mode: POSITION, Target: 0.5236}}
