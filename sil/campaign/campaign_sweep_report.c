@@ -35,6 +35,7 @@ void campaign_sweep_csv_cols(FILE *fp, const campaign_result_t *r)
     num(fp, v ? m->sse : NAN, "%.5f", false);
     num(fp, v ? m->sse_pct : NAN, "%.2f", false);
     num(fp, v ? m->peak_current_a : NAN, "%.3f", false);
+    num(fp, v ? m->ripple_a : NAN, "%.4f", false);
     fputc('\n', fp);
 }
 
@@ -61,6 +62,7 @@ void campaign_sweep_json(json_out_t *j, const campaign_t *c, const campaign_resu
     json_field_num(j, "sse", s->valid ? s->m.sse : NAN);
     json_field_num(j, "sse_pct", s->valid ? s->m.sse_pct : NAN);
     json_field_num(j, "peak_current_a", s->valid ? s->m.peak_current_a : NAN);
+    json_field_num(j, "ripple_a", s->valid ? s->m.ripple_a : NAN);
     json_obj_close(j);
 }
 
@@ -185,6 +187,7 @@ void campaign_sweep_html(const campaign_t *c, const campaign_result_t *res, cons
         html_cell(fp, v ? r->sweep.m.settling_s : NAN, "%.3f");
         html_cell(fp, v ? r->sweep.m.sse_pct : NAN, "%.2f");
         html_cell(fp, v ? r->sweep.m.peak_current_a : NAN, "%.3f");
+        html_cell(fp, v ? r->sweep.m.ripple_a : NAN, "%.4f");
         fputs("</tr>\n", fp);
     }
     fputs("</table>\n", fp);

@@ -23,7 +23,7 @@
 #include "json_out.h"
 
 #define CSWEEP_CSV_COLUMNS \
-    "step_t_s,step_from,step_to,rise_s,overshoot_pct,settling_s,sse,sse_pct,peak_current_a"
+    "step_t_s,step_from,step_to,rise_s,overshoot_pct,settling_s,sse,sse_pct,peak_current_a,ripple_a"
 
 /* "v,v,...\n" of one episode's CSWEEP_CSV_COLUMNS (empty fields for NaN). */
 void campaign_sweep_csv_cols(FILE *fp, const campaign_result_t *r);

@@ -7,13 +7,13 @@
 
 #include "campaign_sha256.h"
 
-#define N_SCALARS 10 /* t_step y0 y_final and the six metrics, then dt */
+#define N_SCALARS 11 /* t_step y0 y_final and the seven metrics, then dt */
 
 static void scalars(csweep_result_t *s, double *v[N_SCALARS])
 {
     double *p[N_SCALARS] = { &s->t_step_s,         &s->y0,           &s->y_final, &s->m.rise_s,
                              &s->m.overshoot_pct,  &s->m.settling_s, &s->m.sse,   &s->m.sse_pct,
-                             &s->m.peak_current_a, &s->dt_s };
+                             &s->m.peak_current_a, &s->m.ripple_a,   &s->dt_s };
     memcpy(v, p, sizeof p);
 }
 

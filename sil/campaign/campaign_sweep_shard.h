@@ -3,7 +3,7 @@
  * (campaign_shard.h), so that `ade-sil campaign merge` rebuilds a sweep
  * campaign's outputs (metrics columns, sweep.csv, the traces and the plot)
  * byte for byte. A sweep episode's "episode" line is followed by
- *   sweep  INDEX  valid t_step y0 y_final rise overshoot settling sse sse_pct peak n dt  y,y,...  i,i,...
+ *   sweep  INDEX  valid t_step y0 y_final rise overshoot settling sse sse_pct peak ripple dt n  y,y,...  i,i,...
  * tab-separated, every number a C99 hexadecimal float (exact), the two traces
  * comma-separated. Fault campaigns record no response and have no such line.
  */

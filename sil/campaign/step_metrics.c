@@ -53,24 +53,30 @@ static void tail_and_current(const double *t, const double *y, const double *i_a
                              const step_spec_t *s, step_metrics_t *m)
 {
     const double t_from = t[n - 1] - s->tail_s;
-    double sum = 0.0, peak = 0.0;
+    double sum = 0.0, sum_i = 0.0, sum_i2 = 0.0, peak = 0.0;
     size_t count = 0;
     for (size_t k = first; k < n; k++) {
         if (t[k] >= t_from) {
             sum += y[k];
+            sum_i += i_a[k];
+            sum_i2 += i_a[k] * i_a[k];
             count++;
         }
         peak = fabs(i_a[k]) > peak ? fabs(i_a[k]) : peak;
     }
-    m->sse = s->y_final - sum / (double)count; /* count >= 1: the last sample is in the tail */
+    const double c = (double)count; /* >= 1: the last sample is in the tail */
+    const double var = sum_i2 / c - (sum_i / c) * (sum_i / c);
+    m->sse = s->y_final - sum / c;
     m->sse_pct = 100.0 * m->sse / (s->y_final - s->y0);
     m->peak_current_a = peak;
+    m->ripple_a = var > 0.0 ? sqrt(var) : 0.0;
 }
 
 int step_metrics_compute(const double *t, const double *y, const double *i_a, size_t n, const step_spec_t *s,
                          step_metrics_t *m)
 {
-    m->rise_s = m->overshoot_pct = m->settling_s = m->sse = m->sse_pct = m->peak_current_a = NAN;
+    m->rise_s = m->overshoot_pct = m->settling_s = m->sse = m->sse_pct = m->peak_current_a = m->ripple_a =
+        NAN;
     if (!t || !y || !i_a || !s || n == 0 || !(s->y_final != s->y0) || !(s->tail_s >= 0.0)) {
         return -1;
     }

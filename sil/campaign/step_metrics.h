@@ -15,6 +15,8 @@
  *   sse            y_final − mean(y) over the last tail_s of the samples
  *                  (steady-state error, the axis's unit), sse_pct = 100 · sse / (y_final − y0)
  *   peak_current_a max |i| after t_step
+ *   ripple_a       standard deviation of i over the tail_s window: the current
+ *                  noise the gains make of the sensor noise at steady state
  *
  * Error contract: step_metrics_compute returns 0, or -1 (no samples after
  * t_step, a zero step, NULL arrays) leaving *m all NaN.
@@ -31,6 +33,7 @@ typedef struct {
     double sse;
     double sse_pct;
     double peak_current_a;
+    double ripple_a;
 } step_metrics_t;
 
 /* The step: reference y0 before t_step_s, y_final from it; tail_s the steady-state window. */

@@ -1,12 +1,14 @@
 #!/usr/bin/env python3
-"""sweep_pick.py DIR [--max-overshoot PCT] [--max-sse PCT] — the sweep point a
-stated criterion chooses from a sweep campaign's DIR/sweep.csv (written by
-`ade-sil campaign`, sil/campaign/campaign_sweep_report.h).
+"""sweep_pick.py DIR [--ref POINT] [--max-overshoot PCT] [--max-sse PCT] — the
+sweep point a stated criterion chooses from a sweep campaign's DIR/sweep.csv
+(written by `ade-sil campaign`, sil/campaign/campaign_sweep_report.h).
 
 Criterion: among the points whose every episode settled (2 % band), with an
-overshoot under --max-overshoot (default 5 %) and a steady-state error under
---max-sse in magnitude (default 1 %), the one with the shortest settling time
-(the worst over its episodes); ties go to the lower peak current. Prints the
+overshoot under --max-overshoot (default 5 %), a steady-state error under
+--max-sse in magnitude (default 1 %) and, with --ref, a steady-state current
+ripple no larger than that of the point --ref (the gains in use: faster only
+where the motor current is no noisier), the one with the shortest settling
+time (the worst over its episodes); ties go to the lower ripple. Prints the
 ranking of the admissible points and the choice; exit 1 when none is admissible.
 """
 
@@ -28,23 +30,29 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("dir", type=Path)
     ap.add_argument("--max-overshoot", type=float, default=5.0)
     ap.add_argument("--max-sse", type=float, default=1.0)
+    ap.add_argument("--ref", help="the point (class name) whose current ripple bounds the others'")
     a = ap.parse_args(argv)
     with (a.dir / "sweep.csv").open(newline="") as f:
         rows = list(csv.DictReader(f))
     points: dict[str, list[dict[str, str]]] = {}
     for r in rows:
         points.setdefault(r["class"], []).append(r)
+    if a.ref is not None and a.ref not in points:
+        print(f"sweep_pick.py: no point '{a.ref}' in {a.dir}/sweep.csv", file=sys.stderr)
+        return 2
+    max_ripple = worst(points[a.ref], "ripple_a") if a.ref else float("inf")
     ranked = []
     for name, rs in points.items():
-        os_, st = worst(rs, "overshoot_pct"), worst(rs, "settling_s")
+        os_, st, rip = worst(rs, "overshoot_pct"), worst(rs, "settling_s"), worst(rs, "ripple_a")
         sse = max(abs(float(r["sse_pct"])) if r["sse_pct"] else float("inf") for r in rs)
-        if os_ < a.max_overshoot and sse < a.max_sse and st != float("inf"):
-            ranked.append((st, worst(rs, "peak_current_a"), name, os_, sse))
+        if os_ < a.max_overshoot and sse < a.max_sse and st != float("inf") and rip <= max_ripple:
+            ranked.append((st, rip, name, os_, sse))
     ranked.sort()
-    print(f"criterion: overshoot < {a.max_overshoot} %, |steady-state error| < {a.max_sse} %, "
+    ref = f", current ripple <= {max_ripple:.4f} A ({a.ref})" if a.ref else ""
+    print(f"criterion: overshoot < {a.max_overshoot} %, |steady-state error| < {a.max_sse} %{ref}, "
           f"then the shortest settling time (2 %); {len(ranked)} of {len(points)} points admissible")
-    for st, pk, name, os_, sse in ranked[:10]:
-        print(f"  {name:28s} settling {st:.3f} s  overshoot {os_:.2f} %  sse {sse:.2f} %  peak {pk:.3f} A")
+    for st, rip, name, os_, sse in ranked[:10]:
+        print(f"  {name:28s} settling {st:.3f} s  overshoot {os_:.2f} %  sse {sse:.2f} %  ripple {rip:.4f} A")
     if not ranked:
         return 1
     print(f"chosen: {ranked[0][2]}")

@@ -29,7 +29,7 @@ FIG_SIZE_IN = (10.0, 7.0)
 DPI = 110
 METRICS = [("rise_s", "rise 10–90 % [s]"), ("overshoot_pct", "overshoot [%]"),
            ("settling_s", "settling 2 % [s]"), ("sse_pct", "steady-state error [%]"),
-           ("peak_current_a", "peak current [A]")]
+           ("peak_current_a", "peak current [A]"), ("ripple_a", "current ripple [A]")]
 
 
 def _read(path: Path) -> list[dict[str, str]]:

@@ -115,7 +115,7 @@ sweep_jobs() {
 }
 check sweep_jobs_1_and_jobs_2_give_identical_outputs sweep_jobs
 sweep_outputs() {
-  head -1 "$out/sw1/campaign.csv" | grep -q ',reason,step_t_s,.*,peak_current_a$' || return 1
+  head -1 "$out/sw1/campaign.csv" | grep -q ',reason,step_t_s,.*,peak_current_a,ripple_a$' || return 1
   head -1 "$out/j1/campaign.csv" | grep -q ',reason$' || { echo "a fault campaign got sweep columns"; return 1; }
   [ -s "$out/sw1/sweep.png" ] && [ "$(grep -c '^| kp=' "$out/sw1/sweep.md")" -eq 2 ] &&
     grep -q '<h2>Sweep: step response of drv_fr</h2>' "$out/sw1/campaign.html" &&

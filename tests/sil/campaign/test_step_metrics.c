@@ -55,6 +55,7 @@ static void test_first_order_lag_rises_in_tau_ln9_and_settles_in_tau_ln50(void *
     assert_true(m.overshoot_pct == 0.0);
     assert_true(fabs(m.sse) < 1e-6);
     assert_true(fabs(m.peak_current_a - 0.8) < 1e-9);
+    assert_true(m.ripple_a < 1e-9); /* exp(-20) at the tail: no ripple */
 }
 
 static void test_a_negative_step_is_measured_like_a_positive_one(void **state)
@@ -98,6 +99,20 @@ static void test_a_response_that_stops_short_has_a_steady_error_and_never_settle
     assert_true(isnan(m.rise_s)); /* 90 % is never reached */
 }
 
+static void test_ripple_is_the_standard_deviation_of_the_tail_current(void **state)
+{
+    (void)state;
+    first_order(1.0, 0.0, 1.0, 0.1);
+    for (size_t k = 0; k < N; k++) {
+        cur[k] = 0.2 + ((k / 10) % 2 ? 0.05 : -0.05); /* a 0.05 A square wave about 0.2 A */
+    }
+    const step_spec_t s = { 1.0, 0.0, 1.0, 1.0 };
+    step_metrics_t m;
+    assert_int_equal(step_metrics_compute(t, y, cur, N, &s, &m), 0);
+    assert_true(fabs(m.ripple_a - 0.05) < 1e-3);
+    assert_true(fabs(m.peak_current_a - 0.25) < 1e-12);
+}
+
 static void test_a_response_already_at_its_target_has_settled_at_once(void **state)
 {
     (void)state;
@@ -133,6 +148,7 @@ int main(void)
         cmocka_unit_test(test_a_negative_step_is_measured_like_a_positive_one),
         cmocka_unit_test(test_underdamped_second_order_overshoot_matches_the_formula),
         cmocka_unit_test(test_a_response_that_stops_short_has_a_steady_error_and_never_settles),
+        cmocka_unit_test(test_ripple_is_the_standard_deviation_of_the_tail_current),
         cmocka_unit_test(test_a_response_already_at_its_target_has_settled_at_once),
         cmocka_unit_test(test_errors_leave_every_metric_nan),
     };
