@@ -50,13 +50,15 @@ static size_t override_cmds(const rover_fw_param_t *fp, obc_cmd_t out[3], char *
                                            : "refused by the firmware's range check");
         return 0;
     }
-    const size_t n = (drv || str) ? 3U : 1U;
+    const bool kinded = drv || str;
+    const unsigned first_axis = str ? 3U : 0U; /* fw_config.h: DRV 0..2, STR 3..5 */
+    const size_t n = kinded ? 3U : 1U;
     for (size_t a = 0; a < n; a++) {
         memset(&out[a], 0, sizeof out[a]);
         out[a].kind = OBC_CMD_NODE;
         out[a].node.command = CMD_NODE_PARAM_WRITE;
         out[a].node.sides = OBC_SIDE_ALL;
-        out[a].node.axis = (uint8_t)((drv || str) ? a + (str ? 3U : 0U) : NODE_AXIS);
+        out[a].node.axis = (uint8_t)(kinded ? first_axis + a : NODE_AXIS);
         out[a].node.param_id = pid;
         out[a].node.value = (float)fp->value;
     }
