@@ -98,6 +98,13 @@ locomotion:
   heading_rate_limit_degps: 10.0  # ASSUMED
   steer_joint_limit_rad: 1.70  # ASSUMED: software limit 0.05 rad inside the ±1.75 rad hard stop
 
-# ADE parameter overrides (name: value), validated by the firmware parameter
-# table loader. None needed: the firmware defaults are the IVBB values.
+# ADE parameter overrides (name: value): drv.NAME / str.NAME set an axis
+# parameter of firmware/core/axis_param_table.h on every drive / steering axis,
+# a plain NAME a node parameter; the OBC writes them at power-on and the
+# firmware's range check validates them (sil/scenario/rover_fw_params.h).
+# None yet: the IVBB runs the firmware defaults (the ExoMars gains). The
+# re-tuning sweep sil/campaigns/sweep_ivbb_drv.yaml chose drive ki 2.5 A/rad and
+# w_pos 1 /s by its step-response criterion (README, "IVBB re-tuning"); M1-M4
+# pass with them, but one fault-campaign episode then leaves the commanded
+# envelope by 2.04 cm (> 2 cm), so they are not applied.
 firmware: {}
