@@ -1,6 +1,7 @@
 /* campaign_report.c — campaign CSV and JSON (campaign.html: campaign_page.c) and the stdout table;
  * see campaign_report.h. */
 #include "campaign_report.h"
+#include "campaign_sweep_report.h"
 
 #include <errno.h>
 #include <math.h>
@@ -91,8 +92,9 @@ static void write_csv(const campaign_t *c, const campaign_result_t *res, FILE *f
         "current_after_stop_a,"
         "bad_accept_ticks,envelope_travel_m,rate_excess_radps,steer_excess_rad,frames_faulted,frames_"
         "corrupted,rejected,"
-        "rejected_crc,counter_jumps,safe,clauses,reason\n",
+        "rejected_crc,counter_jumps,safe,clauses,reason",
         fp);
+    fputs(c->sweep.on ? "," CSWEEP_CSV_COLUMNS "\n" : "\n", fp); /* sweep columns: sweep campaigns only */
     const size_t n = campaign_episode_count(c);
     for (size_t i = 0; i < n; i++) {
         const campaign_result_t *r = &res[i];
@@ -120,7 +122,10 @@ static void write_csv(const campaign_t *c, const campaign_result_t *res, FILE *f
                 (unsigned long long)e->frames_corrupted, (unsigned long long)e->rejected,
                 (unsigned long long)e->rejected_crc, (unsigned long long)e->counter_jumps,
                 r->verdict.safe ? 1 : 0, r->verdict.clauses);
-        csv_str(fp, r->verdict.reason, true);
+        csv_str(fp, r->verdict.reason, !c->sweep.on);
+        if (c->sweep.on) {
+            campaign_sweep_csv_cols(fp, r);
+        }
     }
 }
 
@@ -234,6 +239,9 @@ static void json_episode(json_out_t *j, const campaign_t *c, const campaign_resu
     json_field_bool(j, "safe", r->verdict.safe);
     json_field_str(j, "reason", r->verdict.reason);
     json_field_num(j, "wall_s", r->wall_s);
+    if (c->sweep.on) {
+        campaign_sweep_json(j, c, r);
+    }
     json_obj_close(j);
 }
 
@@ -259,6 +267,9 @@ int campaign_write_outputs(const campaign_t *c, const campaign_result_t *res,
     if (out_dir_create(info->out_dir) != 0) {
         snprintf(err, errlen, "%s: cannot create the output folder: %s", info->out_dir, strerror(errno));
         return -1;
+    }
+    if (c->sweep.on && campaign_sweep_write(c, res, info->out_dir, err, errlen) != 0) {
+        return -1; /* first: campaign.html (campaign_page) shows the plot it makes */
     }
     static const char *const names[2] = { "campaign.csv", "campaign.json" };
     for (int k = 0; k < 2; k++) {

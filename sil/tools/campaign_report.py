@@ -125,6 +125,32 @@ def episode_table(d: Mapping[str, Any]) -> str:
     return "\n".join(parts)
 
 
+def sweep_section(d: Mapping[str, Any], out_dir: Path) -> str:
+    """A sweep campaign's family of step responses (sweep.png, drawn by
+    sweep_plot.py before this page) and its metrics per episode; '' otherwise."""
+    eps = [e for e in d.get("episodes", []) if isinstance(e.get("sweep"), dict)]
+    if not eps:
+        return ""
+    axis = html.escape(str(eps[0]["sweep"].get("axis", "")))
+    names = list(eps[0]["sweep"].get("values", {}))
+    head = ("class", *names, "rise 10-90 % s", "overshoot %", "settling 2 % s", "steady error %",
+            "peak current A", "current ripple A")
+    rows = []
+    for e in eps:
+        sw = e["sweep"]
+        vals = tuple((_num(sw["values"].get(k), "{:g}"), "num") for k in names)
+        rows.append((((html.escape(e["class"]), ""), *vals, (_num(sw.get("rise_s")), "num"),
+                      (_num(sw.get("overshoot_pct"), "{:.1f}"), "num"), (_num(sw.get("settling_s")), "num"),
+                      (_num(sw.get("sse_pct"), "{:.2f}"), "num"), (_num(sw.get("peak_current_a")), "num"),
+                      (_num(sw.get("ripple_a"), "{:.4f}"), "num")), ""))
+    parts = [f"<h2>Sweep: step response of {axis}</h2>"]
+    if (out_dir / "sweep.png").is_file():
+        parts.append(f'<figure><img src="sweep.png" alt="family of step responses of {axis}">'
+                     "<figcaption>one line per swept value (sweep_traces.csv)</figcaption></figure>")
+    parts.append(folded(_table(head, rows), len(rows), "sweep episodes"))
+    return "\n".join(parts)
+
+
 def make_plots(d: Mapping[str, Any], out_dir: Path) -> None:
     """The two PNGs of PLOTS into out_dir (matplotlib, Agg)."""
     import matplotlib
@@ -165,7 +191,7 @@ def make_plots(d: Mapping[str, Any], out_dir: Path) -> None:
         plt.close(fig)
 
 
-def render(d: Mapping[str, Any]) -> str:
+def render(d: Mapping[str, Any], out_dir: Path = Path(".")) -> str:
     name = html.escape(str(d.get("campaign", "campaign")))
     n, unsafe = d.get("episodes_total", 0), d.get("unsafe_total", 0)
     n_cls = len(d.get("classes", []))
@@ -183,7 +209,7 @@ def render(d: Mapping[str, Any]) -> str:
         f"<b>{unsafe} unsafe</b>, {d.get('wall_s', 0):.1f} s wall time on {d.get('jobs')} workers. "
         f'Campaign file {html.escape(str(d.get("file", "")))}. Files: <a href="campaign.csv">campaign.csv</a>'
         ' · <a href="campaign.json">campaign.json</a></p>',
-        "<h2>Plots</h2>", figs,
+        sweep_section(d, out_dir), "<h2>Plots</h2>", figs,
         "<h2>Rule</h2>", f'<p class="rule">{html.escape(str(d.get("rule", "")))}</p>',
         class_tables(d), corruption_table(d), episode_table(d),
         "</body></html>",
@@ -201,7 +227,7 @@ def write_page(out_dir: Path) -> Path:
         raise ValueError(f"campaign.json: {e}") from e
     make_plots(d, out_dir)
     page = out_dir / PAGE
-    page.write_text(render(d), encoding="utf-8")
+    page.write_text(render(d, out_dir), encoding="utf-8")
     return page
 
 
