@@ -3,8 +3,10 @@
  * FMI 2.0 Co-Simulation unit.
  *
  * Parameters: rover (a name, looked up as resources/rovers/<name>.yaml, or a
- * path ending in .yaml), terrain ("flat", the only ground offered here), mu
- * (wheel-ground friction), seed (sensor noise). Inputs per wheel and axis
+ * path ending in .yaml), terrain ("flat", or a scenario file whose terrain:
+ * block and start pose are taken: slope, height field, boxes, soil; the
+ * scenario's own parser, sil/scenario/scenario.h, so its errors name
+ * file:line:col), mu (friction of flat ground), seed (sensor noise). Inputs per wheel and axis
  * (drv, str) as MOTOR_* carries them: current magnitude (A), direction,
  * bridge enable. Outputs: the raw readings of SENSORS_* (integers, as the ADE
  * sees them) and the plant truth (pose, steering, wheel rates, contact
@@ -15,11 +17,13 @@
  */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "fmu_model.h"
 #include "plant.h"
 #include "rover_load.h"
+#include "scenario.h"
 
 /* Value references: parameters, inputs, sensor outputs, truth outputs. */
 enum { P_ROVER = 0, P_TERRAIN, P_MU, P_SEED, IN0 };
@@ -29,7 +33,7 @@ enum { P_ROVER = 0, P_TERRAIN, P_MU, P_SEED, IN0 };
 #define POSE0       (SEN0 + ROVER_WHEELS * SEN_FIELDS)
 #define POSE_FIELDS 7 /* time, x, y, z, roll, pitch, yaw */
 #define WHL0        (POSE0 + POSE_FIELDS)
-#define WHL_FIELDS  5
+#define WHL_FIELDS  8
 #define PLANT_NV    (WHL0 + ROVER_WHEELS * WHL_FIELDS)
 
 static const char *const kinds[2] = { "drv", "str" };
@@ -89,6 +93,12 @@ static void describe_truth(fmu_var_t *v)
         fmu_var(&b[2], FMU_REAL, FMU_OUTPUT, "rad", 0, "wheel angle, unwrapped", "truth_%s.wheel_angle", wn);
         fmu_var(&b[3], FMU_REAL, FMU_OUTPUT, "rad/s", 0, "wheel rate", "truth_%s.wheel_rate", wn);
         fmu_var(&b[4], FMU_REAL, FMU_OUTPUT, "N", 0, "contact normal force", "truth_%s.normal_force", wn);
+        fmu_var(&b[5], FMU_REAL, FMU_OUTPUT, "N", 0, "contact force along the wheel heading (ground on wheel)",
+                "truth_%s.long_force", wn);
+        fmu_var(&b[6], FMU_REAL, FMU_OUTPUT, "N", 0, "contact force along the axle, left of the heading",
+                "truth_%s.lat_force", wn);
+        fmu_var(&b[7], FMU_REAL, FMU_OUTPUT, "m", 0, "sinkage in soft soil (0 on rigid ground)",
+                "truth_%s.sinkage", wn);
     }
 }
 
@@ -97,7 +107,8 @@ static void describe(fmu_var_t *v)
     fmu_var(&v[P_ROVER], FMU_STRING, FMU_PARAMETER, NULL, 0, "rover name (resources/rovers) or .yaml path",
             "rover");
     v[P_ROVER].start_str = "ivbb";
-    fmu_var(&v[P_TERRAIN], FMU_STRING, FMU_PARAMETER, NULL, 0, "ground: flat", "terrain");
+    fmu_var(&v[P_TERRAIN], FMU_STRING, FMU_PARAMETER, NULL, 0,
+            "ground: flat, or a scenario .yaml (absolute path) whose terrain and start pose are used", "terrain");
     v[P_TERRAIN].start_str = "flat";
     fmu_var(&v[P_MU], FMU_REAL, FMU_PARAMETER, NULL, 0.8, "wheel-ground Coulomb friction", "mu");
     fmu_var(&v[P_SEED], FMU_INTEGER, FMU_PARAMETER, NULL, 1, "sensor-noise seed", "seed");
@@ -129,10 +140,42 @@ static void write_outputs(fmu_inst_t *fi)
         c[2] = t.wheel_angle_rad[w];
         c[3] = t.wheel_rate_radps[w];
         c[4] = t.contact[w].normal_force_n;
+        c[5] = t.contact[w].long_force_n;
+        c[6] = t.contact[w].lat_force_n;
+        c[7] = t.contact[w].sinkage_m;
     }
     const double pose[POSE_FIELDS] = { t.time_s,   t.body_pos_m[0], t.body_pos_m[1], t.body_pos_m[2],
                                        t.roll_rad, t.pitch_rad,     t.yaw_rad };
     memcpy(&v[POSE0], pose, sizeof pose);
+}
+
+/* The ground and start pose: flat at mu, or a scenario file's terrain and start. */
+static int ground_of(const char *name, double mu, plant_terrain_t *t, plant_pose_t *pose, char *err,
+                     size_t errlen)
+{
+    memset(pose, 0, sizeof *pose);
+    pose->placement = PLANT_PLACE_SETTLED;
+    if (strcmp(name, "flat") == 0) {
+        plant_terrain_flat(t, mu);
+        return 0;
+    }
+    const size_t n = strlen(name);
+    if (n < 5U || strcmp(name + n - 5U, ".yaml") != 0) {
+        snprintf(err, errlen, "plant.fmu: parameter terrain \"%s\": \"flat\" or a scenario .yaml file", name);
+        return -1;
+    }
+    scenario_t *sc = calloc(1, sizeof *sc); /* large: not on the importer's stack */
+    char serr[512];
+    if (sc == NULL || scenario_load(name, sc, serr, sizeof serr) != 0) {
+        snprintf(err, errlen, "plant.fmu: parameter terrain: %s", sc ? serr : "out of memory");
+        free(sc);
+        return -1;
+    }
+    *t = sc->terrain; /* self-contained: a height field is named by its path, the plant reads it */
+    *pose = sc->start;
+    scenario_free(sc);
+    free(sc);
+    return 0;
 }
 
 static int start(fmu_inst_t *fi, char *err, size_t errlen)
@@ -145,21 +188,16 @@ static int start(fmu_inst_t *fi, char *err, size_t errlen)
                  fmu_str(fi, P_ROVER)[0] ? lerr : "empty");
         return -1;
     }
-    if (strcmp(fmu_str(fi, P_TERRAIN), "flat") != 0) {
-        snprintf(err, errlen, "plant.fmu: parameter terrain \"%s\": only \"flat\" is offered",
-                 fmu_str(fi, P_TERRAIN));
-        return -1;
-    }
     const double mu = fi->val[P_MU];
     if (!(mu >= 0.0 && mu <= 5.0) || fi->val[P_SEED] < 0.0) {
         snprintf(err, errlen, "plant.fmu: mu %g (0..5) or seed %g (>= 0) out of range", mu, fi->val[P_SEED]);
         return -1;
     }
     plant_terrain_t terrain;
-    plant_terrain_flat(&terrain, mu);
     plant_pose_t pose;
-    memset(&pose, 0, sizeof pose);
-    pose.placement = PLANT_PLACE_SETTLED;
+    if (ground_of(fmu_str(fi, P_TERRAIN), mu, &terrain, &pose, err, errlen) != 0) {
+        return -1;
+    }
     plant_t *p = NULL;
     if (plant_create(&rover, &terrain, &pose, (uint64_t)fi->val[P_SEED], NULL, &p, lerr, sizeof lerr) != 0) {
         snprintf(err, errlen, "plant.fmu: %s", lerr);

@@ -31,7 +31,8 @@ FMU_CORE_OBJ  = $(call obj,$(FMU_CORE))
 FMU_plant_OBJ = $(call obj,fmu/plant_fmu.c)
 FMU_ade_OBJ   = $(call obj,fmu/ade_fmu.c fmu/ade_fmu_io.c fmu/ade_fmu_tx.c)
 FMU_rover_OBJ = $(call obj,fmu/rover_fmu.c)
-FMU_plant_LIBS = $(LIB_PLANT) $(LIB_HOSTCFG)
+# The plant takes a scenario file's terrain: the scenario layer and what it stands on.
+FMU_plant_LIBS = $(LIB_SCENARIO) $(LIB_OBC) $(LIB_PORT) $(LIB_PLANT) $(HOSTLIB_LIBS) $(FW_LIBS)
 FMU_rover_LIBS = $(LIB_HARNESS) $(LIB_SCENARIO) $(LIB_OBC) $(LIB_PORT) $(LIB_PLANT) $(HOSTLIB_LIBS) $(FW_LIBS)
 FMU_rover_LDLIBS = -lode $(YAML_LDLIBS) -lm -lstdc++
 FMU_ade_LIBS   = $(LIB_PORT) $(LIB_HOSTCAN) $(FW_LIBS)

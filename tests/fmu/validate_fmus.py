@@ -70,6 +70,32 @@ def bad_parameter(path, name, value):
         s.freeInstance()
 
 
+def terrain_from_scenario(path, scenario):
+    """plant.fmu on a scenario file's terrain (a side slope): the rover settles tilted
+    and the slope's pull shows in the lateral contact forces."""
+    s, md = slave(path, unzip(path))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    s.instantiate(callbacks=CB)
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.setString([vr["rover"], vr["terrain"]], ["exomars", scenario])
+    try:
+        s.exitInitializationMode()
+        t = 0.0
+        while t < 2.0 - 1e-9:
+            s.doStep(currentCommunicationPoint=t, communicationStepSize=0.01)
+            t += 0.01
+        roll, pitch = s.getReal([vr["truth.roll"], vr["truth.pitch"]])
+        lat = s.getReal([vr[f"truth_{w}.lat_force"] for w in ("FL", "ML", "RL", "FR", "MR", "RR")])
+        tilt = max(abs(roll), abs(pitch))
+        good = tilt > 0.05 and max(abs(f) for f in lat) > 1.0
+        return good, f"tilt {tilt:.3f} rad, largest lateral force {max(abs(f) for f in lat):.1f} N"
+    except Exception as e:
+        return False, f"refused: {e} {messages[-1] if messages else ''}"
+    finally:
+        s.freeInstance()
+
+
 CB = callbacks()
 
 
@@ -87,6 +113,13 @@ def main():
               ("ade.fmu side=7", bad_parameter(os.path.join(d, "ade.fmu"), "side", 7)),
               ("rover.fmu without resources/", bad_resources(os.path.join(d, "rover.fmu"))),
               ("rover.fmu rover=nosuch", bad_parameter(os.path.join(d, "rover.fmu"), "rover", "nosuch"))]
+    checks.append(("plant.fmu terrain=/nonexistent.yaml",
+                   bad_parameter(os.path.join(d, "plant.fmu"), "terrain", "/nonexistent/terrain.yaml")))
+    slope = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "sil", "scenarios",
+                         "exomars_crab_side_slope.yaml")
+    good, msg = terrain_from_scenario(os.path.join(d, "plant.fmu"), os.path.abspath(slope))
+    print(f"fmu-validate: plant.fmu terrain from a scenario (side slope): {'ok' if good else 'FAILED'}: {msg}")
+    ok = ok and good
     for what, (good, msg) in checks:
         print(f"fmu-validate: {what}: {'refused, logged' if good else 'NOT refused'}: {msg}")
         ok = ok and good
