@@ -93,8 +93,8 @@ static void describe_truth(fmu_var_t *v)
         fmu_var(&b[2], FMU_REAL, FMU_OUTPUT, "rad", 0, "wheel angle, unwrapped", "truth_%s.wheel_angle", wn);
         fmu_var(&b[3], FMU_REAL, FMU_OUTPUT, "rad/s", 0, "wheel rate", "truth_%s.wheel_rate", wn);
         fmu_var(&b[4], FMU_REAL, FMU_OUTPUT, "N", 0, "contact normal force", "truth_%s.normal_force", wn);
-        fmu_var(&b[5], FMU_REAL, FMU_OUTPUT, "N", 0, "contact force along the wheel heading (ground on wheel)",
-                "truth_%s.long_force", wn);
+        fmu_var(&b[5], FMU_REAL, FMU_OUTPUT, "N", 0,
+                "contact force along the wheel heading (ground on wheel)", "truth_%s.long_force", wn);
         fmu_var(&b[6], FMU_REAL, FMU_OUTPUT, "N", 0, "contact force along the axle, left of the heading",
                 "truth_%s.lat_force", wn);
         fmu_var(&b[7], FMU_REAL, FMU_OUTPUT, "m", 0, "sinkage in soft soil (0 on rigid ground)",
@@ -108,7 +108,8 @@ static void describe(fmu_var_t *v)
             "rover");
     v[P_ROVER].start_str = "ivbb";
     fmu_var(&v[P_TERRAIN], FMU_STRING, FMU_PARAMETER, NULL, 0,
-            "ground: flat, or a scenario .yaml (absolute path) whose terrain and start pose are used", "terrain");
+            "ground: flat, or a scenario .yaml (absolute path) whose terrain and start pose are used",
+            "terrain");
     v[P_TERRAIN].start_str = "flat";
     fmu_var(&v[P_MU], FMU_REAL, FMU_PARAMETER, NULL, 0.8, "wheel-ground Coulomb friction", "mu");
     fmu_var(&v[P_SEED], FMU_INTEGER, FMU_PARAMETER, NULL, 1, "sensor-noise seed", "seed");
