@@ -1,40 +1,12 @@
 /* campaign_page.c — campaign.html through sil/tools/campaign_report.py; see campaign_page.h. */
 #include "campaign_page.h"
 
-#include <errno.h>
-#include <fcntl.h>
 #include <stdio.h>
 #include <string.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include "data_dir.h"
-
-/* argv[0] (a path) run with argv, its stdout to /dev/null, no shell: 0 if it exited 0. */
-static int run_tool(char *const argv[])
-{
-    const pid_t pid = fork();
-    if (pid < 0) {
-        return -1;
-    }
-    if (pid == 0) {
-        const int null_fd = open("/dev/null", O_WRONLY);
-        if (null_fd >= 0) {
-            dup2(null_fd, STDOUT_FILENO);
-            close(null_fd);
-        }
-        execv(argv[0], argv);
-        fprintf(stderr, "ade-sil: cannot run %s: %s\n", argv[0], strerror(errno));
-        _exit(127);
-    }
-    int status = 0;
-    while (waitpid(pid, &status, 0) < 0) {
-        if (errno != EINTR) {
-            return -1;
-        }
-    }
-    return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? 0 : -1;
-}
+#include "harness.h"
 
 int campaign_page_write(const char *out_dir)
 {
@@ -51,7 +23,7 @@ int campaign_page_write(const char *out_dir)
     }
     /* -B: an installed copy's tools folder is not ours to write __pycache__ into. */
     char *const argv[] = { py, "-B", tool, dir, NULL };
-    if (run_tool(argv) != 0) {
+    if (harness_run_tool(argv) != 0) {
         fprintf(stderr, "ade-sil: warning: %s failed for %s\n", tool, out_dir);
         return -1;
     }

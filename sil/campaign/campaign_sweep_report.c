@@ -2,13 +2,12 @@
 #include "campaign_sweep_report.h"
 
 #include <errno.h>
-#include <fcntl.h>
 #include <math.h>
 #include <string.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include "rover_load.h"
+#include "data_dir.h"
+#include "harness.h"
 
 /* A CSV number after a comma (but the first of a row's sweep columns), empty for NaN. */
 static void num(FILE *fp, double v, const char *fmt, bool first)
@@ -98,31 +97,23 @@ static void write_traces(const campaign_t *c, const campaign_result_t *res, FILE
     }
 }
 
-/* sil/tools/sweep_plot.py DIR with the project's Python, quietly; a missing Python only skips the plot. */
+/* sweep_plot.py DIR with the data folder's Python (data_dir.h), quietly; a missing
+ * Python only skips the plot. */
 static void run_plot(const char *out_dir)
 {
-    char py[1024], tool[1024];
-    snprintf(py, sizeof py, "%s/.venv/bin/python", rover_root());
-    snprintf(tool, sizeof tool, "%s/sil/tools/sweep_plot.py", rover_root());
+    data_dir_t data;
+    char py[DATA_DIR_MAX + 32], tool[DATA_DIR_MAX + 32], dir[1100];
+    data_dir_find(&data);
+    data_dir_python(&data, py, sizeof py);
+    (void)data_dir_path(&data, DATA_TOOLS, "sweep_plot.py", tool, sizeof tool);
+    snprintf(dir, sizeof dir, "%s", out_dir);
     if (access(py, X_OK) != 0 || access(tool, R_OK) != 0) {
         fprintf(stderr, "ade-sil: note: sweep plot skipped (%s or %s missing)\n", py, tool);
         return;
     }
     fflush(NULL);
-    const pid_t pid = fork();
-    if (pid == 0) {
-        const int null_fd = open("/dev/null", O_WRONLY);
-        if (null_fd >= 0) {
-            dup2(null_fd, STDOUT_FILENO);
-            close(null_fd);
-        }
-        execl(py, py, tool, out_dir, (char *)NULL);
-        _exit(127);
-    }
-    int status = 0;
-    while (pid > 0 && waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
-    if (pid < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    char *const argv[] = { py, "-B", tool, dir, NULL };
+    if (harness_run_tool(argv) != 0) {
         fprintf(stderr, "ade-sil: warning: %s failed for %s\n", tool, out_dir);
     }
 }

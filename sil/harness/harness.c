@@ -28,10 +28,7 @@ void harness_options_default(harness_options_t *o)
     o->io_log = true;
 }
 
-/* Runs argv[0] (a path) with argv, its stdout to /dev/null, and waits for it:
- * its exit status, or -1 if it did not exit. No shell: the paths go to the program as
- * they are, whatever characters they hold. */
-static int run_quiet(char *const argv[])
+int harness_run_tool(char *const argv[])
 {
     const pid_t pid = fork();
     if (pid < 0) {
@@ -75,7 +72,7 @@ static void run_report(const run_t *r)
     char out_dir[PATH_MAX];
     snprintf(out_dir, sizeof out_dir, "%s", r->opt->out_dir);
     char *const argv[] = { py, "-B", tool, out_dir, NULL };
-    const int rc = run_quiet(argv);
+    const int rc = harness_run_tool(argv);
     if (rc == 3) {
         fprintf(stderr, "ade-sil: note: plots and report.html skipped for %s\n", r->opt->out_dir);
     } else if (rc != 0) {

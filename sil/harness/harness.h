@@ -127,6 +127,12 @@ void harness_options_default(harness_options_t *o);
 harness_status_t harness_run(const scenario_t *sc, const harness_options_t *opt, harness_result_t *res,
                              char *err, size_t errlen);
 
+/* Runs argv[0] (a path) with argv, its stdout to /dev/null, and waits for it:
+ * its exit status, or -1 if it did not exit. No shell: the paths go to the program as
+ * they are, whatever characters they hold. The report, the campaign page and the
+ * sweep plot run their Python tools through it. */
+int harness_run_tool(char *const argv[]);
+
 #define ADE_SIL_VERSION "0.1.0"
 
 #endif /* HARNESS_H */
