@@ -70,8 +70,8 @@ version_names_the_installed_data() {
 }
 check version_names_the_installed_data version_names_the_installed_data
 datadir_overrides() {
-  (cd "$run" && env -i ADE_SIL_DATADIR=/srv/ade "$bin/ade-sil" --version) | grep -qxF \
-    "data folder: /srv/ade (ADE_SIL_DATADIR)"
+  (cd "$run" && env -i ADE_SIL_DATADIR=/srv/ade "$bin/ade-sil" --version) | grep -xF \
+    "data folder: /srv/ade (ADE_SIL_DATADIR)" >/dev/null
 }
 check datadir_variable_overrides datadir_overrides
 
@@ -79,7 +79,7 @@ check datadir_variable_overrides datadir_overrides
 runs_and_matches() {  # runs_and_matches NAME SCENARIO
   local name=$1 scenario=$2
   traced "$name" "$bin/ade-sil" run "$share/scenarios/$scenario" --out "$name" --io-log | tee /dev/stderr |
-    grep -q ": PASS, " || return 1
+    grep ": PASS, " >/dev/null || return 1
   (cd "$run" && grep " $name/" "$top/tests/sil/output_sums.sha256" | sha256sum -c -)
 }
 check installed_m4_passes_with_the_recorded_logs runs_and_matches ivbb_m4_straight validation/ivbb_m4_straight.yaml
@@ -136,7 +136,7 @@ dpkg_root_installs() {
   dpkg --root="$r" -L ade-sil | tee "$out/dpkg_root_listing.txt" | grep -vx '/\.' | grep -vE '^/usr(/|$)' &&
     return 1
   (cd "$run" && env -i "$r/usr/bin/ade-sil" --version) |
-    grep -qxF "data folder: $r/usr/share/ade-sil (installed, next to the program)" || return 1
+    grep -xF "data folder: $r/usr/share/ade-sil (installed, next to the program)" >/dev/null || return 1
   dpkg --root="$r" -r ade-sil && test ! -e "$r/usr"
 }
 check deb_installs_and_removes_with_dpkg_root dpkg_root_installs

@@ -46,11 +46,11 @@ for pair in "host-error-ade-sil-external-obc|$B/bin/ade-sil run $M4 --bus vcan -
   else rec "$name" 0 "exit $st: $msg"; fi
 done
 msg=$($B/bin/ade-sil run $M4 --bus vcan --external-obc 2>&1 >/dev/null); st=$?
-if [ $st -eq 2 ] && echo "$msg" | grep -q "needs --realtime and --external-ade"; then rec host-error-external-obc-alone 1 "$msg"
+if [ $st -eq 2 ] && echo "$msg" | grep "needs --realtime and --external-ade" >/dev/null; then rec host-error-external-obc-alone 1 "$msg"
 else rec host-error-external-obc-alone 0 "exit $st: $msg"; fi
 
 # ---- 2. a host that has vcan itself
-if ip -d link show vcan0 2>/dev/null | grep -qw vcan && ip -d link show vcan1 2>/dev/null | grep -qw vcan; then
+if ip -d link show vcan0 2>/dev/null | grep -w vcan >/dev/null && ip -d link show vcan1 2>/dev/null | grep -w vcan >/dev/null; then
   echo "vcan: this host has vcan0 and vcan1: running the checks here"
   rm -rf "$OUT/host"; mkdir -p "$OUT/host/tmp"
   PATH=$ROOT/$B/bin:$PATH VCAN_TMP=$OUT/host/tmp sh tests/vcan/vm_tests.sh "$TESTS" "$OUT/host" >"$OUT/host/console.txt" 2>&1

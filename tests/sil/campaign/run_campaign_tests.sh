@@ -42,7 +42,7 @@ check bad_unknown_key_is_named_with_its_position bad unknown_key.yaml "unknown_k
 check bad_fault_key_uses_the_scenario_fault_schema bad fault_key.yaml "fault_key.yaml:8:35: .*when"
 check bad_fault_window_needs_two_numbers bad window.yaml "window.yaml:4:"
 check missing_manoeuvre_scenario_is_reported bad no_scenario.yaml "no_such_scenario.yaml"
-usage() { "$bin" campaign --help | grep -q -- "--jobs N" && ! "$bin" campaign 2>/dev/null && ! "$bin" campaign x.yaml --jobs 0 2>/dev/null; }
+usage() { "$bin" campaign --help | grep -- "--jobs N" >/dev/null && ! "$bin" campaign 2>/dev/null && ! "$bin" campaign x.yaml --jobs 0 2>/dev/null; }
 check help_and_bad_usage usage
 
 "$bin" campaign "$here/small.yaml" --jobs 1 --out "$out/j1" >"$out/j1.txt" 2>&1; rc1=$?
@@ -92,7 +92,7 @@ foreign() {  # a shard of another campaign file: refused, one line naming its fo
 }
 check merge_refuses_a_shard_of_another_campaign_file foreign
 shard_usage() {
-  "$bin" campaign --help | grep -q -- "--shard K/N" && "$bin" campaign merge --help | grep -q "merge DIR" &&
+  "$bin" campaign --help | grep -- "--shard K/N" >/dev/null && "$bin" campaign merge --help | grep "merge DIR" >/dev/null &&
     ! "$bin" campaign "$here/small.yaml" --shard 0/4 2>/dev/null && ! "$bin" campaign "$here/small.yaml" --shard 2 2>/dev/null &&
     ! "$bin" campaign merge 2>/dev/null &&
     ! "$bin" campaign "$here/small.yaml" --shard 13/13 --out "$out/shard13" 2>"$out/shard13.err" &&
@@ -115,8 +115,8 @@ sweep_jobs() {
 }
 check sweep_jobs_1_and_jobs_2_give_identical_outputs sweep_jobs
 sweep_outputs() {
-  head -1 "$out/sw1/campaign.csv" | grep -q ',reason,step_t_s,.*,peak_current_a,ripple_a$' || return 1
-  head -1 "$out/j1/campaign.csv" | grep -q ',reason$' || { echo "a fault campaign got sweep columns"; return 1; }
+  head -1 "$out/sw1/campaign.csv" | grep ',reason,step_t_s,.*,peak_current_a,ripple_a$' >/dev/null || return 1
+  head -1 "$out/j1/campaign.csv" | grep ',reason$' >/dev/null || { echo "a fault campaign got sweep columns"; return 1; }
   [ -s "$out/sw1/sweep.png" ] && [ "$(grep -c '^| kp=' "$out/sw1/sweep.md")" -eq 2 ] &&
     grep -q '<h2>Sweep: step response of drv_fr</h2>' "$out/sw1/campaign.html" &&
     grep -q 'img src="sweep.png"' "$out/sw1/campaign.html" || return 1

@@ -128,7 +128,7 @@ resumed() {  # --resume: only shard 1 again, the others untouched, then the loca
 check resume_reruns_only_that_shard_and_equals_local resumed
 
 nothing_left() {  # with every shard complete, --resume --dry-run has no shard to run
-  "$bin" campaign "$small" --seeds 12 --slurm --tasks 4 --resume --dry-run --out "$out/cancel" | grep -q "every shard complete"
+  "$bin" campaign "$small" --seeds 12 --slurm --tasks 4 --resume --dry-run --out "$out/cancel" | grep "every shard complete" >/dev/null
 }
 check resume_of_a_complete_campaign_runs_no_shard nothing_left
 

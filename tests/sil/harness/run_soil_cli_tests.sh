@@ -81,8 +81,8 @@ check unknown_soil_names_the_file_position usage2 "soils.yaml:[0-9]*:[0-9]*: unk
 bad_file() { printf 'soils:\n  mud:\n    source: x\n    n: 1\n    kc_n_per_m_n1: -3\n' >"$out/bad_soils.yaml"
   usage2 "$out/bad_soils.yaml:5:20: .*\[0, 1e+09\]" wheel "${wheel[@]}" --slip 0.1 --soil mud --soils "$out/bad_soils.yaml"; }
 check bad_soil_file_names_file_line_column_and_range bad_file
-help() { "$bin" soil --help | grep -q "ade-sil soil wheel" && "$bin" soil wheel --help | grep -q -- "--k-m" \
-  && "$bin" --help | grep -q "ade-sil soil wheel"; }
+help() { "$bin" soil --help | grep "ade-sil soil wheel" >/dev/null && "$bin" soil wheel --help | grep -- "--k-m" >/dev/null \
+  && "$bin" --help | grep "ade-sil soil wheel" >/dev/null; }
 check help_is_printed help
 
 echo "soil-cli: $pass passed, $fail failed"
