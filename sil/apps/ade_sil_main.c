@@ -17,6 +17,7 @@
 #include "data_dir.h"
 #include "export_main.h"
 #include "harness.h"
+#include "soil_bed_run.h"
 #include "soil_main.h"
 
 static volatile sig_atomic_t g_stop;
@@ -142,8 +143,17 @@ typedef struct {
 static harness_status_t run_one(const char *path, const run_args_t *a, const char *out_dir,
                                 harness_result_t *res)
 {
-    scenario_t *sc = calloc(1, sizeof(*sc));
     char err[1024];
+    if (soil_bed_scenario_is(path)) { /* issue 16: kind: soil_bed, the single-wheel test bed */
+        harness_options_t bopt = a->opt;
+        bopt.out_dir = out_dir;
+        const harness_status_t bst = soil_bed_harness_run(path, &bopt, res, err, sizeof err);
+        if (bst == HARNESS_ERROR) {
+            fprintf(stderr, "%s\n", err);
+        }
+        return bst;
+    }
+    scenario_t *sc = calloc(1, sizeof(*sc));
     if (!sc) {
         fprintf(stderr, "ade-sil: out of memory\n");
         return HARNESS_ERROR;
