@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
 """soil_bed_plot.py — the single-wheel test bed's figure (issue 16): DP/W and
-T/(W r) against slip, the dynamic bed's steady points (the "# bed" lines that
-build/tests/plant/test_soil_bed prints) over the quasi-static curve of
-`ade-sil soil wheel` (the same soils, wheel and load), one panel per soil.
+T/(W r) against slip, the steady points of `kind: soil_bed` runs (the ADE's
+drive axis turning the wheel; soil_bed.json in each run folder) over the
+quasi-static curve of `ade-sil soil wheel` for the same soil, wheel and load,
+one panel per run.
 
-    sil/tools/soil_bed_plot.py BED_BINARY ADE_SIL OUT.png
+    sil/tools/soil_bed_plot.py ADE_SIL OUT.png RUN_DIR...
 """
 import json
-import re
+import os
 import subprocess
 import sys
 
@@ -16,57 +17,55 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-RADIUS_M, WIDTH_M, LOAD_N = 0.1425, 0.12, 185.0  # as in tests/plant/test_soil_bed.c
-LINE = re.compile(r"# bed (\S+) s ([\d.]+): slip ([\d.]+) DP (-?[\d.]+) \(qs -?[\d.]+\) N, "
-                  r"T (-?[\d.]+) \(qs -?[\d.]+\) N m")
 
-
-def bed_points(binary):
-    out = subprocess.run([binary], capture_output=True, text=True, check=False).stdout
-    pts = {}
-    for m in LINE.finditer(out):
-        pts.setdefault(m.group(1), []).append((float(m.group(3)), float(m.group(4)), float(m.group(5))))
-    return pts
-
-
-def quasi_static(ade_sil, soil, slips):
+def quasi_static(ade_sil, bed, slips):
     curve = []
     for s in slips:
-        out = subprocess.run([ade_sil, "soil", "wheel", "--radius-m", str(RADIUS_M), "--width-m", str(WIDTH_M),
-                              "--load-n", str(LOAD_N), "--slip", "%.3f" % s, "--soil", soil],
+        out = subprocess.run([ade_sil, "soil", "wheel", "--radius-m", repr(bed["wheel_radius_m"]),
+                              "--width-m", repr(bed["wheel_width_m"]), "--load-n", repr(bed["load_n"]),
+                              "--slip", "%.3f" % s, "--soil", bed["soil"]],
                              capture_output=True, text=True, check=True).stdout
         r = json.loads(out)
         curve.append((s, r["drawbar_pull_n"], r["torque_nm"]))
     return curve
 
 
+def panel(ax, ade_sil, bed):
+    w, r = bed["load_n"], bed["wheel_radius_m"]
+    qs = quasi_static(ade_sil, bed, [0.02 + 0.02 * i for i in range(32)])
+    pts = bed["points"]
+    ax.plot([c[0] for c in qs], [c[1] / w for c in qs], "-", color="C0", label="DP/W quasi-static")
+    ax.plot([c[0] for c in qs], [c[2] / (w * r) for c in qs], "-", color="C1", label="T/(W r) quasi-static")
+    ax.plot([p["slip"] for p in pts], [p["drawbar_pull_n"] / w for p in pts], "o", color="C0",
+            label="DP/W test bed (ADE drive axis, 1 ms)")
+    ax.plot([p["slip"] for p in pts], [p["torque_nm"] / (w * r) for p in pts], "s", color="C1",
+            label="T/(W r) test bed")
+    ax.axhline(0.0, color="0.7", lw=0.8)
+    ax.set_title("%s: r %.4g m, b %.3g m, W %.0f N, %.2g rad/s" % (bed["soil"], r, bed["wheel_width_m"], w,
+                                                                bed["wheel_rate_radps"]), fontsize=9)
+    ax.set_xlabel("slip")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7)
+
+
 def main(argv):
-    if len(argv) != 4:
+    if len(argv) < 4:
         sys.stderr.write(__doc__)
         return 2
-    pts = bed_points(argv[1])
-    if not pts:
-        sys.stderr.write("soil_bed_plot: no '# bed' lines from %s\n" % argv[1])
-        return 1
-    slips = [0.02 + 0.02 * i for i in range(48)]
-    fig, axes = plt.subplots(1, len(pts), figsize=(6 * len(pts), 4.5), squeeze=False)
-    for ax, soil in zip(axes[0], sorted(pts)):
-        qs = quasi_static(argv[2], soil, slips)
-        ax.plot([c[0] for c in qs], [c[1] / LOAD_N for c in qs], "-", color="C0", label="DP/W quasi-static")
-        ax.plot([c[0] for c in qs], [c[2] / (LOAD_N * RADIUS_M) for c in qs], "-", color="C1",
-                label="T/(W r) quasi-static")
-        ax.plot([p[0] for p in pts[soil]], [p[1] / LOAD_N for p in pts[soil]], "o", color="C0",
-                label="DP/W test bed (ODE, 1 ms)")
-        ax.plot([p[0] for p in pts[soil]], [p[2] / (LOAD_N * RADIUS_M) for p in pts[soil]], "s", color="C1",
-                label="T/(W r) test bed")
-        ax.axhline(0.0, color="0.7", lw=0.8)
-        ax.set_title("%s: r %.4g m, b %.3g m, W %.0f N" % (soil, RADIUS_M, WIDTH_M, LOAD_N))
-        ax.set_xlabel("slip")
-        ax.grid(True, alpha=0.3)
-        ax.legend(fontsize=8)
+    beds = []
+    for d in argv[3:]:
+        try:
+            with open(os.path.join(d, "soil_bed.json")) as fp:
+                beds.append(json.load(fp))
+        except (OSError, ValueError) as e:
+            sys.stderr.write("soil_bed_plot: %s: %s\n" % (d, e))
+            return 1
+    fig, axes = plt.subplots(1, len(beds), figsize=(6 * len(beds), 4.5), squeeze=False)
+    for ax, bed in zip(axes[0], beds):
+        panel(ax, argv[1], bed)
     fig.tight_layout()
-    fig.savefig(argv[3], dpi=110)
-    print("soil_bed_plot: wrote %s" % argv[3])
+    fig.savefig(argv[2], dpi=110)
+    print("soil_bed_plot: wrote %s" % argv[2])
     return 0
 
 
