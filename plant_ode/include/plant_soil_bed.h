@@ -47,16 +47,16 @@ typedef struct {
 /* What the rig measured in the last step (SI units, signs of a driving wheel). */
 typedef struct {
     double time_s;
-    double wheel_angle_rad;    /* unwrapped, since create */
-    double wheel_rate_radps;   /* w */
-    double carriage_mps;       /* the sled's speed */
-    double current_a;          /* signed, as the driver delivered it */
-    double motor_torque_nm;    /* joint side, what the motor gave the wheel */
-    double drawbar_pull_n;     /* from the sled's motor force */
-    double sinkage_m;          /* from the wheel centre's height */
-    double slip;               /* as the soil contact evaluated it */
-    double soil_torque_nm;     /* resisting torque the contact applied */
-    double soil_normal_n;      /* normal force the contact applied */
+    double wheel_angle_rad;  /* unwrapped, since create */
+    double wheel_rate_radps; /* w */
+    double carriage_mps;     /* the sled's speed */
+    double current_a;        /* signed, as the driver delivered it */
+    double motor_torque_nm;  /* joint side, what the motor gave the wheel */
+    double drawbar_pull_n;   /* from the sled's motor force */
+    double sinkage_m;        /* from the wheel centre's height */
+    double slip;             /* as the soil contact evaluated it */
+    double soil_torque_nm;   /* resisting torque the contact applied */
+    double soil_normal_n;    /* normal force the contact applied */
 } plant_soil_bed_state_t;
 
 /* The readings of the wheel's drive axis, as the rover plant quantises them (plant_sensors.h). */

@@ -196,7 +196,8 @@ void plant_soil_bed_sensors(const plant_soil_bed_t *b, plant_soil_bed_sensors_t 
 {
     const rover_actuator_t *a = &b->cfg.drive;
     const double rate = dBodyGetAngularVel(b->wheel)[1];
-    out->encoder_counts = plant_sensor_encoder_counts(a->gear_ratio * b->angle_rad, b->cfg.encoder_counts_per_rev);
+    out->encoder_counts =
+        plant_sensor_encoder_counts(a->gear_ratio * b->angle_rad, b->cfg.encoder_counts_per_rev);
     out->current_ma = plant_sensor_sat_i16(1000.0 * b->current_a);
     out->voltage_mv = plant_sensor_sat_i16(1000.0 * plant_sensor_drive_voltage_v(a, b->current_a, rate));
     out->temperature_dc = plant_sensor_sat_i16(10.0 * BED_TEMPERATURE_C);

@@ -29,7 +29,7 @@
 #define BED_POT_MID    2048U /* steering pots mid-scale: the steering axes stay disabled */
 /* The command is sent from this time on, after NODE_CMD ENABLE has been applied. */
 #define BED_CMD_START_S 0.1
-#define BED_SCRIPT_MAX  (64U * 1024U)
+#define BED_SCRIPT_MAX  ((size_t)64U * 1024U)
 
 /* One slip's run: the nodes on the flight bus and the bed. */
 typedef struct {
@@ -197,8 +197,8 @@ typedef struct {
 static void record(FILE *csv, double slip_set, const plant_soil_bed_state_t *s)
 {
     fprintf(csv, "%.3f,%.3f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", slip_set, s->time_s,
-            s->wheel_rate_radps, s->carriage_mps, s->slip, s->drawbar_pull_n, s->motor_torque_nm, s->sinkage_m,
-            s->current_a, s->soil_normal_n);
+            s->wheel_rate_radps, s->carriage_mps, s->slip, s->drawbar_pull_n, s->motor_torque_nm,
+            s->sinkage_m, s->current_a, s->soil_normal_n);
 }
 
 static void accumulate(bed_sums_t *a, const plant_soil_bed_state_t *s)

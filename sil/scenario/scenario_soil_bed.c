@@ -99,7 +99,8 @@ static int parse_numbers(const ydoc_t *doc, const ydoc_node_t *root, soil_bed_sc
     sc->record_period_ms = (uint32_t)rec;
     sc->check = rc == 0 && ydoc_find(root, "tolerance_percent") != NULL;
     if (sc->check) {
-        rc = ydoc_get_double(doc, root, "tolerance_percent", 1e-6, 100.0, &sc->tolerance_percent, err, errlen);
+        rc =
+            ydoc_get_double(doc, root, "tolerance_percent", 1e-6, 100.0, &sc->tolerance_percent, err, errlen);
     }
     return rc;
 }
@@ -107,9 +108,17 @@ static int parse_numbers(const ydoc_t *doc, const ydoc_node_t *root, soil_bed_sc
 static int parse_root(const ydoc_t *doc, const ydoc_node_t *root, soil_bed_scenario_t *sc, char *err,
                       size_t errlen)
 {
-    static const char *const keys[] = { "name",      "description", "kind",     "rover",
-                                        "soil",      "load_n",      "slips",    "wheel_rate_radps",
-                                        "settle_s",  "average_s",   "record_period_ms",
+    static const char *const keys[] = { "name",
+                                        "description",
+                                        "kind",
+                                        "rover",
+                                        "soil",
+                                        "load_n",
+                                        "slips",
+                                        "wheel_rate_radps",
+                                        "settle_s",
+                                        "average_s",
+                                        "record_period_ms",
                                         "tolerance_percent" };
     static const char *const kinds[] = { KIND_SOIL_BED };
     size_t kind = 0U;

@@ -48,8 +48,8 @@ static void good_file_loads_with_defaults(void **state)
     (void)state;
     soil_bed_scenario_t *sc = new_sc();
     char err[1024] = "";
-    assert_int_equal(load("soil: dry_sand_lll\nload_n: 185\nwheel_rate_radps: 1\nslips: [0.05, 0.6]\n", sc, err,
-                          sizeof err),
+    assert_int_equal(load("soil: dry_sand_lll\nload_n: 185\nwheel_rate_radps: 1\nslips: [0.05, 0.6]\n", sc,
+                          err, sizeof err),
                      0);
     assert_true(soil_bed_scenario_is(TMP));
     assert_string_equal(sc->soil.name, "dry_sand_lll");
@@ -66,11 +66,12 @@ static void explicit_soil_and_tolerance(void **state)
     (void)state;
     soil_bed_scenario_t *sc = new_sc();
     char err[1024] = "";
-    assert_int_equal(load("soil: {n: 1.0, kc_n_per_m_n1: 1400, kphi_n_per_m_n2: 820000, c_pa: 170, phi_deg: 35, "
-                          "k_m: 0.018}\nload_n: 100\nwheel_rate_radps: 0.5\nslips: [0.3]\n"
-                          "tolerance_percent: 3\nsettle_s: 2\naverage_s: 0.5\n",
-                          sc, err, sizeof err),
-                     0);
+    assert_int_equal(
+        load("soil: {n: 1.0, kc_n_per_m_n1: 1400, kphi_n_per_m_n2: 820000, c_pa: 170, phi_deg: 35, "
+             "k_m: 0.018}\nload_n: 100\nwheel_rate_radps: 0.5\nslips: [0.3]\n"
+             "tolerance_percent: 3\nsettle_s: 2\naverage_s: 0.5\n",
+             sc, err, sizeof err),
+        0);
     assert_string_equal(sc->soil.name, "explicit");
     assert_true(sc->check && sc->tolerance_percent == 3.0);
     assert_true(sc->settle_s == 2.0 && sc->average_s == 0.5);
@@ -111,9 +112,10 @@ static void bad_values_are_refused_with_position_and_range(void **state)
     refused("soil: dry_sand_lll\nload_n: -5\nwheel_rate_radps: 1\nslips: [0.1]\n", TMP ":5:", "load_n");
     refused("soil: dry_sand_lll\nload_n: 185\nwheel_rate_radps: 4\nslips: [0.1]\n", TMP ":6:", "3.2");
     refused("soil: wet_mud\nload_n: 185\nwheel_rate_radps: 1\nslips: [0.1]\n", TMP ":4:", "wet_mud");
-    refused("soil: {n: 1.1, kc_n_per_m_n1: 990, kphi_n_per_m_n2: 1528430, c_pa: 1040, phi_deg: 95, k_m: 0.025}\n"
-            "load_n: 185\nwheel_rate_radps: 1\nslips: [0.1]\n",
-            TMP ":4:", "phi_deg");
+    refused(
+        "soil: {n: 1.1, kc_n_per_m_n1: 990, kphi_n_per_m_n2: 1528430, c_pa: 1040, phi_deg: 95, k_m: 0.025}\n"
+        "load_n: 185\nwheel_rate_radps: 1\nslips: [0.1]\n",
+        TMP ":4:", "phi_deg");
     snprintf(rest, sizeof rest, "%sslips: [0.1]\nslip: 0.2\n", ok);
     refused(rest, TMP ":8:", "slip");
     refused("load_n: 185\nwheel_rate_radps: 1\nslips: [0.1]\n", TMP ":", "soil");
