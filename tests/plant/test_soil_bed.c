@@ -15,7 +15,9 @@
  * force, so it is exactly W whatever the masses. Measured as on the rig: DP
  * from the force the sled's motor needs to hold the speed, T from the torque
  * the hinge motor gives the wheel, sinkage from the wheel centre's height.
- * (The bed drives the wheel with a joint motor, not the ADE drive axis.)
+ * The bed drives the wheel with an ideal joint motor: it checks the contact
+ * alone. The same bed with the ADE's drive axis turning the wheel through the
+ * motor model is the soil_bed scenario kind (sil/harness/soil_bed_run.h).
  */
 #include <math.h>
 #include <setjmp.h>
