@@ -267,8 +267,8 @@ static void steady_point(const soil_bed_scenario_t *sc, double slip_set, const b
     p->sinkage_err_pct = 100.0 * (p->sinkage_m - qs.sinkage_m) / qs.sinkage_m;
 }
 
-static int run_slip(const soil_bed_scenario_t *sc, double slip_set, FILE *csv, soil_bed_point_t *p, char *err,
-                    size_t errlen)
+static int run_slip(const soil_bed_scenario_t *sc, double slip_set, FILE *csv, soil_bed_result_t *res,
+                    soil_bed_point_t *p, char *err, size_t errlen)
 {
     bed_link_t l;
     const double duration_s = sc->settle_s + sc->average_s;
@@ -279,6 +279,10 @@ static int run_slip(const soil_bed_scenario_t *sc, double slip_set, FILE *csv, s
         snprintf(err, errlen, "%s: soil bed at slip %.3f: the bed failed (a non-finite state)", sc->path,
                  slip_set);
         rc = -1;
+    }
+    if (rc == 0) {
+        res->flight_load_percent =
+            sil_bus_load_percent(l.bus, (uint64_t)llround(duration_s * 1e3) * BED_TICK_NS);
     }
     link_close(&l);
     if (rc == 0) {
@@ -368,7 +372,7 @@ int soil_bed_run(const soil_bed_scenario_t *sc, const char *out_dir, soil_bed_re
     int rc = open_csv(out_dir, &csv, err, errlen);
     res->pass = true;
     for (size_t i = 0U; rc == 0 && i < sc->n_slips; i++) {
-        rc = run_slip(sc, sc->slips[i], csv, &res->pt[i], err, errlen);
+        rc = run_slip(sc, sc->slips[i], csv, res, &res->pt[i], err, errlen);
         if (rc == 0) {
             res->n++;
             res->worst_pct = fmax(res->worst_pct, point_worst(&res->pt[i]));
@@ -428,6 +432,7 @@ harness_status_t soil_bed_harness_run(const char *path, const harness_options_t 
         res->sim_s = r->sim_s;
         res->wall_s = r->wall_s;
         res->rtf = r->wall_s > 0.0 ? r->sim_s / r->wall_s : 0.0;
+        res->flight_load_percent = r->flight_load_percent;
         res->status = r->pass ? HARNESS_PASS : HARNESS_FAIL;
     } else {
         res->status = HARNESS_ERROR;

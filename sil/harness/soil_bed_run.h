@@ -43,6 +43,7 @@ typedef struct {
     double worst_pct; /* largest |error| of the three over all slips */
     bool pass;        /* no tolerance, or every error within it */
     double sim_s, wall_s;
+    double flight_load_percent; /* the flight bus's load over the last slip's run */
 } soil_bed_result_t;
 
 /* 0, or -1 with one line in err (bed, bus or OBC set-up, output files). */
