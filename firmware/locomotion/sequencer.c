@@ -463,13 +463,42 @@ static void check_faults(loco_seq_t *seq, step_ctx_t *ctx)
     }
 }
 
+/* The slip monitor judges MOVE only (sequencer.h, traction-loss rule): it
+ * integrates the wheels there, takes the step's VO sample, and latches FDIR
+ * when it fires; in any other state its window is cleared. */
+static void check_traction(loco_seq_t *seq, step_ctx_t *ctx, const loco_twist_t *meas, float dt_s)
+{
+    const bool sample = seq->vo_has_pending;
+    seq->vo_has_pending = false;
+    if ((seq->state != LOCO_SEQ_MOVE) || ctx->changed) {
+        loco_slip_reset(&seq->slip);
+    } else {
+        if (ctx->tm_ok) {
+            (void)loco_slip_odometry(&seq->slip, meas, dt_s);
+        }
+        bool fired = false;
+        if (sample &&
+            (loco_slip_vo(&seq->slip, &seq->vo_pending, is_point_turn(seq->active.kind), &fired) != LOCO_OK)) {
+            seq->vo_rejected++;
+        }
+        if (fired) {
+            seq->fdir_mask = 0U;
+            if (seq->fdir_entries < UINT32_MAX) {
+                seq->fdir_entries++;
+            }
+            seq->has_pending = false;
+            seq_set_state(seq, ctx, LOCO_SEQ_FDIR, LOCO_REASON_TRACTION_LOSS);
+        }
+    }
+}
+
 /* ---------------------------------------------------------------------- API */
 
 static bool seq_config_ok(const loco_seq_config_t *c)
 {
     const float v[4] = { c->steer_tolerance_rad, c->max_accel_mps2, c->max_yaw_accel_radps2,
                          c->max_heading_rate_radps };
-    bool ok = c->bad_telemetry_limit >= 1U;
+    bool ok = (c->bad_telemetry_limit >= 1U) && (loco_slip_config_check(&c->slip) == LOCO_OK);
     for (uint32_t i = 0U; i < 4U; i++) {
         if (!isfinite(v[i]) || !(v[i] > 0.0f)) {
             ok = false;
@@ -499,6 +528,7 @@ loco_status_t loco_seq_init(loco_seq_t *seq, const loco_rover_t *rover, const lo
     seq->active.kind = LOCO_MAN_STOP;
     seq->pending.kind = LOCO_MAN_STOP;
     seq->request_status = LOCO_OK;
+    (void)loco_slip_init(&seq->slip, &cfg->slip); /* checked by seq_config_ok */
     command_rest(seq);
     return LOCO_OK;
 }
@@ -522,6 +552,8 @@ static void seq_fill_output(const loco_seq_t *seq, const step_ctx_t *ctx, const 
     out->bad_telemetry_steps = seq->bad_telemetry_steps;
     out->fdir_mask = (seq->state == LOCO_SEQ_FDIR) ? seq->fdir_mask : 0U;
     out->fdir_entries = seq->fdir_entries;
+    out->slip_valid = seq->slip.has_estimate;
+    out->slip_estimate = seq->slip.has_estimate ? seq->slip.slip : 0.0f;
 }
 
 loco_status_t loco_seq_step(loco_seq_t *seq, float dt_s, const loco_request_t *request,
@@ -558,6 +590,7 @@ loco_status_t loco_seq_step(loco_seq_t *seq, float dt_s, const loco_request_t *r
     }
 
     check_faults(seq, &ctx);
+    check_traction(seq, &ctx, &meas, dt_s);
     if ((request != NULL) && (request->id != 0U) && (request->id != seq->last_request_id)) {
         seq->last_request_id = request->id;
         handle_request(seq, &ctx, &request->manoeuvre);
@@ -577,6 +610,17 @@ loco_status_t loco_seq_report_faults(loco_seq_t *seq, uint32_t faulty_wheels)
     }
     seq->fault_mask = faulty_wheels;
     return LOCO_OK;
+}
+
+loco_status_t loco_seq_report_vo(loco_seq_t *seq, const loco_vo_sample_t *sample)
+{
+    loco_status_t st = LOCO_ERR_NULL;
+    if ((seq != NULL) && (sample != NULL)) {
+        seq->vo_pending = *sample;
+        seq->vo_has_pending = true;
+        st = LOCO_OK;
+    }
+    return st;
 }
 
 const char *loco_seq_state_name(loco_seq_state_t state)
@@ -661,6 +705,9 @@ const char *loco_seq_reason_name(loco_seq_reason_t reason)
         break;
     case LOCO_REASON_FDIR_CLEARED:
         name = "fdir_cleared";
+        break;
+    case LOCO_REASON_TRACTION_LOSS:
+        name = "traction_loss";
         break;
     default:
         break;

@@ -42,6 +42,16 @@
  * REALIGN); a manoeuvre request in FDIR, or a STOP while a wheel is still
  * faulty, is rejected (request_status LOCO_ERR_FDIR_LATCHED) and counted.
  *
+ * Traction-loss rule (issue 16). With cfg.slip.enabled, the sequencer feeds
+ * its slip monitor (slip_monitor.h) in MOVE: every step the wheel-odometry
+ * twist, and each VO sample reported by loco_seq_report_vo. When the monitor
+ * fires (slip >= threshold for hold_s), MOVE latches FDIR with reason
+ * TRACTION_LOSS: rates 0 at once and the host's controlled stop of every axis,
+ * as for an axis fault (fdir_mask 0: no wheel is faulty). Out of MOVE the
+ * monitor is reset (it judges only driving at the commanded speed), so
+ * without VO samples, or disabled, it never acts. It is cleared as any FDIR:
+ * a STOP request (every wheel healthy) -> REALIGN.
+ *
  * Blending rule. A new request while in MOVE (or BRAKE) is *compatible*, and
  * is taken over without stopping (speed and heading re-targeted, the ramps
  * continue from the current values), when:
@@ -72,6 +82,7 @@
 
 #include "ik.h"
 #include "odometry.h"
+#include "slip_monitor.h"
 
 /** Longest accepted time step (s). */
 #define LOCO_SEQ_MAX_DT_S 1.0f
@@ -109,7 +120,8 @@ typedef enum {
     LOCO_REASON_TELEMETRY_LOST, /**< MOVE -> BRAKE: bad telemetry for bad_telemetry_limit steps */
     LOCO_REASON_INTERNAL_FAULT, /**< state found corrupted -> BRAKE */
     LOCO_REASON_AXIS_FAULT,     /**< any state -> FDIR: a wheel was reported faulty */
-    LOCO_REASON_FDIR_CLEARED    /**< FDIR -> REALIGN: STOP request with every wheel healthy */
+    LOCO_REASON_FDIR_CLEARED,   /**< FDIR -> REALIGN: STOP request with every wheel healthy */
+    LOCO_REASON_TRACTION_LOSS   /**< MOVE -> FDIR: the slip monitor fired (traction-loss rule) */
 } loco_seq_reason_t;
 
 /** Sequencer tuning (part of the rover configuration). */
@@ -119,6 +131,7 @@ typedef struct {
     float max_yaw_accel_radps2;   /**< > 0: point turn yaw rate ramp */
     float max_heading_rate_radps; /**< > 0: Ackermann heading ramp while moving (IVBB 0.1 deg/s) */
     uint16_t bad_telemetry_limit; /**< >= 1: consecutive bad telemetry steps before braking */
+    loco_slip_config_t slip;      /**< traction-loss monitor (all zero: disabled) */
 } loco_seq_config_t;
 
 /** A manoeuvre request; a new id (not 0) means a new command. */
@@ -149,6 +162,10 @@ typedef struct {
     uint32_t fault_mask;   /**< faulty wheels as last reported (bit = wheel) */
     uint32_t fdir_mask;    /**< faulty wheels that latched the present FDIR */
     uint32_t fdir_entries; /**< times FDIR was latched */
+    loco_slip_monitor_t slip;      /**< traction-loss monitor (slip_monitor.h) */
+    loco_vo_sample_t vo_pending;   /**< VO sample reported for the next step */
+    bool vo_has_pending;
+    uint32_t vo_rejected;          /**< VO samples the monitor refused */
 } loco_seq_t;
 
 /** Result of one step. */
@@ -169,6 +186,8 @@ typedef struct {
     uint32_t bad_telemetry_steps;      /**< total steps with bad telemetry */
     uint32_t fdir_mask;                /**< in FDIR: the faulty wheels that latched it (else 0) */
     uint32_t fdir_entries;             /**< times FDIR was latched */
+    bool slip_valid;                   /**< the slip monitor has a current estimate */
+    float slip_estimate;               /**< its latest estimate (0 when none) */
 } loco_seq_output_t;
 
 /**
@@ -203,6 +222,15 @@ loco_status_t loco_seq_step(loco_seq_t *seq, float dt_s, const loco_request_t *r
  *         nothing changes)
  */
 loco_status_t loco_seq_report_faults(loco_seq_t *seq, uint32_t faulty_wheels);
+
+/**
+ * Reports a visual-odometry pose sample (slip_monitor.h); the next
+ * loco_seq_step hands it to the slip monitor (traction-loss rule above). An
+ * event, not a level: report each sample once; a second report before the
+ * step replaces the first. Its values are checked by the monitor.
+ * @return LOCO_OK; LOCO_ERR_NULL
+ */
+loco_status_t loco_seq_report_vo(loco_seq_t *seq, const loco_vo_sample_t *sample);
 
 /** Name of a state for logs ("unknown" if out of range). */
 const char *loco_seq_state_name(loco_seq_state_t state);

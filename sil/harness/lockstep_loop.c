@@ -57,6 +57,7 @@ int run_one_tick(run_t *r, uint64_t k, bool *plant_failed, char *err, size_t err
         r->deadline_misses++;
         plant_io_bridges_off(&r->cmd, (~got) & PLANT_IO_SIDE_BITS);
     }
+    vo_sensor_tick(&r->vo, t, r->plant, r->w.obc);
     ops->obc_step(tp, t, horizon);
     if (step_plant(r, k, t, plant_failed, err, errlen) != 0) {
         return -1;

@@ -138,6 +138,8 @@ static int create_plant_and_obc(run_t *r, uint64_t seed, char *err, size_t errle
     }
     obc_emu_config_t oc;
     obc_emu_config_from_script(&oc, &sc->script);
+    oc.slip = &sc->slip;
+    vo_sensor_init(&r->vo, &sc->vo, seed);
     if (obc_emu_create(&r->w.obc, &sc->rover, &oc, &r->obc_port, perr, sizeof perr) != 0) {
         snprintf(err, errlen, "%s: OBC emulator: %s", sc->path, perr);
         return -1;

@@ -15,6 +15,7 @@
 #include "harness.h"
 #include "node_transport.h"
 #include "signals.h"
+#include "vo_sensor.h"
 
 #define HARNESS_TICK_NS 1000000ull
 
@@ -37,6 +38,7 @@ typedef struct {
     uint64_t ticks;
     char path[1024];
     ade_tm_watch_t tm; /* the ADEs' own ADE_STATUS / ADE_ERRORS (summary counters) */
+    vo_sensor_t vo;    /* the OBC's visual odometry (issue 16) */
 } run_t;
 
 /* out_dir/name, in r->path (valid until the next call). */

@@ -565,7 +565,10 @@ static void run_locomotion(obc_emu_t *e, uint64_t t_ns)
     e->last_seq_t_ns = t_ns;
     e->seq_stepped = true;
     if (e->out.state == LOCO_SEQ_FDIR) {
-        if (o.state_changed) {
+        if (o.state_changed && o.reason == LOCO_REASON_TRACTION_LOSS) {
+            add_event(e, t_ns, "obc", "fdir_stop", "controlled stop of every axis: traction loss (slip %.2f)",
+                      (double)e->seq.slip.slip);
+        } else if (o.state_changed) {
             add_event(e, t_ns, "obc", "fdir_stop", "controlled stop of every axis: faulty wheels 0x%02X",
                       (unsigned)o.fdir_mask);
         }
@@ -672,6 +675,10 @@ int obc_emu_create(obc_emu_t **out, const rover_model_t *rover, const obc_emu_co
         obc_emu_destroy(e);
         return -1;
     }
+    if (cfg->slip != NULL) {
+        e->loco.seq.slip = *cfg->slip; /* the scenario's slip_monitor: over the rover's defaults */
+    }
+    e->cfg.slip = NULL;
     const loco_status_t st = loco_seq_init(&e->seq, &e->loco.rover, &e->loco.seq);
     if (st != LOCO_OK) {
         snprintf(err, errlen, "obc_emu: sequencer rejected the rover: %s", loco_status_name(st));
@@ -696,6 +703,11 @@ int obc_emu_create(obc_emu_t **out, const rover_model_t *rover, const obc_emu_co
               loco_seq_reason_name(LOCO_REASON_POWER_ON));
     *out = e;
     return 0;
+}
+
+int obc_emu_vo_sample(obc_emu_t *emu, const loco_vo_sample_t *s)
+{
+    return loco_seq_report_vo(&emu->seq, s) == LOCO_OK ? 0 : -1;
 }
 
 void obc_emu_destroy(obc_emu_t *emu)

@@ -72,6 +72,7 @@ typedef struct {
     double duration_s;              /**< obc_emu_finished() after this */
     const obc_cmd_list_t *commands; /**< copied by obc_emu_create; may be NULL (none) */
     const char *source;             /**< script file name for event details; may be NULL */
+    const loco_slip_config_t *slip; /**< slip monitor tuning; NULL: the rover's defaults (rover_loco.h) */
 } obc_emu_config_t;
 
 /** Latest decoded TM_* of one axis. */
@@ -199,6 +200,10 @@ int obc_emu_write_events_csv(const obc_emu_t *emu, FILE *fp);
  *  any script entry, at the first step at or after c->at_ns. 0, or -1 when
  *  c->at_ns is before the last entry's or out of memory. */
 int obc_emu_append(obc_emu_t *emu, const obc_cmd_t *c);
+
+/** A visual-odometry pose sample for the sequencer's slip monitor (issue 16):
+ *  handed to the next sequencer step (loco_seq_report_vo). 0, or -1 (NULL). */
+int obc_emu_vo_sample(obc_emu_t *emu, const loco_vo_sample_t *s);
 
 /** ADE side (0 = L, 1 = R) and position (0 front, 1 middle, 2 rear) of a wheel (0..5). */
 uint8_t obc_wheel_side(uint32_t wheel);

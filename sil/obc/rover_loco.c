@@ -39,6 +39,16 @@ static void fill_limits(const rover_locomotion_t *l, float wheel_rate_radps, loc
     lim->max_wheel_rate_radps = wheel_rate_radps;
 }
 
+void rover_loco_slip_defaults(loco_slip_config_t *slip)
+{
+    slip->enabled = true;
+    slip->threshold = LOCO_SLIP_DEFAULT_THRESHOLD;
+    slip->hold_s = LOCO_SLIP_DEFAULT_HOLD_S;
+    slip->window_s = LOCO_SLIP_DEFAULT_WINDOW_S;
+    slip->min_distance_m = LOCO_SLIP_DEFAULT_MIN_DISTANCE_M;
+    slip->min_rotation_rad = LOCO_SLIP_DEFAULT_MIN_ROTATION_RAD;
+}
+
 int rover_loco_from_config(const rover_model_t *cfg, rover_loco_t *out, char *err, size_t errlen)
 {
     if (cfg == NULL || out == NULL) {
@@ -73,6 +83,7 @@ int rover_loco_from_config(const rover_model_t *cfg, rover_loco_t *out, char *er
     r.seq.max_yaw_accel_radps2 = (float)(l->speed_rate_limit_mps2 / farthest_wheel_m(cfg));
     r.seq.max_heading_rate_radps = deg_to_rad(l->heading_rate_limit_degps);
     r.seq.bad_telemetry_limit = (uint16_t)ROVER_LOCO_BAD_TM_STEPS;
+    rover_loco_slip_defaults(&r.seq.slip);
     /* loco_seq_init is the one authority on what a valid sequencer config is. */
     loco_seq_t probe;
     st = loco_seq_init(&probe, &r.rover, &r.seq);

@@ -27,7 +27,9 @@
  *   seq.max_yaw_accel_radps2 = speed_rate_limit_mps2 / distance of the
  *     farthest wheel from the rover origin, so a point turn ramps its wheels
  *     no faster than a straight drive does;
- *   seq.bad_telemetry_limit = ROVER_LOCO_BAD_TM_STEPS.
+ *   seq.bad_telemetry_limit = ROVER_LOCO_BAD_TM_STEPS;
+ *   seq.slip = the slip monitor on, at the defaults of slip_monitor.h
+ *     (rover_loco_slip_defaults; a scenario's slip_monitor: overrides them).
  *
  * Error contract: 0 on success; -1 and one line in err (naming the rover file
  * and the first problem) when the result fails loco_rover_validate or a
@@ -53,6 +55,9 @@ typedef struct {
     float wheel_rate_radps;   /**< DRV command RateLimit (= limits.max_wheel_rate_radps) */
     float wheel_accel_radps2; /**< DRV command AccelLimit */
 } rover_loco_t;
+
+/** The slip monitor's default tuning: on, LOCO_SLIP_DEFAULT_* (slip_monitor.h). */
+void rover_loco_slip_defaults(loco_slip_config_t *slip);
 
 /** Builds the locomotion view of cfg (see the mapping above). */
 int rover_loco_from_config(const rover_model_t *cfg, rover_loco_t *out, char *err, size_t errlen);

@@ -1,6 +1,7 @@
 /* scenario.c — SIL scenario loader; see scenario.h for the schema. */
 #include "scenario.h"
 #include "rover_fw_params.h"
+#include "rover_loco.h"
 #include "scenario_soil.h"
 
 #include <libgen.h>
@@ -222,14 +223,15 @@ static int parse_header(const ydoc_t *doc, const ydoc_node_t *root, scenario_t *
 {
     static const char *const keys[] = { "name",       "description", "rover",   "seed",
                                         "duration_s", "rates",       "terrain", "start",
-                                        "locomotion", "commands",    "expect",  "faults" };
+                                        "locomotion", "commands",    "expect",  "faults",
+                                        "visual_odometry", "slip_monitor" };
     int rc = 0;
     if (ydoc_kind(root) != YDOC_MAPPING) {
         rc = ydoc_error(doc, root, false, YDOC_ETYPE, err, errlen,
                         "a scenario must be a mapping (name, rover, duration_s, commands, ...)");
     }
     if (rc == 0) {
-        rc = ydoc_check_keys(doc, root, keys, 12, err, errlen);
+        rc = ydoc_check_keys(doc, root, keys, sizeof keys / sizeof keys[0], err, errlen);
     }
     if (rc == 0) {
         rc = ydoc_opt_bool(doc, root, "locomotion", true, locomotion, err, errlen);
@@ -290,6 +292,14 @@ static int parse_sections(const ydoc_t *doc, const ydoc_node_t *root, const char
     }
     if (rc == 0 && (n = ydoc_find(root, "faults")) != NULL) {
         rc = fi_parse(doc, n, sc->duration_s, &sc->faults, err, errlen);
+    }
+    scenario_vo_defaults(&sc->vo);
+    rover_loco_slip_defaults(&sc->slip);
+    if (rc == 0 && (n = ydoc_find(root, "visual_odometry")) != NULL) {
+        rc = scenario_parse_vo(doc, n, &sc->vo, err, errlen);
+    }
+    if (rc == 0 && (n = ydoc_find(root, "slip_monitor")) != NULL) {
+        rc = scenario_parse_slip(doc, n, &sc->slip, err, errlen);
     }
     return rc;
 }

@@ -42,6 +42,8 @@
  *                                   param_writes at t = 0 (rover_fw_params.h)
  *   faults: [...]                   optional: bus faults (fault_inject.h)
  *   expect: [...]                   optional list of expectations (expect.h)
+ *   visual_odometry: {...}          optional: the OBC's VO sensor (scenario_vo.h)
+ *   slip_monitor: {...}             optional: the sequencer's slip monitor (scenario_vo.h)
  *
  * Error contract: scenario_load returns 0 or a negative YDOC_E... code
  * with one line "file:line:column: message" in err.
@@ -57,6 +59,7 @@
 #include "obc_script.h"
 #include "plant.h"
 #include "rover_load.h"
+#include "scenario_vo.h"
 
 #define SCENARIO_TEXT_MAX 512
 /* rates.plant_step_ms when a scenario does not give it (ODE step, ms): the one
@@ -83,6 +86,8 @@ typedef struct {
     size_t fw_param_cmds; /* the first commands: the rover file's firmware overrides (rover_fw_params.h) */
     expect_list_t expect;
     fi_list_t faults;
+    scenario_vo_t vo;        /* visual_odometry: (scenario_vo.h; issue 16) */
+    loco_slip_config_t slip; /* slip_monitor: over the rover's defaults (rover_loco.h) */
 } scenario_t;
 
 /* Loads and validates path into *sc (heap-owned parts freed by scenario_free). */

@@ -894,7 +894,7 @@ static void test_state_and_reason_names_cover_every_value(void **state)
     for (int s = LOCO_SEQ_INIT; s <= LOCO_SEQ_FDIR; s++) {
         assert_string_not_equal(loco_seq_state_name((loco_seq_state_t)s), "unknown");
     }
-    for (int s = LOCO_REASON_NONE; s <= LOCO_REASON_FDIR_CLEARED; s++) {
+    for (int s = LOCO_REASON_NONE; s <= LOCO_REASON_TRACTION_LOSS; s++) {
         assert_string_not_equal(loco_seq_reason_name((loco_seq_reason_t)s), "unknown");
     }
     assert_string_equal(loco_seq_state_name(LOCO_SEQ_MOVE), "move");
@@ -1014,6 +1014,85 @@ static void test_fault_report_rejects_bits_beyond_the_wheels(void **state)
     assert_int_not_equal(r.out.state, LOCO_SEQ_FDIR);
 }
 
+
+/* ---------------------------------------------------------- traction loss */
+
+/* Drives straight with the slip monitor on; VO at 1 Hz reports the pose the
+ * rover would reach at slip `slip` (none when vo is 0). Returns the step at
+ * which FDIR was entered (-1: never within n steps). */
+static int drive_with_vo(rig_t *r, double slip, int vo, int n)
+{
+    r->cfg.slip.enabled = true;
+    r->cfg.slip.threshold = 0.6f;
+    r->cfg.slip.hold_s = 3.0f;
+    r->cfg.slip.window_s = 4.0f;
+    r->cfg.slip.min_distance_m = 0.02f;
+    r->cfg.slip.min_rotation_rad = 0.02f;
+    assert_int_equal(loco_seq_init(&r->seq, &r->rover, &r->cfg), LOCO_OK);
+    rig_to_stop(r);
+    const loco_manoeuvre_t m = { .kind = LOCO_MAN_STRAIGHT, .speed_mps = 0.05f };
+    send(r, m);
+    double x_vo = 0.0, t = 0.0;
+    for (int k = 0; k < n; k++) {
+        if (vo && k % 50 == 0) {
+            const loco_vo_sample_t s = { (float)t, (float)x_vo, 0.0f, 0.0f };
+            assert_int_equal(loco_seq_report_vo(&r->seq, &s), LOCO_OK);
+        }
+        rig_step(r);
+        t += DT_S;
+        x_vo += (double)r->meas.rate_radps[LOCO_WHEEL_FL] * r->rover.geometry.wheel_radius_m * (1.0 - slip) * DT_S;
+        if (r->out.state == LOCO_SEQ_FDIR) {
+            return k;
+        }
+    }
+    return -1;
+}
+
+static void test_traction_loss_latches_fdir_with_rates_zero(void **state)
+{
+    (void)state;
+    rig_t r;
+    rig_init(&r);
+    assert_true(drive_with_vo(&r, 0.95, 1, 3000) > 0);
+    assert_int_equal(r.out.reason, LOCO_REASON_TRACTION_LOSS);
+    assert_string_equal(loco_seq_reason_name(LOCO_REASON_TRACTION_LOSS), "traction_loss");
+    assert_int_equal(r.out.fdir_mask, 0U); /* no wheel is faulty */
+    assert_int_equal(r.out.fdir_entries, 1U);
+    assert_false(any_rate(&r.out.cmd));
+    /* latched, then cleared by a STOP as any FDIR */
+    run_steps(&r, 100);
+    assert_int_equal(r.out.state, LOCO_SEQ_FDIR);
+    const loco_manoeuvre_t stop = { .kind = LOCO_MAN_STOP };
+    send(&r, stop);
+    rig_step(&r);
+    assert_int_equal(r.out.state, LOCO_SEQ_REALIGN);
+    assert_int_equal(r.out.reason, LOCO_REASON_FDIR_CLEARED);
+    assert_false(r.out.slip_valid); /* the monitor restarted out of MOVE */
+}
+
+static void test_traction_monitor_is_silent_on_grip_and_without_vo(void **state)
+{
+    (void)state;
+    rig_t r;
+    rig_init(&r);
+    assert_int_equal(drive_with_vo(&r, 0.2, 1, 3000), -1);
+    assert_int_equal(r.out.state, LOCO_SEQ_MOVE);
+    assert_true(r.out.slip_valid);
+    assert_near(r.out.slip_estimate, 0.2, 0.05);
+    rig_init(&r);
+    assert_int_equal(drive_with_vo(&r, 1.0, 0, 3000), -1);
+    assert_false(r.out.slip_valid);
+    assert_int_equal(loco_seq_report_vo(NULL, NULL), LOCO_ERR_NULL);
+    /* a bad VO sample is counted, not used */
+    const loco_vo_sample_t bad = { NAN, 0.0f, 0.0f, 0.0f };
+    assert_int_equal(loco_seq_report_vo(&r.seq, &bad), LOCO_OK);
+    rig_step(&r);
+    assert_int_equal(r.seq.vo_rejected, 1U);
+    /* an enabled monitor with a bad value is a bad sequencer config */
+    r.cfg.slip.window_s = -1.0f;
+    assert_int_equal(loco_seq_init(&r.seq, &r.rover, &r.cfg), LOCO_ERR_BAD_CONFIG);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1041,6 +1120,8 @@ int main(void)
         cmocka_unit_test(test_a_faulty_wheel_latches_fdir_stop_with_steering_held),
         cmocka_unit_test(test_fdir_latches_from_every_state_and_drops_a_waiting_manoeuvre),
         cmocka_unit_test(test_fault_report_rejects_bits_beyond_the_wheels),
+        cmocka_unit_test(test_traction_loss_latches_fdir_with_rates_zero),
+        cmocka_unit_test(test_traction_monitor_is_silent_on_grip_and_without_vo),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
