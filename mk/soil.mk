@@ -1,9 +1,10 @@
 # mk/soil.mk — deformable soil in the plant (issue 16).
 #
 #   make test-soil   the self-checking soil scenarios (sil/scenarios/soil/*
-#                    that have expectations): IVBB M4 on dry sand and the
-#                    ExoMars traction loss on a 10 degree slope; part of
-#                    `make test` (about 4 s of CPU). The single-wheel test bed
+#                    that have expectations): IVBB M4 on dry sand, the
+#                    ExoMars traction loss on a 10 degree slope (the slip
+#                    monitor stops it) and the 2 and 3 degree climbs (it must
+#                    not); part of `make test`. The single-wheel test bed
 #                    (tests/plant/test_soil_bed.c) runs in make test-plant.
 #   make soil-bed-plot  the test bed's DP/W and T/(W r) against slip over the
 #                    quasi-static curve -> build/soil-bed.png (sil/tools/soil_bed_plot.py)
@@ -13,6 +14,11 @@
 
 SOIL_TEST_SCENARIOS := sil/scenarios/soil/ivbb_m4_dry_sand.yaml \
                        sil/scenarios/soil/exomars_traction_loss_dry_sand.yaml
+
+# traction: the slip monitor's false-alarm checks (slow climbs at slip 0.55
+# and 0.66 that must not trip it; the traction-loss run above must).
+SOIL_TEST_SCENARIOS += sil/scenarios/soil/exomars_climb_2deg_dry_sand.yaml \
+                       sil/scenarios/soil/exomars_climb_3deg_dry_sand.yaml
 
 .PHONY: test-soil soil-runs soil-bed-plot
 test-soil: $(ADE_SIL_BIN)

@@ -13,9 +13,21 @@
 #define SLIP_MIN_ESTIMATE (-2.0f)
 #define SLIP_MAX_ESTIMATE 2.0f
 
-static bool in_range(float v, float lo, float hi)
+/* v into *dst when it is finite and within [lo, hi], else lo; true when it
+ * was. Written with nested ifs so that the value stored is the one the
+ * comparisons bounded (make prove: every stored value is then in range). */
+static bool take(float v, float lo, float hi, float *dst)
 {
-    return isfinite(v) && (v >= lo) && (v <= hi);
+    bool ok = false;
+    float r = lo;
+    if (isfinite(v)) {
+        if ((v >= lo) && (v <= hi)) {
+            r = v;
+            ok = true;
+        }
+    }
+    *dst = r;
+    return ok;
 }
 
 /* An angle difference of two values in [-pi, pi], folded into [-pi, pi]. */
@@ -32,18 +44,27 @@ static float wrap_diff(float a_rad, float b_rad)
     return d;
 }
 
+/* Copies in into out, each value bounded to its range; true when every
+ * value was within it. out is in range whatever in holds. */
+static bool slip_cfg_copy(const loco_slip_config_t *in, loco_slip_config_t *out)
+{
+    bool ok = take(in->threshold, 1.0e-3f, SLIP_MAX_ESTIMATE, &out->threshold);
+    ok = take(in->hold_s, 0.0f, 60.0f, &out->hold_s) && ok;
+    ok = take(in->window_s, 1.0e-3f, 60.0f, &out->window_s) && ok;
+    ok = take(in->min_distance_m, 1.0e-4f, 10.0f, &out->min_distance_m) && ok;
+    ok = take(in->min_rotation_rad, 1.0e-4f, 3.0f, &out->min_rotation_rad) && ok;
+    out->enabled = in->enabled;
+    return ok;
+}
+
 loco_status_t loco_slip_config_check(const loco_slip_config_t *cfg)
 {
-    loco_status_t st = LOCO_OK;
-    if (cfg == NULL) {
-        st = LOCO_ERR_NULL;
-    } else if (cfg->enabled) {
-        const bool ok = in_range(cfg->threshold, 1.0e-3f, SLIP_MAX_ESTIMATE) && in_range(cfg->hold_s, 0.0f, 60.0f) &&
-                        in_range(cfg->window_s, 1.0e-3f, 60.0f) && in_range(cfg->min_distance_m, 1.0e-4f, 10.0f) &&
-                        in_range(cfg->min_rotation_rad, 1.0e-4f, 3.0f);
-        st = ok ? LOCO_OK : LOCO_ERR_BAD_CONFIG;
-    } else {
-        /* disabled: its values are never read */
+    loco_status_t st = LOCO_ERR_NULL;
+    if (cfg != NULL) {
+        loco_slip_config_t scratch;
+        const bool ok = slip_cfg_copy(cfg, &scratch);
+        /* disabled: its values are never used */
+        st = (ok || !cfg->enabled) ? LOCO_OK : LOCO_ERR_BAD_CONFIG;
     }
     return st;
 }
@@ -51,13 +72,15 @@ loco_status_t loco_slip_config_check(const loco_slip_config_t *cfg)
 loco_status_t loco_slip_init(loco_slip_monitor_t *m, const loco_slip_config_t *cfg)
 {
     loco_status_t st = LOCO_ERR_NULL;
-    if (m != NULL) {
-        st = loco_slip_config_check(cfg);
-    }
-    if (st == LOCO_OK) {
+    if ((m != NULL) && (cfg != NULL)) {
         const loco_slip_monitor_t zero = { 0 };
-        *m = zero;
-        m->cfg = *cfg;
+        loco_slip_config_t c;
+        const bool ok = slip_cfg_copy(cfg, &c);
+        st = (ok || !c.enabled) ? LOCO_OK : LOCO_ERR_BAD_CONFIG;
+        if (st == LOCO_OK) {
+            *m = zero;
+            m->cfg = c;
+        }
     }
     return st;
 }
@@ -75,34 +98,47 @@ void loco_slip_reset(loco_slip_monitor_t *m)
 loco_status_t loco_slip_odometry(loco_slip_monitor_t *m, const loco_twist_t *twist, float dt_s)
 {
     loco_status_t st = LOCO_OK;
+    float dt = 0.0f;
+    float vx = 0.0f;
+    float vy = 0.0f;
+    float w = 0.0f;
     if ((m == NULL) || (twist == NULL)) {
         st = LOCO_ERR_NULL;
-    } else if (!in_range(dt_s, 1.0e-6f, 1.0f)) {
+    } else if (!take(dt_s, 1.0e-6f, 1.0f, &dt)) {
         st = LOCO_ERR_BAD_DT;
-    } else if (!in_range(twist->vx_mps, -LOCO_SLIP_MAX_SPEED_MPS, LOCO_SLIP_MAX_SPEED_MPS) ||
-               !in_range(twist->vy_mps, -LOCO_SLIP_MAX_SPEED_MPS, LOCO_SLIP_MAX_SPEED_MPS) ||
-               !in_range(twist->yaw_rate_radps, -LOCO_SLIP_MAX_YAW_RATE_RADPS, LOCO_SLIP_MAX_YAW_RATE_RADPS)) {
-        st = LOCO_ERR_BAD_TELEMETRY;
     } else {
+        bool ok = take(twist->vx_mps, -LOCO_SLIP_MAX_SPEED_MPS, LOCO_SLIP_MAX_SPEED_MPS, &vx);
+        ok = take(twist->vy_mps, -LOCO_SLIP_MAX_SPEED_MPS, LOCO_SLIP_MAX_SPEED_MPS, &vy) && ok;
+        ok = take(twist->yaw_rate_radps, -LOCO_SLIP_MAX_YAW_RATE_RADPS, LOCO_SLIP_MAX_YAW_RATE_RADPS, &w) && ok;
+        st = ok ? LOCO_OK : LOCO_ERR_BAD_TELEMETRY;
+    }
+    if (st == LOCO_OK) {
         const float c = cosf(m->odo_yaw_rad);
         const float s = sinf(m->odo_yaw_rad);
-        m->odo_x_m += ((twist->vx_mps * c) - (twist->vy_mps * s)) * dt_s;
-        m->odo_y_m += ((twist->vx_mps * s) + (twist->vy_mps * c)) * dt_s;
-        m->odo_yaw_rad = wrap_diff(m->odo_yaw_rad + (twist->yaw_rate_radps * dt_s), 0.0f);
-        if ((fabsf(m->odo_x_m) > LOCO_SLIP_MAX_POS_M) || (fabsf(m->odo_y_m) > LOCO_SLIP_MAX_POS_M)) {
+        const float x = m->odo_x_m + (((vx * c) - (vy * s)) * dt);
+        const float y = m->odo_y_m + (((vx * s) + (vy * c)) * dt);
+        m->odo_yaw_rad = wrap_diff(m->odo_yaw_rad + (w * dt), 0.0f);
+        if ((x > LOCO_SLIP_MAX_POS_M) || (x < -LOCO_SLIP_MAX_POS_M) || (y > LOCO_SLIP_MAX_POS_M) ||
+            (y < -LOCO_SLIP_MAX_POS_M)) {
             loco_slip_reset(m); /* re-based: the window restarts at the origin */
+        } else {
+            m->odo_x_m = x;
+            m->odo_y_m = y;
         }
     }
     return st;
 }
 
-static bool vo_sample_ok(const loco_slip_monitor_t *m, const loco_vo_sample_t *s)
+/* s checked and bounded into *out; false when a value was out of range or
+ * the sample is not newer than the newest stored. */
+static bool vo_sample_take(const loco_slip_monitor_t *m, const loco_vo_sample_t *s, loco_vo_sample_t *out)
 {
-    bool ok = in_range(s->t_s, 0.0f, LOCO_SLIP_MAX_TIME_S) && in_range(s->x_m, -LOCO_SLIP_MAX_POS_M, LOCO_SLIP_MAX_POS_M) &&
-              in_range(s->y_m, -LOCO_SLIP_MAX_POS_M, LOCO_SLIP_MAX_POS_M) &&
-              in_range(s->yaw_rad, -SLIP_PI_RAD, SLIP_PI_RAD);
+    bool ok = take(s->t_s, 0.0f, LOCO_SLIP_MAX_TIME_S, &out->t_s);
+    ok = take(s->x_m, -LOCO_SLIP_MAX_POS_M, LOCO_SLIP_MAX_POS_M, &out->x_m) && ok;
+    ok = take(s->y_m, -LOCO_SLIP_MAX_POS_M, LOCO_SLIP_MAX_POS_M, &out->y_m) && ok;
+    ok = take(s->yaw_rad, -SLIP_PI_RAD, SLIP_PI_RAD, &out->yaw_rad) && ok;
     if (ok && (m->count > 0U)) {
-        ok = s->t_s > m->ring[m->head % LOCO_SLIP_RING].vo.t_s;
+        ok = out->t_s > m->ring[m->head % LOCO_SLIP_RING].vo.t_s;
     }
     return ok;
 }
@@ -137,10 +173,18 @@ static bool estimate(const loco_slip_monitor_t *m, const loco_slip_sample_t *o, 
     bool ok = false;
     float ratio = 0.0f;
     if (point_turn) {
-        const float rot_w_folded = wrap_diff(n->odo_yaw_rad, o->odo_yaw_rad);
-        if (fabsf(rot_w_folded) >= m->cfg.min_rotation_rad) {
-            ratio = wrap_diff(n->vo.yaw_rad, o->vo.yaw_rad) / rot_w_folded;
+        const float rot_w = wrap_diff(n->odo_yaw_rad, o->odo_yaw_rad);
+        const float rot_vo = wrap_diff(n->vo.yaw_rad, o->vo.yaw_rad);
+        const float lim = m->cfg.min_rotation_rad;
+        /* one branch per sign: each divisor is then bounded away from 0 */
+        if (rot_w >= lim) {
+            ratio = rot_vo / rot_w;
             ok = true;
+        } else if (rot_w <= -lim) {
+            ratio = rot_vo / rot_w;
+            ok = true;
+        } else {
+            /* the wheels turned too little */
         }
     } else {
         float wx = 0.0f;
@@ -202,11 +246,13 @@ loco_status_t loco_slip_vo(loco_slip_monitor_t *m, const loco_vo_sample_t *s, bo
         st = LOCO_ERR_NULL;
     } else if (!m->cfg.enabled) {
         *fired = false;
-    } else if (!vo_sample_ok(m, s)) {
-        *fired = m->fired;
-        st = LOCO_ERR_BAD_TELEMETRY;
     } else {
-        store_and_estimate(m, s, point_turn);
+        loco_vo_sample_t v = { 0.0f, 0.0f, 0.0f, 0.0f };
+        if (vo_sample_take(m, s, &v)) {
+            store_and_estimate(m, &v, point_turn);
+        } else {
+            st = LOCO_ERR_BAD_TELEMETRY;
+        }
         *fired = m->fired;
     }
     return st;

@@ -59,10 +59,13 @@
 #define LOCO_SLIP_MAX_TIME_S 1.0e6f
 
 /* Defaults (rover_loco.c fills them; docs/design.md "Slip monitor" says why):
- * slip 0.6 held for 3 s over a 4 s window: a rover on the dry sand of the
- * soil scenarios drives at slip 0.1-0.3 on 0-5 deg slopes, and VO noise of
- * 5 mm per sample gives ~0.06 of slip noise at 3 cm/s over 4 s. */
-#define LOCO_SLIP_DEFAULT_THRESHOLD     0.6f
+ * slip 0.8 held for 3 s over a 4 s window. On the soft dry sand of the soil
+ * scenarios a rover that still makes progress drives at slip 0.39 (ExoMars,
+ * flat) to 0.73 (IVBB, flat) and 0.46-0.66 on 1-3 deg climbs; at 0.85 (4 deg)
+ * it barely advances and from 5 deg on it slides back (slip 0.99). VO noise
+ * of 5 mm per sample adds ~0.06 of slip noise at 3 cm/s over 4 s; the 3 s
+ * hold (four 1 Hz estimates in a row) keeps a single noisy one from firing. */
+#define LOCO_SLIP_DEFAULT_THRESHOLD     0.8f
 #define LOCO_SLIP_DEFAULT_HOLD_S        3.0f
 #define LOCO_SLIP_DEFAULT_WINDOW_S      4.0f
 #define LOCO_SLIP_DEFAULT_MIN_DISTANCE_M 0.02f

@@ -48,6 +48,7 @@ void run_record(run_t *r, double t_s)
         row.slip[w] = tr.contact[w].slip_ratio;
     }
     row.seq_state = (int)obc_emu_seq_state(r->w.obc);
+    row.seq_reason = (int)obc_emu_seq_reason(r->w.obc);
     sig_append(&r->sig, &row);
 }
 

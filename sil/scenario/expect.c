@@ -17,6 +17,8 @@
  */
 #include "expect.h"
 
+#include "sequencer.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -42,7 +44,7 @@ static const char *const COUNTER_NAMES[EXP_ADE_COUNTERS] = {
 static const char *const ENTRY_KEYS[] = { "kind", "name", "window_s", "expected", "tolerance",
                                           "tolerance_percent", "max", "values", "against",
                                           "rate_threshold_radps", "reference", "wheels", "state", "counter",
-                                          "side", "min" };
+                                          "side", "min", "reason" };
 /* clang-format on */
 
 /* Keys that belong to some kinds only (a kind's row says which it reads). */
@@ -165,10 +167,21 @@ static int parse_seq_state(const ydoc_t *doc, const ydoc_node_t *m, expect_t *e,
                           true, YDOC_EKEY, err, errlen, "'seq_state' takes 'state', not expected/tolerance");
     }
     size_t st = 0;
-    const int rc = ydoc_get_enum(doc, m, "state", SEQ_STATE_NAMES,
-                                 sizeof SEQ_STATE_NAMES / sizeof SEQ_STATE_NAMES[0], &st, err, errlen);
+    int rc = ydoc_get_enum(doc, m, "state", SEQ_STATE_NAMES, sizeof SEQ_STATE_NAMES / sizeof SEQ_STATE_NAMES[0],
+                           &st, err, errlen);
     e->expected = (double)st;
     e->tolerance = 0.25;
+    e->seq_reason = 0;
+    if (rc == 0 && ydoc_find(m, "reason")) {
+        /* the sequencer's own names (issue 16: reason traction_loss) */
+        const char *reasons[LOCO_REASON_TRACTION_LOSS + 1];
+        for (int i = 0; i <= (int)LOCO_REASON_TRACTION_LOSS; i++) {
+            reasons[i] = loco_seq_reason_name((loco_seq_reason_t)i);
+        }
+        size_t why = 0;
+        rc = ydoc_get_enum(doc, m, "reason", reasons, sizeof reasons / sizeof reasons[0], &why, err, errlen);
+        e->seq_reason = (int)why + 1;
+    }
     return rc;
 }
 
@@ -204,7 +217,8 @@ static int check_kind_keys(const ydoc_t *doc, const ydoc_node_t *m, const expect
     static const struct {
         const char *key;
         unsigned bit;
-    } owned[] = { { "state", K_STATE }, { "counter", K_COUNTER }, { "side", K_SIDE }, { "min", K_MIN } };
+    } owned[] = { { "state", K_STATE }, { "reason", K_STATE }, { "counter", K_COUNTER },
+                  { "side", K_SIDE },   { "min", K_MIN } };
     for (size_t i = 0; i < sizeof owned / sizeof owned[0]; i++) {
         const ydoc_node_t *n = ydoc_find(m, owned[i].key);
         if (n && !(KINDS[e->kind].keys & owned[i].bit)) {
@@ -626,8 +640,9 @@ static void eval_peak(const expect_t *e, const window_t *w, const expect_context
 static void eval_seq_state(const expect_t *e, const window_t *w, const expect_context_t *ctx,
                            expect_result_t *r)
 {
-    (void)e, (void)ctx;
-    r->value = (double)w->b->seq_state;
+    (void)ctx;
+    const bool why_ok = e->seq_reason == 0 || w->b->seq_reason + 1 == e->seq_reason;
+    r->value = why_ok ? (double)w->b->seq_state : -1.0; /* -1: in the state for another reason */
 }
 
 static void eval_ade_counter(const expect_t *e, const window_t *w, const expect_context_t *ctx,

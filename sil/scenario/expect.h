@@ -41,7 +41,10 @@
  *                           or a fault has stopped the drives
  *   seq_state               the OBC sequencer's state at the end of the window,
  *                           `state: init | stop | steer | move | brake | realign | fdir`
- *                           (no expected/tolerance: it matches or not)
+ *                           (no expected/tolerance: it matches or not); optional
+ *                           `reason: <name>` (loco_seq_reason_name, e.g.
+ *                           traction_loss): the reason of the last state change
+ *                           must match too (else the value reads -1)
  *   ade_counter             a receive-error counter of the ADEs at the end of the
  *                           run (what ADE_ERRORS reports; a reset ADE restarts
  *                           from 0): `counter: crc | counter_repeats |
@@ -98,6 +101,7 @@ typedef struct {
     bool against_ik;
     int wheel; /* per-wheel kinds: 0..5 */
     double rate_threshold_radps;
+    int seq_reason; /* seq_state: 0 any reason, else (loco_seq_reason_t of the last change) + 1 */
     char ref_seed_rover[EXP_REF_MAX];
     char ref_seed_simulation[EXP_REF_MAX];
     char ref_truth[EXP_REF_MAX];

@@ -13,7 +13,7 @@
  *     latency_s: 0            [0, 5]: capture to arrival at the OBC
  *   slip_monitor:             optional; over the rover's defaults (rover_loco.h)
  *     enabled: true
- *     threshold: 0.6          (0, 2]
+ *     threshold: 0.8          (0, 2]
  *     hold_s: 3               [0, 60]
  *     window_s: 4             (0, 60]
  *     min_distance_m: 0.02    (0, 10]

@@ -37,6 +37,7 @@ typedef struct {
     double rate_radps[ROVER_WHEELS], rate_ref_radps[ROVER_WHEELS];
     double drv_current_a[ROVER_WHEELS], str_current_a[ROVER_WHEELS];
     int seq_state;
+    int seq_reason; /* of the last state change (loco_seq_reason_t); memory only, not in the CSV */
     double sinkage_m[ROVER_WHEELS], slip[ROVER_WHEELS]; /* written with soil columns only */
 } sig_row_t;
 

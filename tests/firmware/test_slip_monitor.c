@@ -106,8 +106,8 @@ static void test_config_is_checked_only_when_enabled(void **state)
     const loco_slip_config_t good = defaults();
     assert_int_equal(loco_slip_config_check(&good), LOCO_OK);
     for (int field = 0; field < 5; field++) {
-        const float bad[3] = { 0.0f, -1.0f, NAN };
-        for (int b = 0; b < 3; b++) {
+        const float bad[4] = { 0.0f, -1.0f, NAN, INFINITY };
+        for (int b = 0; b < 4; b++) {
             loco_slip_config_t c = good;
             float *v[5] = { &c.threshold, &c.hold_s, &c.window_s, &c.min_distance_m, &c.min_rotation_rad };
             if (field == 1 && b == 0) {
@@ -158,11 +158,11 @@ static void test_vo_noise_alone_does_not_fire(void **state)
         loco_slip_monitor_t m;
         const loco_slip_config_t c = defaults();
         assert_int_equal(loco_slip_init(&m, &c), LOCO_OK);
-        drive_t d = { .vx_mps = 0.03f, .slip = 0.2f, .noise_m = 0.005, .noise_rad = 0.0035,
+        drive_t d = { .vx_mps = 0.03f, .slip = 0.4f, .noise_m = 0.005, .noise_rad = 0.0035,
                       .heading0_rad = 0.3 * run, .vo = 1 };
         assert_true(run_drive(&m, &d, 120.0) < 0.0);
         assert_true(d.estimates > 100);
-        assert_true(d.max_slip_seen < 0.6);
+        assert_true(d.max_slip_seen < LOCO_SLIP_DEFAULT_THRESHOLD);
     }
 }
 
@@ -172,11 +172,11 @@ static void test_true_slip_fires_after_the_hold(void **state)
     loco_slip_monitor_t m;
     const loco_slip_config_t c = defaults();
     assert_int_equal(loco_slip_init(&m, &c), LOCO_OK);
-    drive_t d = { .vx_mps = 0.03f, .slip = 0.9f, .heading0_rad = 2.5, .vo = 1 };
+    drive_t d = { .vx_mps = 0.03f, .slip = 0.95f, .heading0_rad = 2.5, .vo = 1 };
     const double t = run_drive(&m, &d, 60.0);
     /* first estimate once the samples span half the window (2 s), then the 3 s hold */
     assert_near(t, 5.0, 0.01);
-    assert_near(m.slip, 0.9, 0.01);
+    assert_near(m.slip, 0.95, 0.01);
     assert_true(m.fired);
     loco_slip_reset(&m);
     assert_false(m.fired);
@@ -205,9 +205,9 @@ static void test_point_turn_form_compares_rotations(void **state)
     assert_true(run_drive(&m, &ok, 60.0) < 0.0);
     assert_near(m.slip, 0.1, 0.01);
     loco_slip_reset(&m);
-    drive_t stuck = { .yaw_radps = -0.087f, .slip = 0.8f, .vo = 1 };
+    drive_t stuck = { .yaw_radps = -0.087f, .slip = 0.9f, .vo = 1 };
     assert_true(run_drive(&m, &stuck, 60.0) > 0.0);
-    assert_near(m.slip, 0.8, 0.01);
+    assert_near(m.slip, 0.9, 0.01);
 }
 
 static void test_bad_odometry_is_refused_and_changes_nothing(void **state)
@@ -220,6 +220,9 @@ static void test_bad_odometry_is_refused_and_changes_nothing(void **state)
     const loco_twist_t nan_tw = { NAN, 0.0f, 0.0f };
     const loco_twist_t fast = { 0.0f, 11.0f, 0.0f };
     const loco_twist_t spin = { 0.0f, 0.0f, -4.0f };
+    const loco_twist_t inf_tw = { 0.0f, 0.0f, INFINITY };
+    assert_int_equal(loco_slip_odometry(&m, &inf_tw, DT_S), LOCO_ERR_BAD_TELEMETRY);
+    assert_int_equal(loco_slip_odometry(&m, &ok, NAN), LOCO_ERR_BAD_DT);
     assert_int_equal(loco_slip_odometry(&m, &nan_tw, DT_S), LOCO_ERR_BAD_TELEMETRY);
     assert_int_equal(loco_slip_odometry(&m, &fast, DT_S), LOCO_ERR_BAD_TELEMETRY);
     assert_int_equal(loco_slip_odometry(&m, &spin, DT_S), LOCO_ERR_BAD_TELEMETRY);
@@ -257,6 +260,9 @@ static void test_bad_vo_samples_are_refused_and_disabled_never_fires(void **stat
     assert_false(fired);
     const loco_vo_sample_t bad[] = { { 1.0f, 0.1f, 0.0f, 0.0f }, /* not after the newest */
                                      { 2.0f, NAN, 0.0f, 0.0f },
+                                     { INFINITY, 0.0f, 0.0f, 0.0f },
+                                     { 2.0f, 0.0f, -INFINITY, 0.0f },
+                                     { 2.0f, 0.0f, 0.0f, NAN },
                                      { 2.0f, 0.0f, 2.0e4f, 0.0f },
                                      { 2.0f, 0.0f, 0.0f, 4.0f },
                                      { -1.0f, 0.0f, 0.0f, 0.0f } };

@@ -13,6 +13,10 @@
  *     accepts them (only then may the OBC step it, sequencer.h), an unbounded
  *     loop of loco_seq_step with any time step, any request and any
  *     telemetry, and loco_seq_report_faults with any mask, in any order;
+ *   - the slip monitor (issue 16) on its own: loco_slip_init on any tuning;
+ *     when accepted, an unbounded loop of loco_slip_odometry and loco_slip_vo
+ *     on any twist, time step, sample and form, and loco_slip_reset; inside
+ *     the sequencer's loop, loco_seq_report_vo with any sample;
  *   - the name functions on any code.
  * Pointers are always valid (the callers pass the addresses of their own
  * objects); the NULL checks of the library are exercised by its unit tests.
@@ -22,6 +26,7 @@
 #include "ik.h"
 #include "odometry.h"
 #include "sequencer.h"
+#include "slip_monitor.h"
 
 static loco_rover_t rover;
 static loco_seq_config_t cfg;
@@ -29,6 +34,9 @@ static loco_seq_t seq;
 static loco_request_t req;
 static loco_wheels_t tm;
 static loco_seq_output_t seq_out;
+static loco_slip_config_t slip_cfg;
+static loco_slip_monitor_t slip;
+static loco_vo_sample_t vo;
 
 /* Any bytes in the object: any value of every member, floats and enums included. */
 static void any(void *p, size_t n)
@@ -117,6 +125,7 @@ static void sequencer_calls(void)
     loco_seq_reason_t r;
     any_rover();
     any(&cfg, sizeof cfg);
+    cfg.slip.enabled = (Frama_C_nondet(0, 1) != 0); /* a _Bool holds 0 or 1 (as any_rover) */
     if (loco_seq_init(&seq, &rover, &cfg) == LOCO_OK) {
         /*@ loop invariant reached: \true; */
         while (Frama_C_nondet(0, 1) != 0) {
@@ -134,6 +143,10 @@ static void sequencer_calls(void)
                 any(&seq.state, sizeof seq.state);
             }
             if (Frama_C_nondet(0, 1) != 0) {
+                any(&vo, sizeof vo);
+                (void)loco_seq_report_vo(&seq, &vo);
+            }
+            if (Frama_C_nondet(0, 1) != 0) {
                 uint32_t faulty;
                 any(&faulty, sizeof faulty);
                 (void)loco_seq_report_faults(&seq, faulty);
@@ -146,9 +159,34 @@ static void sequencer_calls(void)
     (void)loco_seq_reason_name(r);
 }
 
+/* Any config (its one _Bool 0 or 1, as any_rover); the monitor's loop only
+ * when init accepted it. */
+static void slip_monitor_calls(void)
+{
+    any(&slip_cfg, sizeof slip_cfg);
+    slip_cfg.enabled = (Frama_C_nondet(0, 1) != 0);
+    if (loco_slip_init(&slip, &slip_cfg) == LOCO_OK) {
+        /*@ loop invariant reached: \true; */
+        while (Frama_C_nondet(0, 1) != 0) {
+            loco_twist_t tw;
+            bool fired = false;
+            any(&tw, sizeof tw);
+            (void)loco_slip_odometry(&slip, &tw, any_float());
+            any(&vo, sizeof vo);
+            (void)loco_slip_vo(&slip, &vo, Frama_C_nondet(0, 1) != 0, &fired);
+            /*@ assert slip_finite: \is_finite(slip.slip) && \is_finite(slip.odo_x_m) &&
+                       \is_finite(slip.odo_y_m) && \is_finite(slip.odo_yaw_rad); */
+            if (Frama_C_nondet(0, 1) != 0) {
+                loco_slip_reset(&slip);
+            }
+        }
+    }
+}
+
 int main(void)
 {
     stateless_calls();
+    slip_monitor_calls();
     sequencer_calls();
     return 0;
 }
