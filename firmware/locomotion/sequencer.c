@@ -470,15 +470,17 @@ static void check_traction(loco_seq_t *seq, step_ctx_t *ctx, const loco_twist_t 
 {
     const bool sample = seq->vo_has_pending;
     seq->vo_has_pending = false;
-    if ((seq->state != LOCO_SEQ_MOVE) || ctx->changed) {
+    if (!seq->slip.cfg.enabled) {
+        /* disabled: costs nothing, never acts */
+    } else if ((seq->state != LOCO_SEQ_MOVE) || ctx->changed) {
         loco_slip_reset(&seq->slip);
     } else {
         if (ctx->tm_ok) {
             (void)loco_slip_odometry(&seq->slip, meas, dt_s);
         }
         bool fired = false;
-        if (sample &&
-            (loco_slip_vo(&seq->slip, &seq->vo_pending, is_point_turn(seq->active.kind), &fired) != LOCO_OK)) {
+        if (sample && (loco_slip_vo(&seq->slip, &seq->vo_pending, is_point_turn(seq->active.kind), &fired) !=
+                       LOCO_OK)) {
             seq->vo_rejected++;
         }
         if (fired) {

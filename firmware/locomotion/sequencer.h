@@ -159,13 +159,13 @@ typedef struct {
     uint32_t rejected_requests;
     uint32_t bad_telemetry_steps;
     uint16_t bad_telemetry_run;
-    uint32_t fault_mask;   /**< faulty wheels as last reported (bit = wheel) */
-    uint32_t fdir_mask;    /**< faulty wheels that latched the present FDIR */
-    uint32_t fdir_entries; /**< times FDIR was latched */
-    loco_slip_monitor_t slip;      /**< traction-loss monitor (slip_monitor.h) */
-    loco_vo_sample_t vo_pending;   /**< VO sample reported for the next step */
+    uint32_t fault_mask;         /**< faulty wheels as last reported (bit = wheel) */
+    uint32_t fdir_mask;          /**< faulty wheels that latched the present FDIR */
+    uint32_t fdir_entries;       /**< times FDIR was latched */
+    loco_slip_monitor_t slip;    /**< traction-loss monitor (slip_monitor.h) */
+    loco_vo_sample_t vo_pending; /**< VO sample reported for the next step */
     bool vo_has_pending;
-    uint32_t vo_rejected;          /**< VO samples the monitor refused */
+    uint32_t vo_rejected; /**< VO samples the monitor refused */
 } loco_seq_t;
 
 /** Result of one step. */

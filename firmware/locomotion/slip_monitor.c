@@ -20,11 +20,13 @@ static bool take(float v, float lo, float hi, float *dst)
 {
     bool ok = false;
     float r = lo;
-    if (isfinite(v)) {
-        if ((v >= lo) && (v <= hi)) {
-            r = v;
-            ok = true;
-        }
+    if (!isfinite(v)) {
+        /* rejected: NaN or infinite */
+    } else if ((v >= lo) && (v <= hi)) {
+        r = v;
+        ok = true;
+    } else {
+        /* rejected: out of range */
     }
     *dst = r;
     return ok;
@@ -73,14 +75,15 @@ loco_status_t loco_slip_init(loco_slip_monitor_t *m, const loco_slip_config_t *c
 {
     loco_status_t st = LOCO_ERR_NULL;
     if ((m != NULL) && (cfg != NULL)) {
+        /* m is always written: a refused config leaves the monitor disabled,
+         * and every value it holds is within its range */
         const loco_slip_monitor_t zero = { 0 };
         loco_slip_config_t c;
         const bool ok = slip_cfg_copy(cfg, &c);
         st = (ok || !c.enabled) ? LOCO_OK : LOCO_ERR_BAD_CONFIG;
-        if (st == LOCO_OK) {
-            *m = zero;
-            m->cfg = c;
-        }
+        c.enabled = c.enabled && ok;
+        *m = zero;
+        m->cfg = c;
     }
     return st;
 }
@@ -109,7 +112,8 @@ loco_status_t loco_slip_odometry(loco_slip_monitor_t *m, const loco_twist_t *twi
     } else {
         bool ok = take(twist->vx_mps, -LOCO_SLIP_MAX_SPEED_MPS, LOCO_SLIP_MAX_SPEED_MPS, &vx);
         ok = take(twist->vy_mps, -LOCO_SLIP_MAX_SPEED_MPS, LOCO_SLIP_MAX_SPEED_MPS, &vy) && ok;
-        ok = take(twist->yaw_rate_radps, -LOCO_SLIP_MAX_YAW_RATE_RADPS, LOCO_SLIP_MAX_YAW_RATE_RADPS, &w) && ok;
+        ok = take(twist->yaw_rate_radps, -LOCO_SLIP_MAX_YAW_RATE_RADPS, LOCO_SLIP_MAX_YAW_RATE_RADPS, &w) &&
+             ok;
         st = ok ? LOCO_OK : LOCO_ERR_BAD_TELEMETRY;
     }
     if (st == LOCO_OK) {
@@ -181,7 +185,7 @@ static bool estimate(const loco_slip_monitor_t *m, const loco_slip_sample_t *o, 
             ratio = rot_vo / rot_w;
             ok = true;
         } else if (rot_w <= -lim) {
-            ratio = rot_vo / rot_w;
+            ratio = (-rot_vo) / (-rot_w);
             ok = true;
         } else {
             /* the wheels turned too little */

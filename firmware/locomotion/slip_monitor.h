@@ -51,7 +51,7 @@
 /** Samples kept in the window. */
 #define LOCO_SLIP_RING 16U
 /** Largest plausible wheel-odometry speed (m/s) and yaw rate (rad/s). */
-#define LOCO_SLIP_MAX_SPEED_MPS    10.0f
+#define LOCO_SLIP_MAX_SPEED_MPS      10.0f
 #define LOCO_SLIP_MAX_YAW_RATE_RADPS 3.0f
 /** Largest accepted |VO x|, |VO y| and integrated wheel position (m). */
 #define LOCO_SLIP_MAX_POS_M 1.0e4f
@@ -65,10 +65,10 @@
  * it barely advances and from 5 deg on it slides back (slip 0.99). VO noise
  * of 5 mm per sample adds ~0.06 of slip noise at 3 cm/s over 4 s; the 3 s
  * hold (four 1 Hz estimates in a row) keeps a single noisy one from firing. */
-#define LOCO_SLIP_DEFAULT_THRESHOLD     0.8f
-#define LOCO_SLIP_DEFAULT_HOLD_S        3.0f
-#define LOCO_SLIP_DEFAULT_WINDOW_S      4.0f
-#define LOCO_SLIP_DEFAULT_MIN_DISTANCE_M 0.02f
+#define LOCO_SLIP_DEFAULT_THRESHOLD        0.8f
+#define LOCO_SLIP_DEFAULT_HOLD_S           3.0f
+#define LOCO_SLIP_DEFAULT_WINDOW_S         4.0f
+#define LOCO_SLIP_DEFAULT_MIN_DISTANCE_M   0.02f
 #define LOCO_SLIP_DEFAULT_MIN_ROTATION_RAD 0.02f
 
 /** Monitor tuning (part of loco_seq_config_t). All zero: disabled. */
@@ -116,7 +116,8 @@ typedef struct {
 /** @return LOCO_OK; LOCO_ERR_NULL; LOCO_ERR_BAD_CONFIG (enabled and a value out of range or not finite) */
 loco_status_t loco_slip_config_check(const loco_slip_config_t *cfg);
 
-/** Initialises m with cfg (checked as loco_slip_config_check). */
+/** Initialises m with cfg (checked as loco_slip_config_check); on
+ *  LOCO_ERR_BAD_CONFIG m is initialised too, disabled. */
 loco_status_t loco_slip_init(loco_slip_monitor_t *m, const loco_slip_config_t *cfg);
 
 /** Clears the window, the hold and the fired flag; the integrated pose restarts at 0. */

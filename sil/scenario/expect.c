@@ -167,8 +167,8 @@ static int parse_seq_state(const ydoc_t *doc, const ydoc_node_t *m, expect_t *e,
                           true, YDOC_EKEY, err, errlen, "'seq_state' takes 'state', not expected/tolerance");
     }
     size_t st = 0;
-    int rc = ydoc_get_enum(doc, m, "state", SEQ_STATE_NAMES, sizeof SEQ_STATE_NAMES / sizeof SEQ_STATE_NAMES[0],
-                           &st, err, errlen);
+    int rc = ydoc_get_enum(doc, m, "state", SEQ_STATE_NAMES,
+                           sizeof SEQ_STATE_NAMES / sizeof SEQ_STATE_NAMES[0], &st, err, errlen);
     e->expected = (double)st;
     e->tolerance = 0.25;
     e->seq_reason = 0;
@@ -217,8 +217,11 @@ static int check_kind_keys(const ydoc_t *doc, const ydoc_node_t *m, const expect
     static const struct {
         const char *key;
         unsigned bit;
-    } owned[] = { { "state", K_STATE }, { "reason", K_STATE }, { "counter", K_COUNTER },
-                  { "side", K_SIDE },   { "min", K_MIN } };
+    } owned[] = { { "state", K_STATE },
+                  { "reason", K_STATE },
+                  { "counter", K_COUNTER },
+                  { "side", K_SIDE },
+                  { "min", K_MIN } };
     for (size_t i = 0; i < sizeof owned / sizeof owned[0]; i++) {
         const ydoc_node_t *n = ydoc_find(m, owned[i].key);
         if (n && !(KINDS[e->kind].keys & owned[i].bit)) {

@@ -221,10 +221,10 @@ static int parse_start(const ydoc_t *doc, const ydoc_node_t *m, plant_pose_t *p,
 static int parse_header(const ydoc_t *doc, const ydoc_node_t *root, scenario_t *sc, long *seed,
                         bool *locomotion, char *err, size_t errlen)
 {
-    static const char *const keys[] = { "name",       "description", "rover",   "seed",
-                                        "duration_s", "rates",       "terrain", "start",
-                                        "locomotion", "commands",    "expect",  "faults",
-                                        "visual_odometry", "slip_monitor" };
+    static const char *const keys[] = {
+        "name",  "description", "rover",    "seed",   "duration_s", "rates",           "terrain",
+        "start", "locomotion",  "commands", "expect", "faults",     "visual_odometry", "slip_monitor"
+    };
     int rc = 0;
     if (ydoc_kind(root) != YDOC_MAPPING) {
         rc = ydoc_error(doc, root, false, YDOC_ETYPE, err, errlen,

@@ -56,7 +56,7 @@ static int slip_key(const ydoc_t *doc, const ydoc_node_t *m, const char *key, do
 int scenario_parse_slip(const ydoc_t *doc, const ydoc_node_t *m, loco_slip_config_t *slip, char *err,
                         size_t errlen)
 {
-    static const char *const keys[] = { "enabled", "threshold",      "hold_s",
+    static const char *const keys[] = { "enabled",  "threshold",      "hold_s",
                                         "window_s", "min_distance_m", "min_rotation_deg" };
     float rot_deg = (float)((double)slip->min_rotation_rad / DEG2RAD);
     int rc = ydoc_check_keys(doc, m, keys, sizeof keys / sizeof keys[0], err, errlen);

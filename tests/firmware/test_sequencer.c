@@ -1040,7 +1040,8 @@ static int drive_with_vo(rig_t *r, double slip, int vo, int n)
         }
         rig_step(r);
         t += DT_S;
-        x_vo += (double)r->meas.rate_radps[LOCO_WHEEL_FL] * r->rover.geometry.wheel_radius_m * (1.0 - slip) * DT_S;
+        x_vo += (double)r->meas.rate_radps[LOCO_WHEEL_FL] * r->rover.geometry.wheel_radius_m * (1.0 - slip) *
+                DT_S;
         if (r->out.state == LOCO_SEQ_FDIR) {
             return k;
         }

@@ -48,8 +48,11 @@ static double gauss(void)
 
 static loco_slip_config_t defaults(void)
 {
-    const loco_slip_config_t c = { true, LOCO_SLIP_DEFAULT_THRESHOLD, LOCO_SLIP_DEFAULT_HOLD_S,
-                                   LOCO_SLIP_DEFAULT_WINDOW_S, LOCO_SLIP_DEFAULT_MIN_DISTANCE_M,
+    const loco_slip_config_t c = { true,
+                                   LOCO_SLIP_DEFAULT_THRESHOLD,
+                                   LOCO_SLIP_DEFAULT_HOLD_S,
+                                   LOCO_SLIP_DEFAULT_WINDOW_S,
+                                   LOCO_SLIP_DEFAULT_MIN_DISTANCE_M,
                                    LOCO_SLIP_DEFAULT_MIN_ROTATION_RAD };
     return c;
 }
@@ -122,6 +125,7 @@ static void test_config_is_checked_only_when_enabled(void **state)
     assert_int_equal(loco_slip_config_check(&big), LOCO_ERR_BAD_CONFIG);
     loco_slip_monitor_t m;
     assert_int_equal(loco_slip_init(&m, &big), LOCO_ERR_BAD_CONFIG);
+    assert_false(m.cfg.enabled); /* refused: initialised disabled */
     assert_int_equal(loco_slip_init(NULL, &good), LOCO_ERR_NULL);
     assert_int_equal(loco_slip_init(&m, NULL), LOCO_ERR_NULL);
 }
@@ -158,8 +162,12 @@ static void test_vo_noise_alone_does_not_fire(void **state)
         loco_slip_monitor_t m;
         const loco_slip_config_t c = defaults();
         assert_int_equal(loco_slip_init(&m, &c), LOCO_OK);
-        drive_t d = { .vx_mps = 0.03f, .slip = 0.4f, .noise_m = 0.005, .noise_rad = 0.0035,
-                      .heading0_rad = 0.3 * run, .vo = 1 };
+        drive_t d = { .vx_mps = 0.03f,
+                      .slip = 0.4f,
+                      .noise_m = 0.005,
+                      .noise_rad = 0.0035,
+                      .heading0_rad = 0.3 * run,
+                      .vo = 1 };
         assert_true(run_drive(&m, &d, 120.0) < 0.0);
         assert_true(d.estimates > 100);
         assert_true(d.max_slip_seen < LOCO_SLIP_DEFAULT_THRESHOLD);
@@ -259,12 +267,9 @@ static void test_bad_vo_samples_are_refused_and_disabled_never_fires(void **stat
     assert_int_equal(loco_slip_vo(&m, &good, false, &fired), LOCO_OK);
     assert_false(fired);
     const loco_vo_sample_t bad[] = { { 1.0f, 0.1f, 0.0f, 0.0f }, /* not after the newest */
-                                     { 2.0f, NAN, 0.0f, 0.0f },
-                                     { INFINITY, 0.0f, 0.0f, 0.0f },
-                                     { 2.0f, 0.0f, -INFINITY, 0.0f },
-                                     { 2.0f, 0.0f, 0.0f, NAN },
-                                     { 2.0f, 0.0f, 2.0e4f, 0.0f },
-                                     { 2.0f, 0.0f, 0.0f, 4.0f },
+                                     { 2.0f, NAN, 0.0f, 0.0f },       { INFINITY, 0.0f, 0.0f, 0.0f },
+                                     { 2.0f, 0.0f, -INFINITY, 0.0f }, { 2.0f, 0.0f, 0.0f, NAN },
+                                     { 2.0f, 0.0f, 2.0e4f, 0.0f },    { 2.0f, 0.0f, 0.0f, 4.0f },
                                      { -1.0f, 0.0f, 0.0f, 0.0f } };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         assert_int_equal(loco_slip_vo(&m, &bad[i], false, &fired), LOCO_ERR_BAD_TELEMETRY);
