@@ -21,12 +21,12 @@ static bool take(float v, float lo, float hi, float *dst)
     bool ok = false;
     float r = lo;
     if (!isfinite(v)) {
-        /* rejected: NaN or infinite */
-    } else if ((v >= lo) && (v <= hi)) {
-        r = v;
-        ok = true;
+        /* rejected: NaN or infinite (r stays lo) */
     } else {
-        /* rejected: out of range */
+        if ((v >= lo) && (v <= hi)) {
+            r = v;
+            ok = true;
+        }
     }
     *dst = r;
     return ok;

@@ -583,7 +583,7 @@ static void test_events_csv_has_a_header_and_one_line_per_event(void **state)
 static void test_create_rejects_bad_configuration(void **state)
 {
     (void)state;
-    obc_emu_config_t cfg = { 50, 100, 100, true, 10.0, NULL, NULL };
+    obc_emu_config_t cfg = { 50, 100, 100, true, 10.0, NULL, NULL, NULL };
     obc_emu_t *e = (obc_emu_t *)&cfg;
     assert_int_equal(obc_emu_create(&e, NULL, &cfg, &PORT, err, sizeof err), -1);
     assert_null(e);
