@@ -10,7 +10,9 @@ admissible only if, with its gains in the rover file's `firmware:` block,
     of --ref (no episode that is safe with them becomes unsafe), and
   - the IVBB validation runs M1-M4 (--validation) meet all their expectations.
 The candidates are tried in rank order and the first admissible one is chosen
-(--all: every candidate is tried, for the record).
+(--all: every candidate is tried, for the record). --ref-dir takes the
+reference verdicts from campaign runs already made with the rover file as it
+is, when the gains in use are the reference point.
 
 Each check runs `ade-sil` on a private data folder (ADE_SIL_ROOT=OUT/root-NAME):
 the repository's own folders linked in, only sil/rovers copied, with the
@@ -163,6 +165,18 @@ def check_point(a: argparse.Namespace, name: str, overrides: dict[str, float]) -
     return c
 
 
+def reference_of(ref_dir: Path, name: str, campaigns: list[Path]) -> Checked:
+    """The reference verdicts from campaign runs already made with the gains in use
+    (REF_DIR/<campaign name>/campaign.csv, e.g. `make campaign` outputs)."""
+    c = Checked(name, True, f"reference outputs of {ref_dir}")
+    for camp in campaigns:
+        f = ref_dir / camp.stem / "campaign.csv"
+        if not f.exists():
+            raise ToolError(f"--ref-dir: no {f}")
+        c.verdicts[camp.stem] = read_verdicts(f)
+    return c
+
+
 def margin_lines(rows: dict[tuple[str, str, str], dict[str, str]]) -> list[str]:
     """The tightest margin to each limit of the rule, with its episode."""
     lines = []
@@ -212,7 +226,7 @@ def try_candidates(a: argparse.Namespace, ranked: list[str], report: list[str]) 
         return a.ref
     ref_over = sweep_overrides(a.sweep, a.ref)
     report.append(f"reference {a.ref} ({ref_over}):")
-    base = check_point(a, a.ref, ref_over)
+    base = reference_of(a.ref_dir, a.ref, a.campaign) if a.ref_dir else check_point(a, a.ref, ref_over)
     describe(base, report)
     chosen = None
     for name in ranked:
@@ -246,6 +260,9 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     ap.add_argument("--bin", type=Path, default=Path("build/bin/ade-sil"))
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--out", type=Path, default=Path("build/ivbb-tune"))
+    ap.add_argument("--ref-dir", type=Path,
+                    help="take the reference verdicts from REF_DIR/<campaign>/campaign.csv, runs made "
+                         "with the rover file as it is (the gains in use), instead of running them")
     ap.add_argument("--all", action="store_true", help="check every candidate, not only up to the first")
     a = ap.parse_args(argv)
     a.repo = Path(os.environ.get("ADE_SIL_ROOT") or ".").resolve()
@@ -253,6 +270,7 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
         setattr(a, attr, getattr(a, attr).resolve())
     a.campaign = [c.resolve() for c in a.campaign]
     a.sweep_dir = (a.sweep_dir or a.out / "sweep").resolve()
+    a.ref_dir = a.ref_dir.resolve() if a.ref_dir else None
     return a
 
 

@@ -133,3 +133,23 @@ def test_the_first_candidate_keeping_every_verdict_is_chosen(tmp_path, capsys, m
     assert not any(p.name.startswith("root-") for p in out.iterdir())
     os.remove(repo / "ade-sil")
     assert it.main(args) == 2
+
+
+def test_reference_verdicts_can_come_from_runs_already_made(tmp_path, capsys, monkeypatch):
+    repo = fake_repo(tmp_path)
+    monkeypatch.setenv("ADE_SIL_ROOT", str(repo))
+    ref = tmp_path / "ref"
+    (ref / "ft").mkdir(parents=True)
+    args = ["--sweep", str(repo / "sweep.yaml"), "--sweep-dir", str(repo / "sweep_out"),
+            "--ref", "ki=15 kp_a_per_radps=1.5", "--campaign", str(repo / "ft.yaml"), "--ref-dir", str(ref),
+            "--validation", str(repo), "--bin", str(repo / "ade-sil"), "--out", str(tmp_path / "out")]
+    assert it.main(args) == 2
+    assert "--ref-dir: no " in capsys.readouterr().err
+    with (ref / "ft/campaign.csv").open("w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(COLS)
+        w.writerow(["c", "m", "1", 0, 0, 0, 0, 0, 0.01, 0, 1, "", ""])
+    assert it.main(args) == 0
+    text = capsys.readouterr().out
+    assert f"reference outputs of {ref}" in text and "chosen: ki=2.5 kp_a_per_radps=3" in text
+    assert not (tmp_path / "out" / it.slug("ki=15 kp_a_per_radps=1.5")).exists()  # not run
