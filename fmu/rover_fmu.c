@@ -22,6 +22,7 @@
 
 #include "fmu_model.h"
 #include "harness_session.h"
+#include "rover_fw_params.h"
 #include "rover_load.h"
 
 enum {
@@ -178,6 +179,12 @@ static int make_scenario(fmu_inst_t *fi, scenario_t *sc, char *err, size_t errle
     s->heartbeat_period_ms = sc->heartbeat_period_ms;
     s->telemetry_timeout_ms = 100;
     s->locomotion = true;
+    /* The rover file's firmware: overrides at t = 0, as a scenario run sends them
+     * (sil/scenario/rover_fw_params.h): else the IVBB's own gains would be lost here. */
+    if (rover_fw_prepend(&sc->rover, &s->commands, &sc->fw_param_cmds, lerr, sizeof lerr) != 0) {
+        snprintf(err, errlen, "rover.fmu: rover \"%s\": %s", rover, lerr);
+        return -1;
+    }
     return 0;
 }
 
