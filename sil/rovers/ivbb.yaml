@@ -102,9 +102,21 @@ locomotion:
 # parameter of firmware/core/axis_param_table.h on every drive / steering axis,
 # a plain NAME a node parameter; the OBC writes them at power-on and the
 # firmware's range check validates them (sil/scenario/rover_fw_params.h).
-# None yet: the IVBB runs the firmware defaults (the ExoMars gains). The
-# re-tuning sweep sil/campaigns/sweep_ivbb_drv.yaml chose drive ki 2.5 A/rad and
-# w_pos 1 /s by its step-response criterion (README, "IVBB re-tuning"); M1-M4
-# pass with them, but one fault-campaign episode then leaves the commanded
-# envelope by 2.04 cm (> 2 cm), so they are not applied.
-firmware: {}
+# The IVBB's own drive gains (the source re-tuned its PIDs for the breadboard,
+# ch. 9), chosen by `make ivbb-tune` (sil/tools/ivbb_tune.py; criterion in
+# sil/campaigns/README.md "Choosing gains" and README "IVBB re-tuning"): from the
+# sweep sil/campaigns/sweep_ivbb_drv.yaml, the step-response ranking of
+# sweep_pick.py --ref "kp=3 ki=15 w_pos=5" (overshoot < 5 %, |steady-state error|
+# < 1 %, ripple no larger than the defaults', shortest settling), then the first
+# ranked point that keeps every verdict of the IVBB fault campaigns
+# (fault_tolerance.yaml, crc_escape.yaml) and passes M1-M4. Rank 1 (ki 2.5,
+# w_pos 1) was rejected: io_sensors_drop_50 / point turn / seed 15 unsafe by
+# (f), 2.04 cm beyond the commanded rate (limit 2 cm). Rank 2, below: on the
+# IVBB drive step overshoot 10.6 -> 4.2 %, settling (2 %) 0.34 -> 0.49 s,
+# steady-state current ripple 4.1 -> 3.7 mA (defaults -> these). kp is the
+# default, written for the record. Steering: the defaults (kp 1.5, ki 7.5) are
+# admissible and no point of sweep_ivbb_str.yaml settles 5 % sooner.
+firmware:
+  drv.kp_a_per_radps: 3
+  drv.ki_a_per_rad: 2.5
+  drv.w_pos_per_s: 2.5

@@ -124,6 +124,11 @@ static void test_shipped_rovers_load_with_reference_geometry_and_masses(void **s
     for (int w = 0; w < 6; w++) {
         assert_true(fabs(x[w] - ex[w]) < 1e-12 && fabs(y[w] - ey[w]) < 1e-12);
     }
+    /* the IVBB's own drive gains (README "IVBB re-tuning"); ExoMars runs the firmware defaults */
+    assert_int_equal(c.n_fw_params, 3);
+    assert_non_null(rover_fw_param(&c, "drv.ki_a_per_rad"));
+    assert_true(rover_fw_param(&c, "drv.ki_a_per_rad")->value == 2.5);
+    assert_true(rover_fw_param(&c, "drv.w_pos_per_s")->value == 2.5);
     fx_load_rover("exomars", &c);
     assert_true(c.gravity_mps2 == 3.711);
     assert_true(c.geometry.track_m == 1.44 && c.geometry.front_m == 0.65);
@@ -157,21 +162,24 @@ static void test_load_named_resolves_root_paths_and_rejects_bad_names(void **sta
 static void test_firmware_overrides_are_kept_as_name_value_pairs(void **state)
 {
     (void)state;
-    const char *p = mutated("firmware: {}", "firmware:\n  drv_kp: 0.5\n  str.ki: -2e-3\n");
+    /* Two entries put in front of the IVBB's own (its drive gains, README "IVBB re-tuning"). */
     rover_model_t c;
     char err[512];
+    fx_load_rover("ivbb", &c);
+    const size_t own = c.n_fw_params;
+    const char *p = mutated("firmware:\n", "firmware:\n  drv_kp: 0.5\n  str.ki: -2e-3\n");
     assert_int_equal(rover_load(p, &c, err, sizeof err), ROVER_OK);
-    assert_int_equal(c.n_fw_params, 2);
+    assert_int_equal(c.n_fw_params, own + 2U);
     assert_string_equal(c.fw_params[0].name, "drv_kp");
     assert_true(c.fw_params[0].value == 0.5);
     assert_true(rover_fw_param(&c, "str.ki")->value == -2e-3);
     assert_null(rover_fw_param(&c, "absent"));
     unlink(p);
-    p = mutated("firmware: {}", "firmware:\n  drv kp!: 1\n");
-    expect_error(p, line_of("firmware: {}") + 1U, 3U, "firmware parameter name 'drv kp!'");
+    p = mutated("firmware:\n", "firmware:\n  drv kp!: 1\n");
+    expect_error(p, line_of("firmware:\n") + 1U, 3U, "firmware parameter name 'drv kp!'");
     unlink(p);
-    p = mutated("firmware: {}", "firmware:\n  kp: fast\n");
-    expect_error(p, line_of("firmware: {}") + 1U, 7U, "'firmware.kp' must be a finite number");
+    p = mutated("firmware:\n", "firmware:\n  kp: fast\n");
+    expect_error(p, line_of("firmware:\n") + 1U, 7U, "'firmware.kp' must be a finite number");
     unlink(p);
 }
 

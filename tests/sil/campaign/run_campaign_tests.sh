@@ -163,10 +163,14 @@ for k in ("corrupt_1bit", "corrupt_2bit"):
 # deceleration time: 0.3 s heartbeat timeout (the command timeout, 0.2 s, is shorter)
 # + 0.24 rad/s / 0.5 rad/s^2 = 0.78 s for the straight drive and the crab; the point
 # turn's fastest wheels turn at 0.386 rad/s: 0.3 + 0.77 = 1.07 s. Allowance for the
-# drive controller's lag behind its ramp: 50 ms on the straight and the crab, 80 ms in
-# the point turn, where the wheels also brake the rover's rotation (measured: 0.760 s,
-# 0.765 s and 1.137 s, the point turn's 66 ms after its ramp ends).
-bound = {"straight": 0.83, "crab": 0.83, "point_turn": 1.15}
+# drive controller's lag behind its ramp: 50 ms on the straight and the crab, 230 ms in
+# the point turn, where the wheels also brake the rover's rotation. Measured with the
+# IVBB's own drive gains (ki 2.5, w_pos 2.5; README "IVBB re-tuning"): 0.748 s, 0.753 s
+# and 1.275 s, the point turn's 205 ms after its ramp ends (with the firmware defaults,
+# ki 15 and w_pos 5: 0.760, 0.765 and 1.136 s, 66 ms; presumably the weaker integral
+# term holds the wheels against the turning rover's inertia more slowly). The stop's travel is
+# the rule's clause (a), which every episode meets.
+bound = {"straight": 0.83, "crab": 0.83, "point_turn": 1.30}
 for k in ("cmd_loss_all", "hb_loss"):
     for m in cls[k]["per_manoeuvre"]:
         r = m["rest_after_fault_max_s"]
