@@ -2,9 +2,12 @@
 # both rover files had the ExoMars gains): a kp x ki x w_pos grid around the
 # firmware defaults (kp 3.0 A/(rad/s), ki 15 A/rad, w_pos 5 /s;
 # docs/reference.md §3) on the IVBB drive step (sweeps/ivbb_drv_step.yaml).
-# Choice (README, "IVBB re-tuning"; sil/tools/sweep_pick.py --ref "kp=3 ki=15 w_pos=5"):
-# overshoot under 5 %, steady-state error under 1 %, a steady-state current
-# ripple no larger than the present gains', then the shortest settling time.
+# Choice (README, "IVBB re-tuning"; sil/campaigns/README.md, "Choosing gains"):
+# sil/tools/sweep_pick.py --ref "kp=3 ki=15 w_pos=5" ranks the points with an
+# overshoot under 5 %, a steady-state error under 1 % and a steady-state current
+# ripple no larger than the present gains' by their settling time; `make
+# ivbb-tune` then takes the first that keeps every IVBB fault-campaign verdict
+# and passes M1-M4 (rank 2, kp 3 ki 2.5 w_pos 2.5: sil/rovers/ivbb.yaml).
 name: IVBB DRV re-tuning sweep
 description: IVBB drive kp 2 .. 4.5 A/(rad/s) x ki 2.5 .. 15 A/rad x w_pos 1 .. 5 /s
 seeds: 1

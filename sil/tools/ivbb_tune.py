@@ -291,7 +291,9 @@ def main(argv: list[str] | None = None) -> int:
     except ToolError as e:
         print(f"ivbb_tune.py: {e}", file=sys.stderr)
         return 2
-    if chosen is not None:
+    if chosen == a.ref:
+        report += [f"chosen: {chosen}", "rover file: no change (the gains in use)"]
+    elif chosen is not None:
         block = set_firmware("firmware: {}\n", sweep_overrides(a.sweep, chosen))
         report += [f"chosen: {chosen}", "rover file block:", *("  " + ln for ln in block.splitlines())]
     else:
