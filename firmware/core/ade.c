@@ -325,8 +325,16 @@ static void rx_enqueue(ade_t *self, const ade_inputs_t *in)
 static bool dispatch(ade_t *self, const ade_can_frame_t *frame, uint32_t rx_tick)
 {
     /* cmd_receive fills only the part of msg its verdict uses; the rest starts
-     * defined, so no path can read an indeterminate field (make prove). */
-    cmd_msg_t msg = { 0 };
+     * defined, so no path can read an indeterminate field (make prove). Member
+     * by member, not "= { 0 }": GCC makes the whole-struct form a call to
+     * memset on the Cortex-M4F (about 48 instructions a frame on the worst
+     * step's path), these are a few stores each. */
+    cmd_msg_t msg;
+    msg.kind = CMD_KIND_NONE;
+    msg.reject = CMD_REJ_NONE;
+    msg.axis = (cmd_axis_t){ 0U, CMD_MODE_STOP, 0.0f, 0.0f, 0.0f };
+    msg.node = (cmd_node_t){ CMD_NODE_NOP, 0U, 0U, 0.0f };
+    msg.heartbeat = (cmd_heartbeat_t){ CMD_OBC_IDLE, 0U };
     bool changed = false;
     switch (cmd_receive(&self->rx, frame, &msg)) {
     case CMD_KIND_AXIS:

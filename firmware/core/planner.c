@@ -26,6 +26,21 @@ static float pl_sign_of(float x)
     return (x < 0.0f) ? -1.0f : 1.0f;
 }
 
+/* floorf(x), bit for bit, for every x. A positive x below 2^23 truncates to
+ * the same integer through one conversion each way (a few instructions on the
+ * Cortex-M4F, where newlib's floorf took about 45 on the worst step's path);
+ * the rest (negatives, -0, large values, NaN) is left to floorf. */
+static float pl_floor(float x)
+{
+    float r;
+    if ((x > 0.0f) && (x < 8388608.0f)) {
+        r = (float)(int32_t)x;
+    } else {
+        r = floorf(x);
+    }
+    return r;
+}
+
 float planner_braking_distance_rad(float rate_radps, float accel_radps2, float dt_s)
 {
     if (!fw_is_finite(rate_radps) || !fw_is_finite(accel_radps2) || !fw_is_finite(dt_s) ||
@@ -33,7 +48,7 @@ float planner_braking_distance_rad(float rate_radps, float accel_radps2, float d
         return 0.0f;
     }
     float dv = accel_radps2 * dt_s;
-    float n = floorf(rate_radps / dv);
+    float n = pl_floor(rate_radps / dv);
     /* sum_{j=0..n} (v - j*dv) = (n+1) * (v - n*dv/2), the rates of the n+1
      * steps it takes to come to rest, each held for dt. */
     return dt_s * (n + 1.0f) * (rate_radps - (0.5f * n * dv));
@@ -52,7 +67,7 @@ static float rate_cap_for_distance(float d_rad, float dv, float dt_s)
     if (e < 1.0f) {
         return d_rad / dt_s;
     }
-    float n = floorf(0.5f * (sqrtf(1.0f + (8.0f * e)) - 1.0f));
+    float n = pl_floor(0.5f * (sqrtf(1.0f + (8.0f * e)) - 1.0f));
     if (n > PLANNER_EXACT_STEPS_MAX) {
         return n * dv;
     }

@@ -12,7 +12,9 @@
  * multi-byte fields are little-endian.
  *
  * Harness -> image                      image -> harness
- *   HELLO   side u8                       HELLO_ACK  version u8, side u8
+ *   HELLO   side u8                       HELLO_ACK  version u8, side u8, wrapper u32
+ *                                                    (SysTick counts the timing adds
+ *                                                    around an empty step)
  *   TICK    n u8, n records:              TICK_ACK   n u8, n steps:
  *             kind u8 (IO, FLIGHT,                     record u8 (its SIL_TICK's index),
  *             RESET), id u32, len u8,                  tick u32, cost u32 (SysTick counts),
@@ -36,7 +38,7 @@
 #define PIL_SYNC0       0xA5U
 #define PIL_SYNC1       0x5AU
 #define PIL_PAYLOAD_MAX 1536U
-#define PIL_VERSION     1U
+#define PIL_VERSION     2U
 
 #define PIL_MSG_HELLO     0x01U
 #define PIL_MSG_TICK      0x02U

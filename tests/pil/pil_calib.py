@@ -82,8 +82,10 @@ def main():
     bad = 0
     try:
         ack = b.ask(bytes([0x01, 1]))
-        print("pil-calib: HELLO side R -> version %d side %d" % (ack[1], ack[2]))
-        bad |= ack[:3] != bytes([0x81, 1, 1])
+        wrap = struct.unpack_from("<I", ack, 3)[0] if len(ack) >= 7 else -1
+        print("pil-calib: HELLO side R -> version %d side %d, timing wrapper %d counts (%.1f instructions)"
+              % (ack[1], ack[2], wrap, wrap * 40.0 / (1 << SHIFT)))
+        bad |= ack[:3] != bytes([0x81, 2, 1]) or not 0 < wrap < 64
         for iters in (3000, 30000, 300000):
             counts = struct.unpack_from("<I", b.ask(bytes([0x04]) + struct.pack("<I", iters)), 1)[0]
             want = 2 * iters * (1 << SHIFT) / 40.0

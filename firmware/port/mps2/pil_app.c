@@ -7,9 +7,12 @@
  * ade_step and the stack high-water mark, CALIB times a loop of known length.
  *
  * ade_step's cost is measured by a link-time wrapper (-Wl,--wrap=ade_step)
- * so that neither the core nor the SIL port is changed for the image.
+ * so that neither the core nor the SIL port is changed for the image; HELLO's
+ * answer carries what the wrapper's own instructions count (an empty step
+ * timed the same way), which the harness takes off each step's figure.
  */
 #include <stdbool.h>
+#include <stddef.h>
 #include <stdint.h>
 
 #include "ade.h"
@@ -38,11 +41,38 @@ static pil_cost_t s_cost;
 void __real_ade_step(ade_t *self, uint32_t tick, const ade_inputs_t *in, ade_outputs_t *out);
 void __wrap_ade_step(ade_t *self, uint32_t tick, const ade_inputs_t *in, ade_outputs_t *out);
 
-void __wrap_ade_step(ade_t *self, uint32_t tick, const ade_inputs_t *in, ade_outputs_t *out)
+typedef void (*pil_step_fn_t)(ade_t *self, uint32_t tick, const ade_inputs_t *in, ade_outputs_t *out);
+
+/* SysTick counts of one call of f, the two counter reads included. Not
+ * inlined, so that the real step and the empty one below are timed by the same
+ * instructions. */
+static __attribute__((noinline)) uint32_t timed_call(pil_step_fn_t f, ade_t *self, uint32_t tick,
+                                                     const ade_inputs_t *in, ade_outputs_t *out)
 {
     const uint32_t t0 = mps2_cost_now();
-    __real_ade_step(self, tick, in, out);
-    const uint32_t c = mps2_cost_since(t0, mps2_cost_now());
+    f(self, tick, in, out);
+    return mps2_cost_since(t0, mps2_cost_now());
+}
+
+/* A step that does nothing: its one instruction (the return) stands for
+ * ade_step's own return, so timing it gives what timed_call adds around a call
+ * (the harness subtracts that, less one instruction, from each step's count:
+ * the figure is then ade_step's own instructions, as callgrind counts them on
+ * the host). */
+static __attribute__((noinline)) void empty_step(ade_t *self, uint32_t tick, const ade_inputs_t *in,
+                                                 ade_outputs_t *out)
+{
+    (void)self;
+    (void)tick;
+    (void)in;
+    (void)out;
+}
+
+static uint32_t s_overhead; /* counts of timed_call around empty_step */
+
+void __wrap_ade_step(ade_t *self, uint32_t tick, const ade_inputs_t *in, ade_outputs_t *out)
+{
+    const uint32_t c = timed_call(&__real_ade_step, self, tick, in, out);
     s_cost.steps++;
     s_cost.sum += (uint64_t)c;
     s_cost.max = (c > s_cost.max) ? c : s_cost.max;
@@ -163,8 +193,12 @@ static void serve_hello(const uint8_t *p, uint16_t len)
         const ade_side_t side = (p[1] == 1U) ? ADE_SIDE_R : ADE_SIDE_L;
         ade_port_sil_init(&s_ade, side);
         s_cost = (pil_cost_t){ 0U, 0U, 0U, 0U };
-        const uint8_t ack[3] = { PIL_MSG_HELLO_ACK, PIL_VERSION, p[1] };
-        pil_link_send(ack, 3U);
+        pil_w_t w = { s_tx, 0U };
+        put_u8(&w, PIL_MSG_HELLO_ACK);
+        put_u8(&w, PIL_VERSION);
+        put_u8(&w, p[1]);
+        put_u32(&w, s_overhead);
+        pil_link_send(s_tx, w.n);
     } else {
         send_nak();
     }
@@ -222,6 +256,7 @@ void pil_app_run(void)
     mps2_uart_init();
     mps2_chan_init();
     mps2_cost_init();
+    s_overhead = timed_call(&empty_step, &s_ade.ade, 0U, NULL, NULL);
     ade_port_sil_init(&s_ade, ADE_SIDE_L);
     for (;;) {
         uint16_t len = 0U;

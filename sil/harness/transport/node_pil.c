@@ -26,6 +26,7 @@
 
 typedef struct {
     uint64_t steps, sum, max; /* SysTick counts of ade_step */
+    uint32_t max_tick;        /* the tick of the first step that cost max */
 } pil_cost_sum_t;
 
 typedef struct {
@@ -132,7 +133,7 @@ static uint32_t rd32(const uint8_t *p)
 static const uint8_t *apply_step(node_pil_t *n, int s, const uint8_t *p, const uint8_t *end, uint64_t t_rx)
 {
     node_attach_t *a = &n->base.w->ade[s];
-    const uint32_t cost = rd32(p + 5);
+    const uint32_t tick = rd32(p + 1), cost = rd32(p + 5);
     uint8_t nf = p[9];
     p += 10;
     for (uint8_t k = 0; k < nf && p + 5 <= end; k++) {
@@ -159,7 +160,10 @@ static const uint8_t *apply_step(node_pil_t *n, int s, const uint8_t *p, const u
     n->mirror[s].stale_sensor_ticks = c[10];
     n->cost[s].steps++;
     n->cost[s].sum += cost;
-    n->cost[s].max = cost > n->cost[s].max ? cost : n->cost[s].max;
+    if (cost > n->cost[s].max) {
+        n->cost[s].max = cost;
+        n->cost[s].max_tick = tick;
+    }
     return p + (size_t)4 * PIL_NCOUNT;
 }
 
@@ -218,6 +222,21 @@ static double instr_per_count(const node_pil_t *n)
     return 40.0 / (double)(1u << n->shift);
 }
 
+/* What the board's timing wrapper adds to each step, in instructions: its
+ * count around an empty step less that step's one instruction (its return,
+ * which stands for ade_step's own). */
+static double wrapper_instr(const node_pil_t *n, int s)
+{
+    const double w = (double)pil_host_overhead(n->h[s]) * instr_per_count(n) - 1.0;
+    return w > 0.0 ? w : 0.0;
+}
+
+/* Instructions of ade_step alone, from the counts of a timed call. */
+static double step_instr(const node_pil_t *n, int s, double counts)
+{
+    return counts > 0.0 ? counts * instr_per_count(n) - wrapper_instr(n, s) : 0.0;
+}
+
 static void pil_summary_json(const node_transport_t *t, json_out_t *j)
 {
     const node_pil_t *n = (const node_pil_t *)t;
@@ -226,9 +245,9 @@ static void pil_summary_json(const node_transport_t *t, json_out_t *j)
     for (int s = 0; s < 2; s++) {
         const pil_cost_sum_t *c = &n->cost[s];
         json_key(j, s ? "pil_ade_r_step_instr_mean" : "pil_ade_l_step_instr_mean");
-        json_num(j, c->steps ? (double)c->sum / (double)c->steps * instr_per_count(n) : 0.0);
+        json_num(j, c->steps ? step_instr(n, s, (double)c->sum / (double)c->steps) : 0.0);
         json_key(j, s ? "pil_ade_r_step_instr_max" : "pil_ade_l_step_instr_max");
-        json_num(j, (double)c->max * instr_per_count(n));
+        json_num(j, step_instr(n, s, (double)c->max));
     }
     json_key(j, "pil_instr_resolution");
     json_num(j, instr_per_count(n));
@@ -248,11 +267,11 @@ static void report_side(node_pil_t *n, int s, FILE *fp)
     }
     const uint32_t steps = rd32(a + 1), max = rd32(a + 13), stack = rd32(a + 17), size = rd32(a + 21);
     const uint64_t sum = (uint64_t)rd32(a + 5) | ((uint64_t)rd32(a + 9) << 32);
-    const double k = instr_per_count(n);
     fprintf(fp,
             "pil %s steps %u ade_step_instr_mean %.1f ade_step_instr_max %.0f resolution_instr %.3g "
-            "stack_used_bytes %u stack_bytes %u\n",
-            SIDE_NAME[s], steps, steps ? (double)sum / steps * k : 0.0, (double)max * k, k, stack, size);
+            "stack_used_bytes %u stack_bytes %u max_tick %u wrapper_instr %.1f\n",
+            SIDE_NAME[s], steps, steps ? step_instr(n, s, (double)sum / steps) : 0.0, step_instr(n, s, (double)max),
+            instr_per_count(n), stack, size, n->cost[s].max_tick, wrapper_instr(n, s));
 }
 
 static void pil_close(node_transport_t *t)

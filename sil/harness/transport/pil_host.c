@@ -43,6 +43,7 @@ struct pil_host {
     uint8_t *mbox; /* MBOX_SIZE bytes shared with QEMU */
     uint32_t in_head, out_tail;
     uint32_t frames_in, corrupt_at; /* test hook: ADE_SIL_PIL_CORRUPT_RX=N spoils answer N (1-based) */
+    uint32_t overhead;              /* HELLO_ACK: counts of the board's timing wrapper around an empty step */
     char mem_path[PATH_MAX];
 };
 
@@ -344,7 +345,10 @@ static int hello(pil_host_t *h, char *err, size_t errlen)
     int rc = pil_host_send(h, req, sizeof req, err, errlen);
     rc = rc ? rc : pil_host_recv(h, PIL_MSG_HELLO_ACK, ans, &n, err, errlen);
     h->timeout_ms = t;
-    if (rc == 0 && (n != 3 || ans[1] != PIL_VERSION || ans[2] != (uint8_t)h->side)) {
+    if (rc == 0 && n == 7) {
+        h->overhead = (uint32_t)ans[3] | ((uint32_t)ans[4] << 8) | ((uint32_t)ans[5] << 16) | ((uint32_t)ans[6] << 24);
+    }
+    if (rc == 0 && (n != 7 || ans[1] != PIL_VERSION || ans[2] != (uint8_t)h->side)) {
         snprintf(err, errlen, "the board answered HELLO with version %d side %d (want %d, %d)",
                  n > 1 ? (int)ans[1] : 0, n > 2 ? (int)ans[2] : 0, (int)PIL_VERSION, h->side);
         rc = -1;
@@ -395,6 +399,11 @@ int pil_host_open(pil_host_t **out, const pil_options_t *opt, int side, const ch
     h->mem_path[0] = '\0';
     *out = h;
     return 0;
+}
+
+uint32_t pil_host_overhead(const pil_host_t *h)
+{
+    return h->overhead;
 }
 
 void pil_host_close(pil_host_t *h)

@@ -34,6 +34,10 @@ int pil_host_send(pil_host_t *h, const uint8_t *payload, uint16_t len, char *err
  * 0 with *len set, or -1 with one line in err. */
 int pil_host_recv(pil_host_t *h, uint8_t want, uint8_t *buf, uint16_t *len, char *err, size_t errlen);
 
+/* What the board's timing wrapper counts around an empty step (SysTick
+ * counts, from HELLO's answer): the harness takes it off each step's cost. */
+uint32_t pil_host_overhead(const pil_host_t *h);
+
 /* Stops QEMU (SIGTERM, bounded wait, SIGKILL) and frees h (NULL: nothing). */
 void pil_host_close(pil_host_t *h);
 
