@@ -6,9 +6,10 @@
 #                   the board port firmware/port/mps2 (scripts/pil.sh)
 #   make test-pil   the PIL checks (tests/pil/run_pil_tests.sh): the image
 #                   answers, the cost counter against a loop of known length,
-#                   M4 and M2 under --ade pil byte-identical to in-process, and
-#                   every error path of the link
-#                   (M4 and M2 for 10 s; about 2 minutes)
+#                   M4 and M2 under --ade pil byte-identical to in-process,
+#                   a 2-episode campaign under --ade pil with the in-process
+#                   campaign.csv, and every error path of the link
+#                   (M4 and M2 for 10 s; about 3 minutes)
 #   make test-pil-full  M4, M2 and every fault scenario at full length under
 #                   --ade pil against in-process (tests/pil/run_pil_full.sh;
 #                   about 25 minutes: not in make test)

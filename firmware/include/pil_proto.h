@@ -12,7 +12,7 @@
  * multi-byte fields are little-endian.
  *
  * Harness -> image                      image -> harness
- *   HELLO   side u8                       HELLO_ACK  version u8, side u8, wrapper u32
+ *   HELLO   side u8 [, flags u8]          HELLO_ACK  version u8, side u8, wrapper u32
  *                                                    (SysTick counts the timing adds
  *                                                    around an empty step)
  *   TICK    n u8, n records:              TICK_ACK   n u8, n steps:
@@ -25,6 +25,11 @@
  *                                                    (SysTick counts), stack used u32,
  *                                                    stack size u32 (bytes)
  *   CALIB   iterations u32                CALIB_ACK  counts u32 (a 2-instruction loop)
+ * With PIL_HELLO_STATE in HELLO's flags each step ends with the ADE state a
+ * campaign observer reads (sil/campaign/campaign_observe.c): rx_overflow u32,
+ * hb_ok u8, then per axis has_cmd u8, last_cmd (axis u8, mode u8, target,
+ * rate limit, accel limit: f32 bits as u32), timeout_stop u8, faults u16,
+ * state u8, stop deceleration (f32 bits as u32); PIL_STATE_LEN bytes.
  * Per tick the records are what the bus models delivered to the node, in the
  * in-process order: the flight frames reached by each SIL_TICK just before it,
  * so the image calls the SIL port (firmware/port/sil) exactly as the
@@ -54,6 +59,10 @@
 #define PIL_REC_IO     0U /**< an I/O-bus frame (SENSORS_*, SIL_TICK) */
 #define PIL_REC_FLIGHT 1U /**< a flight-bus frame for the receive queue */
 #define PIL_REC_RESET  2U /**< power-on: ade_init again (a node_reset fault) */
+
+#define PIL_HELLO_STATE 0x01U /**< HELLO flag: each step's answer carries the ADE state */
+#define PIL_STATE_AXIS  23U   /**< bytes of one axis in the state block */
+#define PIL_STATE_LEN   (5U + (6U * PIL_STATE_AXIS))
 
 /** Counters per step: the nine cmd_counters_t fields, steps, stale_sensor_ticks. */
 #define PIL_NCOUNT 11U

@@ -31,6 +31,7 @@ void campaign_usage(FILE *fp)
 {
     fputs("usage: ade-sil campaign <campaign.yaml> [--jobs N] [--out DIR] [--seeds N]\n"
           "                        [--only CLASS,...] [--shard K/N] [--keep-unsafe] [--help]\n"
+          "                        [--ade pil [--qemu PATH] [--pil-image ELF] [--pil-timeout-ms N]]\n"
           "       ade-sil campaign <campaign.yaml> --slurm [--tasks N] [--partition P] [--time T]\n"
           "                        [--jobs N] [--out DIR] [--seeds N] [--only CLASS,...]\n"
           "                        [--dry-run] [--resume]\n"
@@ -49,6 +50,8 @@ void campaign_usage(FILE *fp)
           "                 episode's record) instead of the reports, for ade-sil campaign merge\n"
           "  --keep-unsafe  re-run each unsafe episode with full logs into\n"
           "                 DIR/unsafe/<class>-<manoeuvre>-<seed>/\n"
+          "  --ade pil      each episode's ADEs as the Cortex-M4F image on emulated boards (two\n"
+          "                 QEMUs per worker; see ade-sil run --help); the CSV is the in-process one\n"
           "  --slurm        run it on a Slurm cluster instead: writes DIR/slurm/array.sh (a job\n"
           "                 array, task K runs --shard K/N into DIR/shards/K) and DIR/slurm/merge.sh\n"
           "                 (ade-sil campaign merge into DIR), submits both with sbatch, the merge\n"
@@ -80,6 +83,9 @@ typedef struct {
     bool jobs_given;
     campaign_slurm_args_t sl;
     bool sl_only; /* an option that only --slurm takes was given */
+    pil_options_t popt; /* --ade pil (issue 15) */
+    bool ade_pil;
+    bool pil_given; /* a --qemu, --pil-image or --pil-timeout-ms was given */
 } campaign_args_t;
 
 enum {
@@ -94,7 +100,11 @@ enum {
     O_PARTITION,
     O_TIME,
     O_DRY_RUN,
-    O_RESUME
+    O_RESUME,
+    O_ADE,
+    O_QEMU,
+    O_PIL_IMAGE,
+    O_PIL_TIMEOUT
 };
 
 static const struct option CAMPAIGN_OPTS[] = {
@@ -110,6 +120,10 @@ static const struct option CAMPAIGN_OPTS[] = {
     { "time", required_argument, NULL, O_TIME },
     { "dry-run", no_argument, NULL, O_DRY_RUN },
     { "resume", no_argument, NULL, O_RESUME },
+    { "ade", required_argument, NULL, O_ADE },
+    { "qemu", required_argument, NULL, O_QEMU },
+    { "pil-image", required_argument, NULL, O_PIL_IMAGE },
+    { "pil-timeout-ms", required_argument, NULL, O_PIL_TIMEOUT },
     { "help", no_argument, NULL, 'h' },
     { NULL, 0, NULL, 0 },
 };
@@ -153,12 +167,45 @@ static int take_slurm_option(campaign_args_t *a, int c, const char *arg)
     }
 }
 
+/* --ade and the options of the PIL boards (as ade-sil run takes them); 0, or -1 after the message. */
+static int take_pil_option(campaign_args_t *a, int c, const char *arg)
+{
+    uint64_t v = 0;
+    switch (c) {
+    case O_ADE:
+        if (strcmp(arg, "pil") != 0 && strcmp(arg, "host") != 0) {
+            fprintf(stderr, "ade-sil: --ade is host or pil, not '%s'\n", arg);
+            return -1;
+        }
+        a->ade_pil = !strcmp(arg, "pil");
+        return 0;
+    case O_QEMU:
+        a->popt.qemu = arg;
+        break;
+    case O_PIL_IMAGE:
+        a->popt.image = arg;
+        break;
+    case O_PIL_TIMEOUT:
+    default: /* the caller gives only the options above */
+        if (cli_num_u64("ade-sil", "--pil-timeout-ms", arg, 1, 600000, &v) != 0) {
+            return -1;
+        }
+        a->popt.timeout_ms = (uint32_t)v;
+        break;
+    }
+    a->pil_given = true;
+    return 0;
+}
+
 /* One option or operand into ctx (a campaign_args_t); 0, or -1 after the one-line message. */
 static int take_option(void *ctx, int c, const char *arg)
 {
     campaign_args_t *a = ctx;
     if (c >= O_TASKS && c <= O_RESUME) {
         return take_slurm_option(a, c, arg);
+    }
+    if (c >= O_ADE && c <= O_PIL_TIMEOUT) {
+        return take_pil_option(a, c, arg);
     }
     switch (c) {
     case O_JOBS:
@@ -200,6 +247,14 @@ static int check_slurm_args(campaign_args_t *a)
         fprintf(stderr, "ade-sil: --tasks, --partition, --time, --dry-run and --resume go with --slurm\n");
         return -1;
     }
+    if (a->pil_given && !a->ade_pil) {
+        fprintf(stderr, "ade-sil: --qemu, --pil-image and --pil-timeout-ms need --ade pil\n");
+        return -1;
+    }
+    if (a->slurm && a->ade_pil) {
+        fprintf(stderr, "ade-sil: --ade pil runs the boards here: not with --slurm\n");
+        return -1;
+    }
     if (a->slurm && (a->n || a->keep)) {
         fprintf(stderr,
                 "ade-sil: --slurm makes the shards itself and takes neither --shard nor --keep-unsafe\n");
@@ -218,6 +273,8 @@ static int parse_campaign_args(int argc, char **argv, campaign_args_t *a)
 {
     memset(a, 0, sizeof *a);
     a->out = "out/campaign";
+    a->popt.icount_shift = PIL_ICOUNT_SHIFT_DEFAULT;
+    a->popt.ade_state = true; /* the episode observer reads the ADEs' state (campaign_observe.c) */
     const cli_scan_t sc = cli_opt_scan(argc, argv, "h", CAMPAIGN_OPTS, "ade-sil: campaign",
                                        "ade-sil campaign --help", take_option, a);
     if (sc == CLI_SCAN_HELP) {
@@ -278,7 +335,7 @@ static double now_s(void)
 }
 
 static void keep_unsafe(const campaign_t *c, const campaign_result_t *res, const char *out,
-                        const crule_limits_t *lim)
+                        const crule_limits_t *lim, const pil_options_t *pil)
 {
     for (size_t i = 0; i < campaign_episode_count(c) && !g_campaign_stop; i++) {
         if (!res[i].done || res[i].verdict.safe) { /* not run here (another shard's) or safe */
@@ -288,7 +345,7 @@ static void keep_unsafe(const campaign_t *c, const campaign_result_t *res, const
         snprintf(dir, sizeof dir, "%s/unsafe/%s-%s-%u", out, c->cls[res[i].ep.cls].name,
                  c->man[res[i].ep.man].name, res[i].ep.seed);
         campaign_result_t again;
-        campaign_run_episode(c, i, lim, dir, &g_campaign_stop, &again);
+        campaign_run_episode(c, i, lim, dir, pil, &g_campaign_stop, &again);
         fprintf(stderr, "ade-sil: unsafe episode logged in %s\n", dir);
     }
 }
@@ -337,7 +394,7 @@ static int report(const campaign_t *c, const campaign_result_t *res, const campa
     printf("\n%s: %zu episodes, %zu unsafe, %.1f s wall on %lu workers; %s/campaign.{csv,html,json}\n",
            c->path, n, unsafe, wall, (unsigned long)a->jobs, a->out);
     if (a->keep && unsafe) {
-        keep_unsafe(c, res, a->out, lim);
+        keep_unsafe(c, res, a->out, lim, a->ade_pil ? &a->popt : NULL);
     }
     return unsafe ? 1 : 0;
 }
@@ -407,7 +464,7 @@ static int shard_finish(const campaign_t *c, const campaign_result_t *res, const
            s->id.k, s->id.n, s->n_idx, campaign_episode_count(c), unsafe, s->id.wall_s, s->id.jobs, a->out,
            CAMPAIGN_SHARD_FILE);
     if (a->keep && unsafe) {
-        keep_unsafe(c, res, a->out, lim);
+        keep_unsafe(c, res, a->out, lim, a->ade_pil ? &a->popt : NULL);
     }
     return unsafe ? 1 : 0;
 }
@@ -446,7 +503,8 @@ static int run_campaign(const campaign_t *c, const campaign_args_t *a, campaign_
         fprintf(stderr, "ade-sil: shard %u/%u: %zu of them\n", a->k, a->n, s.n_idx);
     }
     const campaign_run_options_t ro = {
-        (unsigned)a->jobs, isatty(STDERR_FILENO) != 0, &lim, &g_campaign_stop, s.idx, s.n_idx
+        (unsigned)a->jobs, isatty(STDERR_FILENO) != 0, &lim, &g_campaign_stop, s.idx, s.n_idx,
+        a->ade_pil ? &a->popt : NULL
     };
     char err[1024] = "";
     const double t0 = now_s();

@@ -33,7 +33,7 @@ static void observe_both(void *ctx, const harness_tick_view_t *view)
 }
 
 void campaign_run_episode(const campaign_t *c, size_t index, const crule_limits_t *lim, const char *out_dir,
-                          volatile sig_atomic_t *stop, campaign_result_t *out)
+                          const pil_options_t *pil, volatile sig_atomic_t *stop, campaign_result_t *out)
 {
     memset(out, 0, sizeof(*out));
     out->ep = campaign_episode(c, index);
@@ -62,6 +62,7 @@ void campaign_run_episode(const campaign_t *c, size_t index, const crule_limits_
     opt.seed = out->ep.seed;
     opt.out_dir = out_dir;
     opt.stop = stop;
+    opt.pil = pil;
     opt.observe = sweep ? observe_both : cobs_observe;
     opt.observe_ctx = sweep ? (void *)&both : (void *)o;
     harness_result_t res;
@@ -104,7 +105,7 @@ static void worker(const campaign_t *c, const campaign_run_options_t *opt, share
         }
         const size_t i = opt->indices ? opt->indices[k] : k;
         campaign_result_t r;
-        campaign_run_episode(c, i, opt->limits, NULL, opt->stop, &r);
+        campaign_run_episode(c, i, opt->limits, NULL, opt->pil, opt->stop, &r);
         results[i] = r;
         __atomic_fetch_add(&head->finished, 1, __ATOMIC_SEQ_CST);
     }

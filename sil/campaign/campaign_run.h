@@ -22,6 +22,7 @@
 #include "campaign_observe.h"
 #include "campaign_rule.h"
 #include "campaign_sweep_observe.h"
+#include "pil_options.h"
 
 typedef struct {
     campaign_episode_t ep;
@@ -41,14 +42,16 @@ typedef struct {
     volatile sig_atomic_t *stop;
     const size_t *indices; /* the episodes to run (a shard, ascending); NULL: every episode */
     size_t n_indices;
+    const pil_options_t *pil; /* --ade pil: each episode's ADEs on emulated boards (issue 15); NULL in-process */
 } campaign_run_options_t;
 
 /* results[campaign_episode_count(c)] is written (with indices: only those entries; the others are zeroed). */
 int campaign_run(const campaign_t *c, const campaign_run_options_t *opt, campaign_result_t *results,
                  char *err, size_t errlen);
 
-/* Runs one episode in this process; out_dir NULL: no files, else the harness's logs there. */
+/* Runs one episode in this process; out_dir NULL: no files, else the harness's logs there; pil NULL:
+ * the ADEs in-process, else on the PIL boards. */
 void campaign_run_episode(const campaign_t *c, size_t index, const crule_limits_t *lim, const char *out_dir,
-                          volatile sig_atomic_t *stop, campaign_result_t *out);
+                          const pil_options_t *pil, volatile sig_atomic_t *stop, campaign_result_t *out);
 
 #endif /* CAMPAIGN_RUN_H */

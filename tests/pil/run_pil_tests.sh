@@ -7,6 +7,8 @@
 #   identical    M4 and M2 for PIL_TEST_S simulated seconds (default 10) under
 #                --ade pil: flight.log, io.log, signals.csv byte-identical to
 #                the in-process run of the same length;
+#   campaign     a 2-episode campaign (campaign_pil.yaml) under --ade pil:
+#                campaign.csv byte-identical to the in-process one;
 #   errors       QEMU missing, image missing, no HELLO answer, a board that
 #                stops answering mid-run (SIGSTOP), a board killed mid-run
 #                (SIGKILL), a corrupted link frame: each ends the run with exit
@@ -66,6 +68,18 @@ for m in ivbb_m4_straight ivbb_m2_point_turn; do
   [ "$rc" -eq 0 ] && echo "    $m ($secs s): flight.log io.log signals.csv byte-identical; $(head -1 "$out/pil_$m/pil.txt")"
   record "identical-$m" "$rc"
 done
+
+# A campaign (2 episodes, tests/pil/campaign_pil.yaml) in-process and under --ade pil: the same campaign.csv.
+camp=$here/campaign_pil.yaml
+"$bin" campaign "$camp" --jobs 2 --out "$out/camp_host" >"$out/camp_host.txt" 2>&1
+"$bin" campaign "$camp" --jobs 2 --ade pil --pil-image "$img" --out "$out/camp_pil" >"$out/camp_pil.txt" 2>&1
+rc=$?
+if [ "$rc" -eq 0 ] && cmp -s "$out/camp_host/campaign.csv" "$out/camp_pil/campaign.csv"; then
+  echo "    campaign (2 episodes): campaign.csv byte-identical under --ade pil"
+else
+  echo "    campaign: exit $rc, campaign.csv differs or missing"; tail -3 "$out/camp_pil.txt" | sed 's/^/      /'; rc=1
+fi
+record campaign-identical "$rc"
 
 expect_error no-qemu 'ADE-L \(PIL\): /nonexistent/qemu-system-arm not found' --ade pil --qemu /nonexistent/qemu-system-arm
 record error-qemu-missing $?

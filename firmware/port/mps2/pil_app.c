@@ -14,6 +14,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <string.h>
 
 #include "ade.h"
 #include "ade_port_sil.h"
@@ -69,6 +70,7 @@ static __attribute__((noinline)) void empty_step(ade_t *self, uint32_t tick, con
 }
 
 static uint32_t s_overhead; /* counts of timed_call around empty_step */
+static bool s_state_on;     /* HELLO asked for the ADE state with each step (PIL_HELLO_STATE) */
 
 void __wrap_ade_step(ade_t *self, uint32_t tick, const ade_inputs_t *in, ade_outputs_t *out)
 {
@@ -112,6 +114,35 @@ static void send_nak(void)
     pil_link_send(&nak, 1U);
 }
 
+static void put_f32(pil_w_t *w, float v)
+{
+    uint32_t bits = 0U;
+    (void)memcpy(&bits, &v, sizeof bits);
+    put_u32(w, bits);
+}
+
+/* The ADE state of pil_proto.h's PIL_HELLO_STATE block. */
+static void put_state(pil_w_t *w)
+{
+    const ade_t *a = &s_ade.ade;
+    put_u32(w, a->rx_overflow);
+    put_u8(w, a->hb_ok ? 1U : 0U);
+    for (uint32_t i = 0U; i < ADE_AXES; i++) {
+        const cmd_axis_t *c = &a->last_cmd[i];
+        put_u8(w, a->has_cmd[i] ? 1U : 0U);
+        put_u8(w, c->axis);
+        put_u8(w, (uint8_t)c->mode);
+        put_f32(w, c->target);
+        put_f32(w, c->rate_limit_radps);
+        put_f32(w, c->accel_limit_radps2);
+        put_u8(w, a->timeout_stop[i] ? 1U : 0U);
+        put_u8(w, (uint8_t)(a->axis[i].faults & 0xFFU));
+        put_u8(w, (uint8_t)(a->axis[i].faults >> 8U));
+        put_u8(w, (uint8_t)a->axis[i].state);
+        put_f32(w, a->axis[i].p.stop_decel_radps2);
+    }
+}
+
 /* One step's answer: the SIL port's output, its cost and the node's counters. */
 static void put_step(pil_w_t *w, uint8_t rec)
 {
@@ -133,6 +164,9 @@ static void put_step(pil_w_t *w, uint8_t rec)
     put_bytes(w, s_out.motor_data, s_out.motor_len);
     for (uint32_t k = 0U; k < PIL_NCOUNT; k++) {
         put_u32(w, cnt[k]);
+    }
+    if (s_state_on) {
+        put_state(w);
     }
 }
 
@@ -189,7 +223,8 @@ static void serve_tick(const uint8_t *p, uint16_t len)
 
 static void serve_hello(const uint8_t *p, uint16_t len)
 {
-    if ((len == 2U) && (p[1] <= 1U)) {
+    if (((len == 2U) || (len == 3U)) && (p[1] <= 1U)) {
+        s_state_on = (len == 3U) && ((p[2] & PIL_HELLO_STATE) != 0U);
         const ade_side_t side = (p[1] == 1U) ? ADE_SIDE_R : ADE_SIDE_L;
         ade_port_sil_init(&s_ade, side);
         s_cost = (pil_cost_t){ 0U, 0U, 0U, 0U };

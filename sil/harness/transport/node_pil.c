@@ -129,6 +129,39 @@ static uint32_t rd32(const uint8_t *p)
     return (uint32_t)p[0] | ((uint32_t)p[1] << 8) | ((uint32_t)p[2] << 16) | ((uint32_t)p[3] << 24);
 }
 
+static float rdf32(const uint8_t *p)
+{
+    const uint32_t bits = rd32(p);
+    float v;
+    memcpy(&v, &bits, sizeof v);
+    return v;
+}
+
+/* The ADE state block of a step (pil_proto.h, PIL_HELLO_STATE) into the mirror, for the campaign observer. */
+static const uint8_t *take_state(node_pil_t *n, int s, const uint8_t *p, const uint8_t *end)
+{
+    if (!n->base.w->pil->ade_state || p + PIL_STATE_LEN > end) {
+        return p;
+    }
+    ade_t *a = &n->mirror[s].ade;
+    a->rx_overflow = rd32(p);
+    a->hb_ok = p[4] != 0;
+    p += 5;
+    for (uint32_t i = 0; i < ADE_AXES; i++, p += PIL_STATE_AXIS) {
+        a->has_cmd[i] = p[0] != 0;
+        a->last_cmd[i].axis = p[1];
+        a->last_cmd[i].mode = (cmd_mode_t)p[2];
+        a->last_cmd[i].target = rdf32(p + 3);
+        a->last_cmd[i].rate_limit_radps = rdf32(p + 7);
+        a->last_cmd[i].accel_limit_radps2 = rdf32(p + 11);
+        a->timeout_stop[i] = p[15] != 0;
+        a->axis[i].faults = (fault_mask_t)(p[16] | (p[17] << 8));
+        a->axis[i].state = (axis_state_t)p[18];
+        a->axis[i].p.stop_decel_radps2 = rdf32(p + 19);
+    }
+    return p;
+}
+
 /* One step of an answer, from p (at most end): its frames into the models, its counters into the mirror. */
 static const uint8_t *apply_step(node_pil_t *n, int s, const uint8_t *p, const uint8_t *end, uint64_t t_rx)
 {
@@ -164,7 +197,7 @@ static const uint8_t *apply_step(node_pil_t *n, int s, const uint8_t *p, const u
         n->cost[s].max = cost;
         n->cost[s].max_tick = tick;
     }
-    return p + (size_t)4 * PIL_NCOUNT;
+    return take_state(n, s, p + (size_t)4 * PIL_NCOUNT, end);
 }
 
 /* The answer of one ADE: every step, in order. 0, or -1 with err. */

@@ -44,6 +44,7 @@ struct pil_host {
     uint32_t in_head, out_tail;
     uint32_t frames_in, corrupt_at; /* test hook: ADE_SIL_PIL_CORRUPT_RX=N spoils answer N (1-based) */
     uint32_t overhead;              /* HELLO_ACK: counts of the board's timing wrapper around an empty step */
+    bool ade_state;                 /* HELLO asks for the ADE state with each step */
     char mem_path[PATH_MAX];
 };
 
@@ -337,7 +338,7 @@ int pil_host_recv(pil_host_t *h, uint8_t want, uint8_t *buf, uint16_t *len, char
 
 static int hello(pil_host_t *h, char *err, size_t errlen)
 {
-    const uint8_t req[2] = { PIL_MSG_HELLO, (uint8_t)h->side };
+    const uint8_t req[3] = { PIL_MSG_HELLO, (uint8_t)h->side, h->ade_state ? PIL_HELLO_STATE : 0u };
     uint8_t ans[PIL_PAYLOAD_MAX];
     uint16_t n = 0;
     const uint32_t t = h->timeout_ms;
@@ -384,6 +385,7 @@ int pil_host_open(pil_host_t **out, const pil_options_t *opt, int side, const ch
         return -1;
     }
     h->side = side;
+    h->ade_state = opt->ade_state;
     h->pid = -1;
     h->to_fd = h->from_fd = -1;
     h->timeout_ms = opt->timeout_ms ? opt->timeout_ms : PIL_TIMEOUT_MS;

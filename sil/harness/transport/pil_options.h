@@ -6,6 +6,7 @@
 #ifndef PIL_OPTIONS_H
 #define PIL_OPTIONS_H
 
+#include <stdbool.h>
 #include <stdint.h>
 
 /* QEMU's -icount shift for the boards: each instruction takes 2^6 = 64 ns of
@@ -20,6 +21,9 @@ typedef struct {
     const char *image;     /* NULL: ../pil/ade_pil.elf next to the running executable */
     uint32_t timeout_ms;   /* bounded wait for each answer (0: 2000; the first answer gets 5 s more) */
     uint32_t icount_shift; /* QEMU -icount shift (the cost resolution: 40 / 2^shift instructions a count) */
+    bool ade_state;        /* each step's answer also carries the ADE state a campaign observer reads
+                            * (pil_proto.h PIL_HELLO_STATE); off for run and suite, which need only
+                            * the counters */
 } pil_options_t;
 
 #endif /* PIL_OPTIONS_H */
