@@ -29,8 +29,11 @@ void mps2_chan_init(void);
 /** One byte of the link in (waits). */
 uint8_t mps2_chan_get(void);
 
-/** One byte of the link out (held until mps2_chan_flush on the mailbox). */
-void mps2_chan_put(uint8_t b);
+/** n bytes of the link in (waits until all are there). */
+void mps2_chan_read(uint8_t *dst, uint32_t n);
+
+/** n bytes of the link out (held until mps2_chan_flush on the mailbox). */
+void mps2_chan_write(const uint8_t *src, uint32_t n);
 
 /** Hands what was put to the harness (the mailbox's doorbell; nothing to do on the UART). */
 void mps2_chan_flush(void);

@@ -50,15 +50,50 @@ uint8_t mps2_chan_get(void)
     return b;
 }
 
-void mps2_chan_put(uint8_t b)
+void mps2_chan_read(uint8_t *dst, uint32_t n)
 {
     if (s_mbox != 0U) {
-        while ((s_out_head - MBOX_OUT_TAIL) >= MBOX_RING) {
+        uint32_t tail = MBOX_IN_TAIL;
+        uint32_t k = 0U;
+        /* The ring's head is read once per run of bytes, not once a byte. */
+        while (k < n) {
+            uint32_t head = MBOX_IN_HEAD;
+            while (head == tail) {
+                (void)mps2_uart_get(); /* sleep until a doorbell */
+                head = MBOX_IN_HEAD;
+            }
+            while ((head != tail) && (k < n)) {
+                dst[k] = MBOX_IN[tail & (MBOX_RING - 1U)];
+                tail++;
+                k++;
+            }
+            MBOX_IN_TAIL = tail;
         }
-        MBOX_OUT[s_out_head & (MBOX_RING - 1U)] = b;
-        s_out_head++;
     } else {
-        mps2_uart_put(b);
+        for (uint32_t k = 0U; k < n; k++) {
+            dst[k] = mps2_uart_get();
+        }
+    }
+}
+
+void mps2_chan_write(const uint8_t *src, uint32_t n)
+{
+    if (s_mbox != 0U) {
+        uint32_t k = 0U;
+        /* The harness's tail is read once per run of bytes that fits, not once a byte. */
+        while (k < n) {
+            uint32_t room = MBOX_RING - (s_out_head - MBOX_OUT_TAIL);
+            while ((room > 0U) && (k < n)) {
+                MBOX_OUT[s_out_head & (MBOX_RING - 1U)] = src[k];
+                s_out_head++;
+                k++;
+                room--;
+            }
+        }
+    } else {
+        for (uint32_t k = 0U; k < n; k++) {
+            mps2_uart_put(src[k]);
+        }
     }
 }
 

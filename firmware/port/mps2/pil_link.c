@@ -29,12 +29,10 @@ bool pil_link_recv(uint8_t *buf, uint16_t *len)
     hdr[1] = mps2_chan_get();
     const uint16_t n = (uint16_t)((uint16_t)hdr[0] | (uint16_t)((uint16_t)hdr[1] << 8U));
     if (n <= PIL_PAYLOAD_MAX) {
-        for (uint16_t i = 0U; i < n; i++) {
-            buf[i] = mps2_chan_get();
-        }
-        const uint8_t c0 = mps2_chan_get();
-        const uint8_t c1 = mps2_chan_get();
-        const uint16_t got = (uint16_t)((uint16_t)c0 | (uint16_t)((uint16_t)c1 << 8U));
+        uint8_t c[2];
+        mps2_chan_read(buf, n);
+        mps2_chan_read(c, 2U);
+        const uint16_t got = (uint16_t)((uint16_t)c[0] | (uint16_t)((uint16_t)c[1] << 8U));
         const uint16_t want = pil_crc16(pil_crc16(0xFFFFU, hdr, 2U), buf, n);
         *len = n;
         ok = (got == want);
@@ -46,14 +44,10 @@ void pil_link_send(const uint8_t *buf, uint16_t len)
 {
     const uint8_t hdr[2] = { (uint8_t)(len & 0xFFU), (uint8_t)(len >> 8U) };
     const uint16_t crc = pil_crc16(pil_crc16(0xFFFFU, hdr, 2U), buf, len);
-    mps2_chan_put(PIL_SYNC0);
-    mps2_chan_put(PIL_SYNC1);
-    mps2_chan_put(hdr[0]);
-    mps2_chan_put(hdr[1]);
-    for (uint16_t i = 0U; i < len; i++) {
-        mps2_chan_put(buf[i]);
-    }
-    mps2_chan_put((uint8_t)(crc & 0xFFU));
-    mps2_chan_put((uint8_t)(crc >> 8U));
+    const uint8_t head[4] = { PIL_SYNC0, PIL_SYNC1, hdr[0], hdr[1] };
+    const uint8_t tail[2] = { (uint8_t)(crc & 0xFFU), (uint8_t)(crc >> 8U) };
+    mps2_chan_write(head, 4U);
+    mps2_chan_write(buf, len);
+    mps2_chan_write(tail, 2U);
     mps2_chan_flush();
 }
