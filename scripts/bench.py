@@ -656,11 +656,16 @@ def bench_pil():
     fig("projected CPU load of ade_step at 1 kHz, worst step", round(load, 2), "%", None, None,
         "maximum over M1 x %.2f cycles/instruction (assumed) on a %.0f MHz Cortex-M4F" % (PIL_CPI, PIL_CLOCK_MHZ))
     log("PIL: M4 under --ade pil (speed with two emulated ADEs)")
+    cpu = CpuClock()
     _, summary, wall = pil_run(M4, "pil-m4")
+    cpu_s = cpu.lap()  # ade-sil and both QEMUs (ade-sil waits for them, so their time is its children's)
     sim = float(summary.get("simulated_s", 110.0))
     rtf = sim / wall if wall > 0 else 0.0
     fig("PIL speed, IVBB M4, two emulated ADEs", round(rtf, 2), "x real time", ">= 5", rtf >= 5,
-        "simulated s per wall s, %.1f s in %.1f s wall (QEMU TCG, one doorbell byte per request)" % (sim, wall))
+        "simulated s per wall s, %.1f s in %.1f s wall, load %.1f; %.2f CPU-s per simulated s (ade-sil and both "
+        "QEMUs; on 2 cores the ceiling is %.1fx) (QEMU TCG, one doorbell byte per request)" % (
+            sim, wall, os.getloadavg()[0], cpu_s / sim if sim > 0 else 0.0,
+            2.0 * sim / cpu_s if cpu_s > 0 else 0.0))
 
 
 def print_table(meta):
