@@ -82,7 +82,7 @@ typedef struct {
     bool slurm;       /* --slurm: the rest of the campaign_slurm_args_t below */
     bool jobs_given;
     campaign_slurm_args_t sl;
-    bool sl_only; /* an option that only --slurm takes was given */
+    bool sl_only;       /* an option that only --slurm takes was given */
     pil_options_t popt; /* --ade pil (issue 15) */
     bool ade_pil;
     bool pil_given; /* a --qemu, --pil-image or --pil-timeout-ms was given */
@@ -503,8 +503,8 @@ static int run_campaign(const campaign_t *c, const campaign_args_t *a, campaign_
         fprintf(stderr, "ade-sil: shard %u/%u: %zu of them\n", a->k, a->n, s.n_idx);
     }
     const campaign_run_options_t ro = {
-        (unsigned)a->jobs, isatty(STDERR_FILENO) != 0, &lim, &g_campaign_stop, s.idx, s.n_idx,
-        a->ade_pil ? &a->popt : NULL
+        (unsigned)a->jobs, isatty(STDERR_FILENO) != 0,  &lim, &g_campaign_stop, s.idx,
+        s.n_idx,           a->ade_pil ? &a->popt : NULL
     };
     char err[1024] = "";
     const double t0 = now_s();

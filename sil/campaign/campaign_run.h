@@ -42,7 +42,8 @@ typedef struct {
     volatile sig_atomic_t *stop;
     const size_t *indices; /* the episodes to run (a shard, ascending); NULL: every episode */
     size_t n_indices;
-    const pil_options_t *pil; /* --ade pil: each episode's ADEs on emulated boards (issue 15); NULL in-process */
+    const pil_options_t
+        *pil; /* --ade pil: each episode's ADEs on emulated boards (issue 15); NULL in-process */
 } campaign_run_options_t;
 
 /* results[campaign_episode_count(c)] is written (with indices: only those entries; the others are zeroed). */

@@ -89,11 +89,16 @@ static void port_calls(void)
 
 /* The functions only the unit tests call (they are part of the modules'
  * tested interfaces): the integrator of every axis, which must stay finite
- * (ctrl.h: bounded by its clamp), and the closed-form planner on any floats. */
+ * (ctrl.h: bounded by its clamp), the closed-form planner on any floats, and
+ * the CRC over any bytes (e2e_frame_crc has its look-ups written out, so the
+ * receive path no longer calls it). */
 static void test_interface_calls(void)
 {
     planner_rtr_t rtr;
     float f[4];
+    uint8_t bytes[E2E_FRAME_LEN];
+    Frama_C_make_unknown((char *)bytes, sizeof bytes);
+    (void)e2e_crc8_update(any_u8(), bytes, (uint32_t)Frama_C_interval(0, (int)E2E_FRAME_LEN));
     for (uint32_t i = 0U; i < ADE_AXES; i++) {
         const float integ = ctrl_integrator_a(&ade.axis[i].ctrl);
         /*@ assert integrator_finite: \is_finite(integ); */

@@ -303,8 +303,9 @@ static void report_side(node_pil_t *n, int s, FILE *fp)
     fprintf(fp,
             "pil %s steps %u ade_step_instr_mean %.1f ade_step_instr_max %.0f resolution_instr %.3g "
             "stack_used_bytes %u stack_bytes %u max_tick %u wrapper_instr %.1f\n",
-            SIDE_NAME[s], steps, steps ? step_instr(n, s, (double)sum / steps) : 0.0, step_instr(n, s, (double)max),
-            instr_per_count(n), stack, size, n->cost[s].max_tick, wrapper_instr(n, s));
+            SIDE_NAME[s], steps, steps ? step_instr(n, s, (double)sum / steps) : 0.0,
+            step_instr(n, s, (double)max), instr_per_count(n), stack, size, n->cost[s].max_tick,
+            wrapper_instr(n, s));
 }
 
 static void pil_close(node_transport_t *t)

@@ -347,7 +347,8 @@ static int hello(pil_host_t *h, char *err, size_t errlen)
     rc = rc ? rc : pil_host_recv(h, PIL_MSG_HELLO_ACK, ans, &n, err, errlen);
     h->timeout_ms = t;
     if (rc == 0 && n == 7) {
-        h->overhead = (uint32_t)ans[3] | ((uint32_t)ans[4] << 8) | ((uint32_t)ans[5] << 16) | ((uint32_t)ans[6] << 24);
+        h->overhead =
+            (uint32_t)ans[3] | ((uint32_t)ans[4] << 8) | ((uint32_t)ans[5] << 16) | ((uint32_t)ans[6] << 24);
     }
     if (rc == 0 && (n != 7 || ans[1] != PIL_VERSION || ans[2] != (uint8_t)h->side)) {
         snprintf(err, errlen, "the board answered HELLO with version %d side %d (want %d, %d)",
