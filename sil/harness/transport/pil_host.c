@@ -43,6 +43,8 @@ struct pil_host {
     uint8_t *mbox; /* MBOX_SIZE bytes shared with QEMU */
     uint32_t in_head, out_tail;
     uint32_t frames_in, corrupt_at; /* test hook: ADE_SIL_PIL_CORRUPT_RX=N spoils answer N (1-based) */
+    uint32_t overhead;              /* HELLO_ACK: counts of the board's timing wrapper around an empty step */
+    bool ade_state;                 /* HELLO asks for the ADE state with each step */
     char mem_path[PATH_MAX];
 };
 
@@ -336,7 +338,7 @@ int pil_host_recv(pil_host_t *h, uint8_t want, uint8_t *buf, uint16_t *len, char
 
 static int hello(pil_host_t *h, char *err, size_t errlen)
 {
-    const uint8_t req[2] = { PIL_MSG_HELLO, (uint8_t)h->side };
+    const uint8_t req[3] = { PIL_MSG_HELLO, (uint8_t)h->side, h->ade_state ? PIL_HELLO_STATE : 0u };
     uint8_t ans[PIL_PAYLOAD_MAX];
     uint16_t n = 0;
     const uint32_t t = h->timeout_ms;
@@ -344,7 +346,11 @@ static int hello(pil_host_t *h, char *err, size_t errlen)
     int rc = pil_host_send(h, req, sizeof req, err, errlen);
     rc = rc ? rc : pil_host_recv(h, PIL_MSG_HELLO_ACK, ans, &n, err, errlen);
     h->timeout_ms = t;
-    if (rc == 0 && (n != 3 || ans[1] != PIL_VERSION || ans[2] != (uint8_t)h->side)) {
+    if (rc == 0 && n == 7) {
+        h->overhead =
+            (uint32_t)ans[3] | ((uint32_t)ans[4] << 8) | ((uint32_t)ans[5] << 16) | ((uint32_t)ans[6] << 24);
+    }
+    if (rc == 0 && (n != 7 || ans[1] != PIL_VERSION || ans[2] != (uint8_t)h->side)) {
         snprintf(err, errlen, "the board answered HELLO with version %d side %d (want %d, %d)",
                  n > 1 ? (int)ans[1] : 0, n > 2 ? (int)ans[2] : 0, (int)PIL_VERSION, h->side);
         rc = -1;
@@ -380,6 +386,7 @@ int pil_host_open(pil_host_t **out, const pil_options_t *opt, int side, const ch
         return -1;
     }
     h->side = side;
+    h->ade_state = opt->ade_state;
     h->pid = -1;
     h->to_fd = h->from_fd = -1;
     h->timeout_ms = opt->timeout_ms ? opt->timeout_ms : PIL_TIMEOUT_MS;
@@ -395,6 +402,11 @@ int pil_host_open(pil_host_t **out, const pil_options_t *opt, int side, const ch
     h->mem_path[0] = '\0';
     *out = h;
     return 0;
+}
+
+uint32_t pil_host_overhead(const pil_host_t *h)
+{
+    return h->overhead;
 }
 
 void pil_host_close(pil_host_t *h)
