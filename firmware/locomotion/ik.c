@@ -6,89 +6,103 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "loco_float.h"
+
 /* float(pi/2) rounds up, so "<= LOCO_HALF_PI_RAD" admits the true pi/2. */
 #define LOCO_HALF_PI_RAD 1.57079637f
 #define LOCO_PI_RAD      3.14159274f
+/* The float below LOCO_HALF_PI_RAD: "<= this" is "< LOCO_HALF_PI_RAD". */
+#define LOCO_BELOW_HALF_PI_RAD 1.57079625f
+/* Whenever a wheel moves, its rate per unit scale is at least
+ * LOCO_ON_ICR_M / LOCO_MAX_WHEEL_RADIUS_M = 1e-7; below this it is 0. */
+#define LOCO_MIN_UNIT_RATE 1.0e-9f
 
-static bool ik_all_finite(const float *v, uint32_t n)
+/* A track, axle distance or wheel radius: finite and in range. */
+static loco_status_t ik_take_length(const float *src, float hi, float *dst)
 {
-    bool ok = true;
-    for (uint32_t i = 0U; i < n; i++) {
-        if (!isfinite(v[i])) {
-            ok = false;
-        }
-    }
-    return ok;
+    return loco_take_float(src, LOCO_MIN_LENGTH_M, hi, LOCO_ERR_BAD_GEOMETRY, dst);
 }
 
 loco_status_t loco_geometry_init(loco_geometry_t *geom, float track_m, float front_m, float rear_m,
                                  float wheel_radius_m)
 {
-    const float dims[4] = { track_m, front_m, rear_m, wheel_radius_m };
     if (geom == NULL) {
         return LOCO_ERR_NULL;
     }
-    if (!ik_all_finite(dims, 4U)) {
-        return LOCO_ERR_NOT_FINITE;
+    /* The checked copies (loco_float.h): dims[] is what is used below. */
+    float dims[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+    loco_status_t st = ik_take_length(&track_m, LOCO_MAX_LENGTH_M, &dims[0]);
+    st = loco_first_error(st, ik_take_length(&front_m, LOCO_MAX_LENGTH_M, &dims[1]));
+    st = loco_first_error(st, ik_take_length(&rear_m, LOCO_MAX_LENGTH_M, &dims[2]));
+    st = loco_first_error(st, ik_take_length(&wheel_radius_m, LOCO_MAX_WHEEL_RADIUS_M, &dims[3]));
+    if (st != LOCO_OK) {
+        return st;
     }
-    if ((track_m <= 0.0f) || (front_m <= 0.0f) || (rear_m <= 0.0f) || (wheel_radius_m <= 0.0f)) {
-        return LOCO_ERR_BAD_GEOMETRY;
-    }
-    const float half_w_m = 0.5f * track_m;
-    const float x_m[LOCO_WHEEL_COUNT] = { front_m, front_m, 0.0f, 0.0f, -rear_m, -rear_m };
+    const float half_w_m = 0.5f * dims[0];
+    const float x_m[LOCO_WHEEL_COUNT] = { dims[1], dims[1], 0.0f, 0.0f, -dims[2], -dims[2] };
     const float y_m[LOCO_WHEEL_COUNT] = { half_w_m, -half_w_m, half_w_m, -half_w_m, half_w_m, -half_w_m };
     for (uint32_t i = 0U; i < LOCO_WHEEL_COUNT; i++) {
         geom->x_m[i] = x_m[i];
         geom->y_m[i] = y_m[i];
     }
-    geom->track_m = track_m;
-    geom->front_m = front_m;
-    geom->rear_m = rear_m;
-    geom->wheel_radius_m = wheel_radius_m;
+    geom->track_m = dims[0];
+    geom->front_m = dims[1];
+    geom->rear_m = dims[2];
+    geom->wheel_radius_m = dims[3];
     return LOCO_OK;
 }
 
-static loco_status_t ik_validate_geometry(const loco_geometry_t *g)
+/* A checked copy of a geometry: every float finite and in its physical range
+ * (loco_float.h), else LOCO_ERR_NOT_FINITE or LOCO_ERR_BAD_GEOMETRY. */
+static loco_status_t ik_checked_geometry(const loco_geometry_t *g, loco_geometry_t *out)
 {
-    const float dims[4] = { g->track_m, g->front_m, g->rear_m, g->wheel_radius_m };
-    if (!ik_all_finite(dims, 4U) || !ik_all_finite(g->x_m, LOCO_WHEEL_COUNT) ||
-        !ik_all_finite(g->y_m, LOCO_WHEEL_COUNT)) {
-        return LOCO_ERR_NOT_FINITE;
+    loco_status_t st = ik_take_length(&g->track_m, LOCO_MAX_LENGTH_M, &out->track_m);
+    st = loco_first_error(st, ik_take_length(&g->front_m, LOCO_MAX_LENGTH_M, &out->front_m));
+    st = loco_first_error(st, ik_take_length(&g->rear_m, LOCO_MAX_LENGTH_M, &out->rear_m));
+    st = loco_first_error(st, ik_take_length(&g->wheel_radius_m, LOCO_MAX_WHEEL_RADIUS_M, &out->wheel_radius_m));
+    for (uint32_t i = 0U; i < LOCO_WHEEL_COUNT; i++) {
+        st = loco_first_error(st, loco_take_float(&g->x_m[i], -LOCO_MAX_LENGTH_M, LOCO_MAX_LENGTH_M,
+                                                  LOCO_ERR_BAD_GEOMETRY, &out->x_m[i]));
+        st = loco_first_error(st, loco_take_float(&g->y_m[i], -LOCO_MAX_LENGTH_M, LOCO_MAX_LENGTH_M,
+                                                  LOCO_ERR_BAD_GEOMETRY, &out->y_m[i]));
     }
-    if ((g->track_m <= 0.0f) || (g->front_m <= 0.0f) || (g->rear_m <= 0.0f) || (g->wheel_radius_m <= 0.0f)) {
-        return LOCO_ERR_BAD_GEOMETRY;
-    }
-    return LOCO_OK;
+    return st;
 }
 
-static loco_status_t ik_validate_limits(const loco_limits_t *l)
+static loco_status_t ik_take_limit(const float *src, float lo, float hi, float *dst)
 {
-    const float v[7] = { l->max_heading_rad,     l->max_speed_mps,      l->max_crab_angle_rad,
-                         l->max_crab_speed_mps,  l->max_yaw_rate_radps, l->max_steer_rad,
-                         l->max_wheel_rate_radps };
-    if (!ik_all_finite(v, 7U)) {
-        return LOCO_ERR_NOT_FINITE;
-    }
-    /* A heading of pi/2 would put the Ackermann ICR on the middle axle centre. */
-    const bool heading_ok = (l->max_heading_rad >= 0.0f) && (l->max_heading_rad < LOCO_HALF_PI_RAD);
-    const bool crab_ok = (l->max_crab_angle_rad >= 0.0f) && (l->max_crab_angle_rad <= LOCO_HALF_PI_RAD);
-    const bool steer_ok = (l->max_steer_rad > 0.0f) && (l->max_steer_rad <= LOCO_HALF_PI_RAD);
-    const bool rest_ok = (l->max_speed_mps >= 0.0f) && (l->max_crab_speed_mps >= 0.0f) &&
-                         (l->max_yaw_rate_radps >= 0.0f) && (l->max_wheel_rate_radps > 0.0f);
-    if (!heading_ok || !crab_ok || !steer_ok || !rest_ok) {
-        return LOCO_ERR_BAD_LIMITS;
-    }
-    return LOCO_OK;
+    return loco_take_float(src, lo, hi, LOCO_ERR_BAD_LIMITS, dst);
 }
 
-loco_status_t loco_rover_validate(const loco_rover_t *rover)
+/* A checked copy of the limits. A heading of pi/2 would put the Ackermann
+ * ICR on the middle axle centre, so it must stay below. */
+static loco_status_t ik_checked_limits(const loco_limits_t *l, loco_limits_t *out)
 {
-    if (rover == NULL) {
+    loco_status_t st = ik_take_limit(&l->max_heading_rad, 0.0f, LOCO_BELOW_HALF_PI_RAD, &out->max_heading_rad);
+    st = loco_first_error(st, ik_take_limit(&l->max_speed_mps, 0.0f, LOCO_MAX_SPEED_MPS, &out->max_speed_mps));
+    st = loco_first_error(
+        st, ik_take_limit(&l->max_crab_angle_rad, 0.0f, LOCO_HALF_PI_RAD, &out->max_crab_angle_rad));
+    st = loco_first_error(
+        st, ik_take_limit(&l->max_crab_speed_mps, 0.0f, LOCO_MAX_SPEED_MPS, &out->max_crab_speed_mps));
+    st = loco_first_error(
+        st, ik_take_limit(&l->max_yaw_rate_radps, 0.0f, LOCO_MAX_YAW_RATE_RADPS, &out->max_yaw_rate_radps));
+    st = loco_first_error(
+        st, ik_take_limit(&l->max_steer_rad, LOCO_MIN_STEER_RAD, LOCO_HALF_PI_RAD, &out->max_steer_rad));
+    st = loco_first_error(st, ik_take_limit(&l->max_wheel_rate_radps, LOCO_MIN_WHEEL_RATE_RADPS,
+                                            LOCO_MAX_WHEEL_RATE_RADPS, &out->max_wheel_rate_radps));
+    return st;
+}
+
+loco_status_t loco_rover_check(const loco_rover_t *rover, loco_rover_t *out)
+{
+    if ((rover == NULL) || (out == NULL)) {
         return LOCO_ERR_NULL;
     }
-    loco_status_t st = ik_validate_geometry(&rover->geometry);
+    /* The flag and the enum; every float is then replaced by its checked copy. */
+    *out = *rover;
+    loco_status_t st = ik_checked_geometry(&rover->geometry, &out->geometry);
     if (st == LOCO_OK) {
-        st = ik_validate_limits(&rover->limits);
+        st = ik_checked_limits(&rover->limits, &out->limits);
     }
     if (st == LOCO_OK) {
         switch (rover->speed_ref) {
@@ -101,6 +115,12 @@ loco_status_t loco_rover_validate(const loco_rover_t *rover)
         }
     }
     return st;
+}
+
+loco_status_t loco_rover_validate(const loco_rover_t *rover)
+{
+    loco_rover_t checked;
+    return loco_rover_check(rover, &checked);
 }
 
 loco_twist_t loco_twist_about_icr(float icr_x_m, float icr_y_m)
@@ -181,7 +201,9 @@ static loco_status_t ik_solve_shape(const loco_rover_t *rover, const loco_twist_
     uint32_t warnings = 0U;
     float eff_scale = scale;
     const float max_rate = rover->limits.max_wheel_rate_radps;
-    if ((fabsf(scale) * max_unit_rate) > max_rate) {
+    /* The first test only says max_unit_rate is not 0 (it is >= 1e-7 then),
+     * which bounds the quotient for the analyser. */
+    if ((max_unit_rate >= LOCO_MIN_UNIT_RATE) && ((fabsf(scale) * max_unit_rate) > max_rate)) {
         eff_scale = copysignf(max_rate / max_unit_rate, scale);
         warnings |= LOCO_WARN_WHEEL_RATE;
     }
@@ -204,15 +226,23 @@ loco_status_t loco_ik_solve(const loco_rover_t *rover, const loco_twist_t *shape
     if ((shape == NULL) || (out == NULL)) {
         return LOCO_ERR_NULL;
     }
-    const loco_status_t st = loco_rover_validate(rover);
+    loco_rover_t rv;
+    loco_status_t st = loco_rover_check(rover, &rv);
     if (st != LOCO_OK) {
         return st;
     }
-    const float v[4] = { shape->vx_mps, shape->vy_mps, shape->yaw_rate_radps, scale };
-    if (!ik_all_finite(v, 4U)) {
-        return LOCO_ERR_NOT_FINITE;
+    loco_twist_t sh;
+    float sc = 0.0f;
+    st = loco_take_float(&shape->vx_mps, -LOCO_MAX_SHAPE, LOCO_MAX_SHAPE, LOCO_ERR_BAD_PARAM, &sh.vx_mps);
+    st = loco_first_error(
+        st, loco_take_float(&shape->vy_mps, -LOCO_MAX_SHAPE, LOCO_MAX_SHAPE, LOCO_ERR_BAD_PARAM, &sh.vy_mps));
+    st = loco_first_error(st, loco_take_float(&shape->yaw_rate_radps, -LOCO_MAX_SHAPE, LOCO_MAX_SHAPE,
+                                              LOCO_ERR_BAD_PARAM, &sh.yaw_rate_radps));
+    st = loco_first_error(st, loco_take_float(&scale, -LOCO_MAX_SCALE, LOCO_MAX_SCALE, LOCO_ERR_BAD_PARAM, &sc));
+    if (st != LOCO_OK) {
+        return st;
     }
-    return ik_solve_shape(rover, shape, scale, out);
+    return ik_solve_shape(&rv, &sh, sc, out);
 }
 
 /* ------------------------------------------------------------------ footprint */
@@ -278,66 +308,103 @@ static float icr_y_bound_m(const loco_rover_t *rover, float icr_x_m, bool left)
 
 /* ----------------------------------------------------------------- manoeuvres */
 
-/* The fields each kind reads; STOP reads none. */
-static bool fields_finite(const loco_manoeuvre_t *m)
+static loco_status_t ik_take_finite(const float *src, float *dst)
 {
-    const float v[10] = { m->speed_mps,        m->heading_rad,   m->crab_angle_rad, m->yaw_rate_radps,
-                          m->icr_x_m,          m->icr_y_m,       m->control_x_m,    m->control_y_m,
-                          m->end_rotation_rad, m->end_distance_m };
-    bool used[10] = { false, false, false, false, false, false, false, false, false, false };
-    switch (m->kind) {
-    case LOCO_MAN_STOP:
-        break;
+    return loco_finite_copy(src, dst) ? LOCO_OK : LOCO_ERR_NOT_FINITE;
+}
+
+/* ICR of a generic manoeuvre: |x|, |y| <= LOCO_ICR_MAX_M, else range_err. */
+static loco_status_t ik_take_icr(const loco_manoeuvre_t *cmd, loco_status_t range_err, loco_manoeuvre_t *m)
+{
+    const loco_status_t st =
+        loco_take_float(&cmd->icr_x_m, -LOCO_ICR_MAX_M, LOCO_ICR_MAX_M, range_err, &m->icr_x_m);
+    return loco_first_error(
+        st, loco_take_float(&cmd->icr_y_m, -LOCO_ICR_MAX_M, LOCO_ICR_MAX_M, range_err, &m->icr_y_m));
+}
+
+/* Generic Ackermann: ICR, then the control point, which must lie in the
+ * footprint and so within the longest dimension. */
+static loco_status_t ik_take_generic_ackermann(const loco_manoeuvre_t *cmd, loco_manoeuvre_t *m)
+{
+    loco_status_t st = ik_take_finite(&cmd->speed_mps, &m->speed_mps);
+    st = loco_first_error(st, ik_take_icr(cmd, LOCO_ERR_BAD_PARAM, m));
+    st = loco_first_error(st, loco_take_float(&cmd->control_x_m, -LOCO_MAX_LENGTH_M, LOCO_MAX_LENGTH_M,
+                                              LOCO_ERR_CONTROL_POINT, &m->control_x_m));
+    return loco_first_error(st, loco_take_float(&cmd->control_y_m, -LOCO_MAX_LENGTH_M, LOCO_MAX_LENGTH_M,
+                                                LOCO_ERR_CONTROL_POINT, &m->control_y_m));
+}
+
+static loco_status_t ik_take_end_distance(const loco_manoeuvre_t *cmd, loco_manoeuvre_t *m)
+{
+    return loco_take_float(&cmd->end_distance_m, 0.0f, LOCO_MAX_END_DISTANCE_M, LOCO_ERR_BAD_PARAM,
+                           &m->end_distance_m);
+}
+
+static loco_status_t ik_take_end_rotation(const loco_manoeuvre_t *cmd, loco_manoeuvre_t *m)
+{
+    return loco_take_float(&cmd->end_rotation_rad, 0.0f, LOCO_MAX_END_ROTATION_RAD, LOCO_ERR_BAD_PARAM,
+                           &m->end_rotation_rad);
+}
+
+/*
+ * The checked copy of a manoeuvre: the fields its kind reads, each finite
+ * (else LOCO_ERR_NOT_FINITE) and in range where a range applies (end
+ * distance and rotation in [0, max]: LOCO_ERR_BAD_PARAM; the ICR of a generic
+ * manoeuvre and the control point, whose range errors are the ones of the
+ * checks they stand in front of). The fields the kind does not read may hold
+ * anything in *cmd and are 0 in *m, so that no NaN is carried along.
+ */
+static loco_status_t ik_checked_manoeuvre(const loco_manoeuvre_t *cmd, loco_manoeuvre_t *m)
+{
+    const loco_manoeuvre_t zero = { 0 };
+    loco_status_t st = LOCO_OK;
+    *m = zero;
+    m->kind = cmd->kind;
+    switch (cmd->kind) {
     case LOCO_MAN_STRAIGHT:
-        used[0] = true;
-        used[9] = true;
+        st = loco_first_error(ik_take_finite(&cmd->speed_mps, &m->speed_mps), ik_take_end_distance(cmd, m));
         break;
     case LOCO_MAN_ACKERMANN:
-        used[0] = true;
-        used[1] = true;
+        st = loco_first_error(ik_take_finite(&cmd->speed_mps, &m->speed_mps),
+                              ik_take_finite(&cmd->heading_rad, &m->heading_rad));
         break;
     case LOCO_MAN_GENERIC_ACKERMANN:
-        used[0] = true;
-        used[4] = true;
-        used[5] = true;
-        used[6] = true;
-        used[7] = true;
+        st = ik_take_generic_ackermann(cmd, m);
         break;
     case LOCO_MAN_POINT_TURN:
-        used[3] = true;
-        used[8] = true;
+        st = loco_first_error(ik_take_finite(&cmd->yaw_rate_radps, &m->yaw_rate_radps),
+                              ik_take_end_rotation(cmd, m));
         break;
     case LOCO_MAN_GENERIC_POINT_TURN:
-        used[3] = true;
-        used[4] = true;
-        used[5] = true;
-        used[8] = true;
+        /* An ICR that far is outside the footprint, whatever the rover. */
+        st = ik_take_finite(&cmd->yaw_rate_radps, &m->yaw_rate_radps);
+        st = loco_first_error(st, ik_take_icr(cmd, LOCO_ERR_ICR_OUTSIDE, m));
+        st = loco_first_error(st, ik_take_end_rotation(cmd, m));
         break;
     case LOCO_MAN_CRAB:
-        used[0] = true;
-        used[2] = true;
-        used[9] = true;
+        st = loco_first_error(ik_take_finite(&cmd->speed_mps, &m->speed_mps),
+                              ik_take_finite(&cmd->crab_angle_rad, &m->crab_angle_rad));
+        st = loco_first_error(st, ik_take_end_distance(cmd, m));
         break;
+    case LOCO_MAN_STOP:
     default:
-        break; /* kind checked by the caller */
+        break; /* STOP reads no field; the kind is checked by the caller */
     }
-    bool ok = true;
-    for (uint32_t i = 0U; i < 10U; i++) {
-        if (used[i] && !isfinite(v[i])) {
-            ok = false;
-        }
-    }
-    return ok;
+    return st;
 }
 
 static loco_status_t ik_stop(const float hold_steer_rad[LOCO_WHEEL_COUNT], loco_ik_result_t *out)
 {
-    if ((hold_steer_rad != NULL) && !ik_all_finite(hold_steer_rad, LOCO_WHEEL_COUNT)) {
-        return LOCO_ERR_NOT_FINITE;
-    }
+    bool finite = true;
     for (uint32_t i = 0U; i < LOCO_WHEEL_COUNT; i++) {
-        out->wheels.steer_rad[i] = (hold_steer_rad != NULL) ? hold_steer_rad[i] : 0.0f;
+        out->wheels.steer_rad[i] = 0.0f;
+        if ((hold_steer_rad != NULL) && !loco_finite_copy(&hold_steer_rad[i], &out->wheels.steer_rad[i])) {
+            finite = false;
+        }
         out->wheels.rate_radps[i] = 0.0f;
+    }
+    if (!finite) {
+        return LOCO_ERR_NOT_FINITE;
     }
     out->twist.vx_mps = 0.0f;
     out->twist.vy_mps = 0.0f;
@@ -404,10 +471,9 @@ static loco_status_t ik_ackermann(const loco_rover_t *rover, loco_manoeuvre_t *m
 static loco_status_t ik_generic_ackermann(const loco_rover_t *rover, loco_manoeuvre_t *m,
                                           loco_ik_result_t *out)
 {
+    /* |ICR| <= LOCO_ICR_MAX_M and the control point within the longest
+     * dimension are checked by ik_checked_manoeuvre. */
     const box_t box = ik_footprint(&rover->geometry);
-    if ((fabsf(m->icr_x_m) > LOCO_ICR_MAX_M) || (fabsf(m->icr_y_m) > LOCO_ICR_MAX_M)) {
-        return LOCO_ERR_BAD_PARAM;
-    }
     if (!ik_in_box(&box, m->control_x_m, m->control_y_m)) {
         return LOCO_ERR_CONTROL_POINT;
     }
@@ -428,6 +494,11 @@ static loco_status_t ik_generic_ackermann(const loco_rover_t *rover, loco_manoeu
      * (y_c - y_p) have the same sign (v_p,x = omega*(y_c - y_p)). The control
      * point is inside the box and the ICR beyond it, so the distance is > 0. */
     const float dist_m = hypotf(m->control_x_m - m->icr_x_m, m->control_y_m - m->icr_y_m);
+    /* An ICR on the control point would need an unbounded yaw rate (and
+     * 1/dist overflows once dist is tiny): it is treated as inside. */
+    if (dist_m < LOCO_ON_ICR_M) {
+        return LOCO_ERR_ICR_INSIDE;
+    }
     const float omega_per_speed = copysignf(1.0f, m->icr_y_m - m->control_y_m) / dist_m;
     loco_twist_t shape = loco_twist_about_icr(m->icr_x_m, m->icr_y_m);
     shape.vx_mps *= omega_per_speed;
@@ -480,21 +551,18 @@ loco_status_t loco_ik_manoeuvre(const loco_rover_t *rover, const loco_manoeuvre_
     if ((cmd == NULL) || (out == NULL)) {
         return LOCO_ERR_NULL;
     }
-    loco_status_t st = loco_rover_validate(rover);
+    /* Work on checked copies (loco_float.h), so that out is untouched on
+     * any error and nothing below reads an unchecked float. */
+    loco_rover_t rv;
+    loco_status_t st = loco_rover_check(rover, &rv);
     if (st != LOCO_OK) {
         return st;
     }
-    if (!fields_finite(cmd)) {
-        return LOCO_ERR_NOT_FINITE;
+    loco_manoeuvre_t m;
+    st = ik_checked_manoeuvre(cmd, &m);
+    if (st != LOCO_OK) {
+        return st;
     }
-    if ((cmd->end_distance_m < 0.0f) || (cmd->end_rotation_rad < 0.0f)) {
-        if ((cmd->kind == LOCO_MAN_STRAIGHT) || (cmd->kind == LOCO_MAN_CRAB) ||
-            (cmd->kind == LOCO_MAN_POINT_TURN) || (cmd->kind == LOCO_MAN_GENERIC_POINT_TURN)) {
-            return LOCO_ERR_BAD_PARAM;
-        }
-    }
-    /* Work on copies so that out is untouched on any error. */
-    loco_manoeuvre_t m = *cmd;
     /* Zeroed: a solver that fails leaves it partly unwritten, and the copy to
      * out below must not depend on the analyser seeing which (make prove). */
     loco_ik_result_t r = { 0 };
@@ -503,22 +571,22 @@ loco_status_t loco_ik_manoeuvre(const loco_rover_t *rover, const loco_manoeuvre_
         st = ik_stop(hold_steer_rad, &r);
         break;
     case LOCO_MAN_STRAIGHT:
-        st = ik_straight(rover, &m, &r);
+        st = ik_straight(&rv, &m, &r);
         break;
     case LOCO_MAN_ACKERMANN:
-        st = ik_ackermann(rover, &m, &r);
+        st = ik_ackermann(&rv, &m, &r);
         break;
     case LOCO_MAN_GENERIC_ACKERMANN:
-        st = ik_generic_ackermann(rover, &m, &r);
+        st = ik_generic_ackermann(&rv, &m, &r);
         break;
     case LOCO_MAN_POINT_TURN:
-        st = ik_point_turn(rover, &m, false, &r);
+        st = ik_point_turn(&rv, &m, false, &r);
         break;
     case LOCO_MAN_GENERIC_POINT_TURN:
-        st = ik_point_turn(rover, &m, true, &r);
+        st = ik_point_turn(&rv, &m, true, &r);
         break;
     case LOCO_MAN_CRAB:
-        st = ik_crab(rover, &m, &r);
+        st = ik_crab(&rv, &m, &r);
         break;
     default:
         st = LOCO_ERR_BAD_KIND;

@@ -52,25 +52,36 @@ typedef struct {
  * FL (a, w/2), FR (a, -w/2), ML (0, w/2), MR (0, -w/2), RL (-b, w/2), RR (-b, -w/2).
  *
  * @param geom            output, written only on LOCO_OK
- * @param track_m         w > 0
- * @param front_m         a > 0 (middle axle to front axle)
- * @param rear_m          b > 0 (middle axle to rear axle)
- * @param wheel_radius_m  r > 0
- * @return LOCO_OK; LOCO_ERR_NULL; LOCO_ERR_NOT_FINITE; LOCO_ERR_BAD_GEOMETRY (a value <= 0)
+ * @param track_m         w in [LOCO_MIN_LENGTH_M, LOCO_MAX_LENGTH_M] (loco_float.h)
+ * @param front_m         a, likewise (middle axle to front axle)
+ * @param rear_m          b, likewise (middle axle to rear axle)
+ * @param wheel_radius_m  r in [LOCO_MIN_LENGTH_M, LOCO_MAX_WHEEL_RADIUS_M]
+ * @return LOCO_OK; LOCO_ERR_NULL; LOCO_ERR_NOT_FINITE; LOCO_ERR_BAD_GEOMETRY (a value out of range)
  */
 loco_status_t loco_geometry_init(loco_geometry_t *geom, float track_m, float front_m, float rear_m,
                                  float wheel_radius_m);
 
 /**
- * Checks a rover description: finite geometry with positive dimensions,
- * limits in range (0 <= max_heading_rad < pi/2, 0 <= max_crab_angle_rad <= pi/2,
- * 0 < max_steer_rad <= pi/2, max_wheel_rate_radps > 0, other limits >= 0) and
- * a known speed reference.
+ * Checks a rover description against its physical ranges (loco_float.h):
+ * geometry finite, track, axle distances and wheel radius in
+ * [LOCO_MIN_LENGTH_M, max], every wheel position within LOCO_MAX_LENGTH_M;
+ * limits 0 <= max_heading_rad < pi/2, 0 <= max_crab_angle_rad <= pi/2,
+ * LOCO_MIN_STEER_RAD <= max_steer_rad <= pi/2, max_wheel_rate_radps in
+ * [LOCO_MIN_WHEEL_RATE_RADPS, LOCO_MAX_WHEEL_RATE_RADPS], the speed limits in
+ * [0, LOCO_MAX_SPEED_MPS], the yaw rate limit in [0, LOCO_MAX_YAW_RATE_RADPS];
+ * and a known speed reference.
  *
  * @return LOCO_OK; LOCO_ERR_NULL; LOCO_ERR_NOT_FINITE; LOCO_ERR_BAD_GEOMETRY;
  *         LOCO_ERR_BAD_LIMITS; LOCO_ERR_BAD_KIND (speed_ref)
  */
 loco_status_t loco_rover_validate(const loco_rover_t *rover);
+
+/**
+ * loco_rover_validate, and a copy of the rover in *out made through the
+ * checks (the same values, bit for bit); *out is meaningful only on LOCO_OK.
+ * The library works on such copies only (make prove).
+ */
+loco_status_t loco_rover_check(const loco_rover_t *rover, loco_rover_t *out);
 
 /**
  * Motion shape of a rotation about the ICR (icr_x_m, icr_y_m): the twist at
@@ -92,9 +103,10 @@ loco_twist_t loco_twist_translation(float angle_rad);
  * out->effective is left untouched; every other field of out is written.
  *
  * @param rover  validated with loco_rover_validate() by this call
- * @param shape  twist per unit scale; all components finite
- * @param scale  signed speed (m/s) or yaw rate (rad/s), finite
- * @return LOCO_OK; LOCO_ERR_NULL; LOCO_ERR_NOT_FINITE; errors of
+ * @param shape  twist per unit scale; all components finite, |.| <= LOCO_MAX_SHAPE
+ * @param scale  signed speed (m/s) or yaw rate (rad/s), finite, |.| <= LOCO_MAX_SCALE
+ * @return LOCO_OK; LOCO_ERR_NULL; LOCO_ERR_NOT_FINITE; LOCO_ERR_BAD_PARAM
+ *         (a component or the scale out of range); errors of
  *         loco_rover_validate; LOCO_ERR_STEER_LIMIT (a wheel would need more
  *         than max_steer_rad; out untouched)
  */
@@ -124,8 +136,11 @@ loco_status_t loco_ik_solve(const loco_rover_t *rover, const loco_twist_t *shape
  * @param out             written only on LOCO_OK
  * @return LOCO_OK; LOCO_ERR_NULL; LOCO_ERR_NOT_FINITE (a field of the kind or a
  *         hold angle); LOCO_ERR_BAD_KIND; LOCO_ERR_BAD_PARAM (negative
- *         end_distance_m / end_rotation_rad, |ICR| > LOCO_ICR_MAX_M);
- *         LOCO_ERR_ICR_INSIDE; LOCO_ERR_ICR_OUTSIDE; LOCO_ERR_CONTROL_POINT;
+ *         end_distance_m / end_rotation_rad of a kind that reads it, or one
+ *         over LOCO_MAX_END_DISTANCE_M / LOCO_MAX_END_ROTATION_RAD;
+ *         |ICR| > LOCO_ICR_MAX_M of a generic Ackermann);
+ *         LOCO_ERR_ICR_INSIDE (also an ICR within LOCO_ON_ICR_M of the
+ *         control point); LOCO_ERR_ICR_OUTSIDE; LOCO_ERR_CONTROL_POINT;
  *         LOCO_ERR_STEER_LIMIT (a point turn the joints cannot reach);
  *         errors of loco_rover_validate
  */

@@ -8,6 +8,8 @@
 #include <math.h>
 #include <stddef.h>
 
+#include "loco_float.h"
+
 /* Below this spread (m^2) the used wheels cannot separate rotation from translation. */
 #define LOCO_MIN_SPREAD_M2 1.0e-6f
 
@@ -16,15 +18,32 @@ static bool odo_wheel_used(uint8_t mask, uint32_t i)
     return ((((uint32_t)mask) >> i) & 1U) != 0U;
 }
 
-static bool odo_geometry_ok(const loco_geometry_t *g)
+/* The checked copy of what the fit reads of a geometry (loco_float.h): the
+ * wheel radius and positions in the ranges of loco_rover_validate. */
+static bool odo_checked_geometry(const loco_geometry_t *g, loco_geometry_t *out)
 {
-    bool ok = isfinite(g->wheel_radius_m) && (g->wheel_radius_m > 0.0f);
+    bool ok = loco_take_float(&g->wheel_radius_m, LOCO_MIN_LENGTH_M, LOCO_MAX_WHEEL_RADIUS_M,
+                              LOCO_ERR_BAD_GEOMETRY, &out->wheel_radius_m) == LOCO_OK;
     for (uint32_t i = 0U; i < LOCO_WHEEL_COUNT; i++) {
-        if (!isfinite(g->x_m[i]) || !isfinite(g->y_m[i])) {
+        if (loco_take_float(&g->x_m[i], -LOCO_MAX_LENGTH_M, LOCO_MAX_LENGTH_M, LOCO_ERR_BAD_GEOMETRY,
+                            &out->x_m[i]) != LOCO_OK) {
+            ok = false;
+        }
+        if (loco_take_float(&g->y_m[i], -LOCO_MAX_LENGTH_M, LOCO_MAX_LENGTH_M, LOCO_ERR_BAD_GEOMETRY,
+                            &out->y_m[i]) != LOCO_OK) {
             ok = false;
         }
     }
     return ok;
+}
+
+/* The checked measurement of wheel i: finite angle, finite rate within
+ * LOCO_MAX_MEAS_RATE_RADPS (else LOCO_ERR_BAD_TELEMETRY). */
+static loco_status_t odo_take_wheel(const loco_wheels_t *meas, uint32_t i, float *steer_rad, float *rate_radps)
+{
+    const loco_status_t st = loco_finite_copy(&meas->steer_rad[i], steer_rad) ? LOCO_OK : LOCO_ERR_NOT_FINITE;
+    return loco_first_error(st, loco_take_float(&meas->rate_radps[i], -LOCO_MAX_MEAS_RATE_RADPS,
+                                                LOCO_MAX_MEAS_RATE_RADPS, LOCO_ERR_BAD_TELEMETRY, rate_radps));
 }
 
 /* The fit's working set: the used wheels' ground velocities, their centroid
@@ -47,12 +66,13 @@ static loco_status_t odo_wheel_velocities(const loco_geometry_t *geom, const loc
     loco_status_t st = LOCO_OK;
     for (uint32_t i = 0U; (i < LOCO_WHEEL_COUNT) && (st == LOCO_OK); i++) {
         if (odo_wheel_used(wheel_mask, i)) {
-            if (!isfinite(meas->steer_rad[i]) || !isfinite(meas->rate_radps[i])) {
-                st = LOCO_ERR_NOT_FINITE;
-            } else {
-                const float speed_mps = meas->rate_radps[i] * geom->wheel_radius_m;
-                fit->ux[i] = speed_mps * cosf(meas->steer_rad[i]);
-                fit->uy[i] = speed_mps * sinf(meas->steer_rad[i]);
+            float steer_rad = 0.0f;
+            float rate_radps = 0.0f;
+            st = odo_take_wheel(meas, i, &steer_rad, &rate_radps);
+            if (st == LOCO_OK) {
+                const float speed_mps = rate_radps * geom->wheel_radius_m;
+                fit->ux[i] = speed_mps * cosf(steer_rad);
+                fit->uy[i] = speed_mps * sinf(steer_rad);
                 fit->n += 1.0f;
                 fit->cx_m += geom->x_m[i];
                 fit->cy_m += geom->y_m[i];
@@ -124,18 +144,20 @@ loco_status_t loco_odometry_estimate(const loco_geometry_t *geom, const loco_whe
 {
     loco_status_t st = LOCO_OK;
     odo_fit_t fit = { 0 };
+    /* The fit reads only this checked copy (loco_float.h). */
+    loco_geometry_t g = { 0 };
     if ((geom == NULL) || (meas == NULL) || (out == NULL)) {
         st = LOCO_ERR_NULL;
-    } else if (!odo_geometry_ok(geom)) {
+    } else if (!odo_checked_geometry(geom, &g)) {
         st = LOCO_ERR_BAD_GEOMETRY;
     } else {
-        st = odo_wheel_velocities(geom, meas, wheel_mask, &fit);
+        st = odo_wheel_velocities(&g, meas, wheel_mask, &fit);
     }
     if (st == LOCO_OK) {
-        st = odo_rigid_motion(geom, wheel_mask, &fit);
+        st = odo_rigid_motion(&g, wheel_mask, &fit);
     }
     if (st == LOCO_OK) {
-        odo_result(geom, wheel_mask, &fit, out);
+        odo_result(&g, wheel_mask, &fit, out);
     }
     return st;
 }

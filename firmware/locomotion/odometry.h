@@ -29,12 +29,15 @@ typedef struct {
  * Estimates the rover body velocity from measured steering angles and wheel
  * rates.
  *
- * @param geom        rover geometry (wheel positions and radius), finite, r > 0
+ * @param geom        rover geometry (wheel positions and radius) in the ranges
+ *                    of loco_rover_validate (loco_float.h)
  * @param meas        measured steering angles (rad) and wheel rates (rad/s)
  * @param wheel_mask  bit i set: wheel i is used (bits above LOCO_WHEEL_COUNT ignored)
  * @param out         written only on LOCO_OK
- * @return LOCO_OK; LOCO_ERR_NULL; LOCO_ERR_BAD_GEOMETRY (r <= 0 or not
- *         finite); LOCO_ERR_NOT_FINITE (a used measurement);
+ * @return LOCO_OK; LOCO_ERR_NULL; LOCO_ERR_BAD_GEOMETRY (r or a wheel
+ *         position out of range or not finite); LOCO_ERR_NOT_FINITE (a used
+ *         measurement); LOCO_ERR_BAD_TELEMETRY (a used wheel rate beyond
+ *         LOCO_MAX_MEAS_RATE_RADPS);
  *         LOCO_ERR_DEGENERATE (fewer than two distinct used wheels)
  */
 loco_status_t loco_odometry_estimate(const loco_geometry_t *geom, const loco_wheels_t *meas,

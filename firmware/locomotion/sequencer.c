@@ -3,10 +3,17 @@
  */
 #include "sequencer.h"
 
+#include <float.h>
 #include <math.h>
 #include <stddef.h>
 
+#include "loco_float.h"
+
 #define LOCO_SEQ_PI_RAD 3.14159274f
+#define LOCO_SEQ_HALF_PI_RAD 1.57079637f
+/* The applied speed or yaw rate follows a commanded one, which the IK has
+ * clamped to a rover limit: never beyond the largest limit accepted. */
+#define LOCO_SEQ_MAX_SCALE 100.0f
 
 /* Per-step context: what happened so far in this step. */
 typedef struct {
@@ -29,6 +36,13 @@ static float seq_move_towards(float current, float target, float max_step)
         /* reachable within this step */
     }
     return next;
+}
+
+/* v within [-limit, limit]: an invariant the values keep already (the
+ * applied speed, heading and progress), stated so that make prove sees it. */
+static float seq_clamp_abs(float v, float limit)
+{
+    return fminf(fmaxf(v, -limit), limit);
 }
 
 static bool is_point_turn(loco_manoeuvre_kind_t kind)
@@ -63,14 +77,19 @@ static bool same_point(float x1_m, float y1_m, float x2_m, float y2_m)
     return (fabsf(x1_m - x2_m) <= LOCO_SEQ_SAME_POINT_M) && (fabsf(y1_m - y2_m) <= LOCO_SEQ_SAME_POINT_M);
 }
 
-static bool telemetry_plausible(const loco_wheels_t *tm)
+/* Plausible telemetry: every angle finite within pi, every rate finite within
+ * LOCO_SEQ_MAX_MEAS_RATE_RADPS. *out is the checked copy (loco_float.h), the
+ * only one the step reads. */
+static bool telemetry_plausible(const loco_wheels_t *tm, loco_wheels_t *out)
 {
     bool ok = true;
     for (uint32_t i = 0U; i < LOCO_WHEEL_COUNT; i++) {
-        const float s = tm->steer_rad[i];
-        const float r = tm->rate_radps[i];
-        if (!isfinite(s) || !isfinite(r) || (fabsf(s) > LOCO_SEQ_PI_RAD) ||
-            (fabsf(r) > LOCO_SEQ_MAX_MEAS_RATE_RADPS)) {
+        if (loco_take_float(&tm->steer_rad[i], -LOCO_SEQ_PI_RAD, LOCO_SEQ_PI_RAD, LOCO_ERR_BAD_TELEMETRY,
+                            &out->steer_rad[i]) != LOCO_OK) {
+            ok = false;
+        }
+        if (loco_take_float(&tm->rate_radps[i], -LOCO_SEQ_MAX_MEAS_RATE_RADPS, LOCO_SEQ_MAX_MEAS_RATE_RADPS,
+                            LOCO_ERR_BAD_TELEMETRY, &out->rate_radps[i]) != LOCO_OK) {
             ok = false;
         }
     }
@@ -229,14 +248,14 @@ static void dead_reckon(loco_seq_t *seq, const loco_twist_t *t, float dt_s)
     switch (m->kind) {
     case LOCO_MAN_POINT_TURN:
     case LOCO_MAN_GENERIC_POINT_TURN:
-        seq->progress += t->yaw_rate_radps * dir * dt_s;
+        seq->progress = seq_clamp_abs(seq->progress + (t->yaw_rate_radps * dir * dt_s), LOCO_SEQ_MAX_PROGRESS);
         break;
     case LOCO_MAN_STRAIGHT:
-        seq->progress += t->vx_mps * dir * dt_s;
+        seq->progress = seq_clamp_abs(seq->progress + (t->vx_mps * dir * dt_s), LOCO_SEQ_MAX_PROGRESS);
         break;
     case LOCO_MAN_CRAB: {
         const float along_mps = (t->vx_mps * cosf(m->crab_angle_rad)) + (t->vy_mps * sinf(m->crab_angle_rad));
-        seq->progress += along_mps * dir * dt_s;
+        seq->progress = seq_clamp_abs(seq->progress + (along_mps * dir * dt_s), LOCO_SEQ_MAX_PROGRESS);
         break;
     }
     case LOCO_MAN_STOP:
@@ -377,11 +396,14 @@ static void handle_request(loco_seq_t *seq, step_ctx_t *ctx, const loco_manoeuvr
 static void update_move(loco_seq_t *seq, step_ctx_t *ctx, const loco_wheels_t *tm, float dt_s)
 {
     const float accel = accel_for(seq);
-    seq->applied_scale = seq_move_towards(seq->applied_scale, target_scale(&seq->active), accel * dt_s);
+    seq->applied_scale = seq_clamp_abs(
+        seq_move_towards(seq->applied_scale, target_scale(&seq->active), accel * dt_s), LOCO_SEQ_MAX_SCALE);
     if (is_ackermann_family(seq->active.kind) && ctx->tm_ok &&
         seq_aligned(tm, seq->cmd.steer_rad, seq->cfg.steer_tolerance_rad)) {
-        seq->applied_heading_rad = seq_move_towards(seq->applied_heading_rad, heading_of(&seq->active),
-                                                    seq->cfg.max_heading_rate_radps * dt_s);
+        seq->applied_heading_rad =
+            seq_clamp_abs(seq_move_towards(seq->applied_heading_rad, heading_of(&seq->active),
+                                           seq->cfg.max_heading_rate_radps * dt_s),
+                          LOCO_SEQ_HALF_PI_RAD);
     }
     loco_seq_reason_t why = LOCO_REASON_NONE;
     if (!ctx->changed && end_reached(seq, &why)) {
@@ -392,7 +414,8 @@ static void update_move(loco_seq_t *seq, step_ctx_t *ctx, const loco_wheels_t *t
 
 static void update_brake(loco_seq_t *seq, step_ctx_t *ctx, float dt_s)
 {
-    seq->applied_scale = seq_move_towards(seq->applied_scale, 0.0f, accel_for(seq) * dt_s);
+    seq->applied_scale =
+        seq_clamp_abs(seq_move_towards(seq->applied_scale, 0.0f, accel_for(seq) * dt_s), LOCO_SEQ_MAX_SCALE);
     const bool solved = command_active(seq);
     if (!ctx->changed && (!solved || (fabsf(seq->applied_scale) <= 0.0f))) {
         if (seq->has_pending) {
@@ -465,16 +488,21 @@ static void check_faults(loco_seq_t *seq, step_ctx_t *ctx)
 
 /* ---------------------------------------------------------------------- API */
 
-static bool seq_config_ok(const loco_seq_config_t *c)
+static bool seq_take_cfg(const float *src, float hi, float *dst)
 {
-    const float v[4] = { c->steer_tolerance_rad, c->max_accel_mps2, c->max_yaw_accel_radps2,
-                         c->max_heading_rate_radps };
+    return loco_take_float(src, LOCO_SEQ_MIN_CFG, hi, LOCO_ERR_BAD_CONFIG, dst) == LOCO_OK;
+}
+
+/* The checked copy of a config (loco_float.h): every float finite and in
+ * [LOCO_SEQ_MIN_CFG, max], the telemetry limit >= 1. */
+static bool seq_checked_config(const loco_seq_config_t *c, loco_seq_config_t *out)
+{
+    *out = *c;
     bool ok = c->bad_telemetry_limit >= 1U;
-    for (uint32_t i = 0U; i < 4U; i++) {
-        if (!isfinite(v[i]) || !(v[i] > 0.0f)) {
-            ok = false;
-        }
-    }
+    ok = seq_take_cfg(&c->steer_tolerance_rad, LOCO_SEQ_PI_RAD, &out->steer_tolerance_rad) && ok;
+    ok = seq_take_cfg(&c->max_accel_mps2, LOCO_SEQ_MAX_ACCEL, &out->max_accel_mps2) && ok;
+    ok = seq_take_cfg(&c->max_yaw_accel_radps2, LOCO_SEQ_MAX_ACCEL, &out->max_yaw_accel_radps2) && ok;
+    ok = seq_take_cfg(&c->max_heading_rate_radps, LOCO_SEQ_MAX_ACCEL, &out->max_heading_rate_radps) && ok;
     return ok;
 }
 
@@ -483,17 +511,20 @@ loco_status_t loco_seq_init(loco_seq_t *seq, const loco_rover_t *rover, const lo
     if ((seq == NULL) || (cfg == NULL)) {
         return LOCO_ERR_NULL;
     }
-    const loco_status_t st = loco_rover_validate(rover);
+    /* The sequencer keeps the checked copies (loco_float.h). */
+    loco_rover_t rv;
+    const loco_status_t st = loco_rover_check(rover, &rv);
     if (st != LOCO_OK) {
         return st;
     }
-    if (!seq_config_ok(cfg)) {
+    loco_seq_config_t c;
+    if (!seq_checked_config(cfg, &c)) {
         return LOCO_ERR_BAD_CONFIG;
     }
     const loco_seq_t zero = { 0 };
     *seq = zero;
-    seq->rover = *rover;
-    seq->cfg = *cfg;
+    seq->rover = rv;
+    seq->cfg = c;
     seq->state = LOCO_SEQ_INIT;
     seq->last_reason = LOCO_REASON_POWER_ON;
     seq->active.kind = LOCO_MAN_STOP;
@@ -532,15 +563,18 @@ loco_status_t loco_seq_step(loco_seq_t *seq, float dt_s, const loco_request_t *r
     }
     step_ctx_t ctx = { false, LOCO_REASON_NONE, false, false };
     loco_twist_t meas = { 0.0f, 0.0f, 0.0f };
-    if (!isfinite(dt_s) || !(dt_s > 0.0f) || (dt_s > LOCO_SEQ_MAX_DT_S)) {
+    /* (0, LOCO_SEQ_MAX_DT_S], checked on a copy (loco_float.h) */
+    float dt = 0.0f;
+    if (loco_take_float(&dt_s, FLT_TRUE_MIN, LOCO_SEQ_MAX_DT_S, LOCO_ERR_BAD_DT, &dt) != LOCO_OK) {
         seq_fill_output(seq, &ctx, &meas, out);
         return LOCO_ERR_BAD_DT;
     }
 
-    ctx.tm_ok = telemetry_plausible(tm);
+    loco_wheels_t tmc = { 0 };
+    ctx.tm_ok = telemetry_plausible(tm, &tmc);
     if (ctx.tm_ok) {
         loco_odometry_t odo;
-        ctx.tm_ok = loco_odometry_estimate(&seq->rover.geometry, tm, LOCO_ALL_WHEELS_MASK, &odo) == LOCO_OK;
+        ctx.tm_ok = loco_odometry_estimate(&seq->rover.geometry, &tmc, LOCO_ALL_WHEELS_MASK, &odo) == LOCO_OK;
         if (ctx.tm_ok) {
             meas = odo.twist;
         }
@@ -548,7 +582,7 @@ loco_status_t loco_seq_step(loco_seq_t *seq, float dt_s, const loco_request_t *r
     if (ctx.tm_ok) {
         seq->bad_telemetry_run = 0U;
         if ((seq->state == LOCO_SEQ_MOVE) || (seq->state == LOCO_SEQ_BRAKE)) {
-            dead_reckon(seq, &meas, dt_s);
+            dead_reckon(seq, &meas, dt);
         }
     } else {
         seq->bad_telemetry_steps++;
@@ -562,7 +596,7 @@ loco_status_t loco_seq_step(loco_seq_t *seq, float dt_s, const loco_request_t *r
         seq->last_request_id = request->id;
         handle_request(seq, &ctx, &request->manoeuvre);
     }
-    update_state(seq, &ctx, tm, dt_s);
+    update_state(seq, &ctx, &tmc, dt);
     seq_fill_output(seq, &ctx, &meas, out);
     return ctx.fault ? LOCO_ERR_INTERNAL : LOCO_OK;
 }

@@ -81,6 +81,12 @@
 #define LOCO_SEQ_SAME_POINT_M 1.0e-4f
 /** Crab angles closer than this (rad) count as the same. */
 #define LOCO_SEQ_SAME_ANGLE_RAD 1.0e-4f
+/** Smallest tolerance, acceleration and heading rate of a config accepted. */
+#define LOCO_SEQ_MIN_CFG 1.0e-6f
+/** Largest acceleration (m/s^2, rad/s^2) and heading rate (rad/s) of a config accepted. */
+#define LOCO_SEQ_MAX_ACCEL 1.0e3f
+/** progress saturates at +-this (m or rad): far beyond any end distance or rotation. */
+#define LOCO_SEQ_MAX_PROGRESS 1.0e7f
 
 typedef enum {
     LOCO_SEQ_INIT = 0,
@@ -114,10 +120,11 @@ typedef enum {
 
 /** Sequencer tuning (part of the rover configuration). */
 typedef struct {
-    float steer_tolerance_rad;    /**< > 0: steering axis "reached" within this */
-    float max_accel_mps2;         /**< > 0: speed ramp (IVBB 0.2 cm/s^2) */
-    float max_yaw_accel_radps2;   /**< > 0: point turn yaw rate ramp */
-    float max_heading_rate_radps; /**< > 0: Ackermann heading ramp while moving (IVBB 0.1 deg/s) */
+    /* Each float in [LOCO_SEQ_MIN_CFG, its max] (loco_seq_init). */
+    float steer_tolerance_rad;    /**< <= pi: steering axis "reached" within this */
+    float max_accel_mps2;         /**< <= LOCO_SEQ_MAX_ACCEL: speed ramp (IVBB 0.2 cm/s^2) */
+    float max_yaw_accel_radps2;   /**< <= LOCO_SEQ_MAX_ACCEL: point turn yaw rate ramp */
+    float max_heading_rate_radps; /**< <= LOCO_SEQ_MAX_ACCEL: Ackermann heading ramp while moving (IVBB 0.1 deg/s) */
     uint16_t bad_telemetry_limit; /**< >= 1: consecutive bad telemetry steps before braking */
 } loco_seq_config_t;
 
