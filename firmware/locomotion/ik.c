@@ -98,12 +98,14 @@ loco_status_t loco_rover_check(const loco_rover_t *rover, loco_rover_t *out)
     if ((rover == NULL) || (out == NULL)) {
         return LOCO_ERR_NULL;
     }
-    /* The flag and the enum; every float is then replaced by its checked copy. */
-    *out = *rover;
-    loco_status_t st = ik_checked_geometry(&rover->geometry, &out->geometry);
-    if (st == LOCO_OK) {
-        st = ik_checked_limits(&rover->limits, &out->limits);
-    }
+    /* Both parts are always copied, so that every path leaves every float
+     * of *out checked (make prove keeps no raw value on any path); the
+     * geometry's error is the one reported first. */
+    const loco_status_t geom_st = ik_checked_geometry(&rover->geometry, &out->geometry);
+    const loco_status_t lim_st = ik_checked_limits(&rover->limits, &out->limits);
+    out->limits.crab_forward_only = rover->limits.crab_forward_only;
+    out->speed_ref = rover->speed_ref;
+    loco_status_t st = (geom_st != LOCO_OK) ? geom_st : lim_st;
     if (st == LOCO_OK) {
         switch (rover->speed_ref) {
         case LOCO_SPEED_AT_CM:

@@ -16,6 +16,7 @@
 #include <cmocka.h>
 
 #include "ik.h"
+#include "loco_float.h"
 
 #define DEG             (M_PI / 180.0)
 #define RANDOM_CASES    1000
@@ -915,6 +916,143 @@ static void test_ik_solve_rejects_bad_input(void **state)
     assert_memory_equal(&out, &before, sizeof out);
 }
 
+/* issue 19 (make prove): a rover outside the physical ranges of loco_float.h
+ * is rejected, so that no product of two dimensions, limits or commands can
+ * overflow; the bounds themselves are accepted. */
+static void test_rover_outside_its_physical_ranges_is_rejected(void **state)
+{
+    (void)state;
+    loco_geometry_t g;
+    assert_int_equal(loco_geometry_init(&g, 200.0f, 0.7f, 0.7f, 0.125f), LOCO_ERR_BAD_GEOMETRY);
+    assert_int_equal(loco_geometry_init(&g, 1.2f, 0.7f, 0.7f, 20.0f), LOCO_ERR_BAD_GEOMETRY);
+    assert_int_equal(loco_geometry_init(&g, 1.2f, 1.0e-4f, 0.7f, 0.125f), LOCO_ERR_BAD_GEOMETRY);
+    assert_int_equal(loco_geometry_init(&g, 3.0e38f, 0.7f, 0.7f, 0.125f), LOCO_ERR_BAD_GEOMETRY);
+    assert_int_equal(loco_geometry_init(&g, LOCO_MAX_LENGTH_M, LOCO_MIN_LENGTH_M, LOCO_MAX_LENGTH_M,
+                                        LOCO_MAX_WHEEL_RADIUS_M),
+                     LOCO_OK);
+    /* a NaN is reported before a range error */
+    assert_int_equal(loco_geometry_init(&g, 200.0f, NAN, 0.7f, 0.125f), LOCO_ERR_NOT_FINITE);
+
+    loco_rover_t rv = ivbb_rover();
+    rv.geometry.x_m[2] = 150.0f;
+    assert_int_equal(loco_rover_validate(&rv), LOCO_ERR_BAD_GEOMETRY);
+    rv = ivbb_rover();
+    rv.geometry.y_m[4] = -3.0e38f;
+    assert_int_equal(loco_rover_validate(&rv), LOCO_ERR_BAD_GEOMETRY);
+
+    const struct {
+        size_t off;
+        float v;
+    } bad[] = {
+        { offsetof(loco_limits_t, max_steer_rad), 1.0e-4f },
+        { offsetof(loco_limits_t, max_wheel_rate_radps), 1.0e5f },
+        { offsetof(loco_limits_t, max_wheel_rate_radps), 1.0e-3f },
+        { offsetof(loco_limits_t, max_speed_mps), 1.0e3f },
+        { offsetof(loco_limits_t, max_crab_speed_mps), 3.0e38f },
+        { offsetof(loco_limits_t, max_yaw_rate_radps), 1.0e3f },
+        { offsetof(loco_limits_t, max_heading_rad), 1.57079637f },
+    };
+    for (unsigned k = 0; k < sizeof bad / sizeof bad[0]; k++) {
+        rv = ivbb_rover();
+        *(float *)((char *)&rv.limits + bad[k].off) = bad[k].v;
+        assert_int_equal(loco_rover_validate(&rv), LOCO_ERR_BAD_LIMITS);
+    }
+    rv = ivbb_rover();
+    rv.limits.max_heading_rad = 1.57079625f; /* the float below pi/2 */
+    rv.limits.max_steer_rad = LOCO_MIN_STEER_RAD;
+    rv.limits.max_wheel_rate_radps = LOCO_MAX_WHEEL_RATE_RADPS;
+    assert_int_equal(loco_rover_validate(&rv), LOCO_OK);
+    /* the checked copy is the rover, bit for bit */
+    loco_rover_t copy;
+    rv = ivbb_rover();
+    rv.geometry.y_m[1] = -0.0f;
+    assert_int_equal(loco_rover_check(&rv, &copy), LOCO_OK);
+    assert_memory_equal(&copy.geometry, &rv.geometry, sizeof rv.geometry);
+    assert_true(signbit(copy.geometry.y_m[1]));
+}
+
+static void test_ik_solve_rejects_shape_or_scale_out_of_range(void **state)
+{
+    (void)state;
+    const loco_rover_t rv = ivbb_rover();
+    loco_twist_t shape = { 1.0f, 0.0f, 0.0f };
+    loco_ik_result_t out;
+    assert_int_equal(loco_ik_solve(&rv, &shape, 2.0f * LOCO_MAX_SCALE, &out), LOCO_ERR_BAD_PARAM);
+    assert_int_equal(loco_ik_solve(&rv, &shape, -3.0e38f, &out), LOCO_ERR_BAD_PARAM);
+    assert_int_equal(loco_ik_solve(&rv, &shape, LOCO_MAX_SCALE, &out), LOCO_OK);
+    shape.yaw_rate_radps = 2.0f * LOCO_MAX_SHAPE;
+    assert_int_equal(loco_ik_solve(&rv, &shape, 0.01f, &out), LOCO_ERR_BAD_PARAM);
+    shape.yaw_rate_radps = 0.0f;
+    shape.vy_mps = -3.0e38f;
+    assert_int_equal(loco_ik_solve(&rv, &shape, 0.01f, &out), LOCO_ERR_BAD_PARAM);
+    shape.vy_mps = NAN; /* not finite wins over out of range */
+    assert_int_equal(loco_ik_solve(&rv, &shape, 1.0e9f, &out), LOCO_ERR_NOT_FINITE);
+}
+
+static void test_manoeuvre_end_beyond_its_range_is_rejected(void **state)
+{
+    (void)state;
+    const loco_rover_t rv = ivbb_rover();
+    loco_ik_result_t out;
+    loco_manoeuvre_t m = { .kind = LOCO_MAN_STRAIGHT, .speed_mps = 0.05f, .end_distance_m = 2.0e6f };
+    assert_int_equal(loco_ik_manoeuvre(&rv, &m, NULL, &out), LOCO_ERR_BAD_PARAM);
+    m.end_distance_m = LOCO_MAX_END_DISTANCE_M;
+    assert_int_equal(loco_ik_manoeuvre(&rv, &m, NULL, &out), LOCO_OK);
+    m = (loco_manoeuvre_t){ .kind = LOCO_MAN_CRAB, .speed_mps = 0.01f, .end_distance_m = 3.0e38f };
+    assert_int_equal(loco_ik_manoeuvre(&rv, &m, NULL, &out), LOCO_ERR_BAD_PARAM);
+    m = (loco_manoeuvre_t){ .kind = LOCO_MAN_POINT_TURN, .yaw_rate_radps = 0.01f, .end_rotation_rad = 2.0e6f };
+    assert_int_equal(loco_ik_manoeuvre(&rv, &m, NULL, &out), LOCO_ERR_BAD_PARAM);
+    m.end_rotation_rad = LOCO_MAX_END_ROTATION_RAD;
+    assert_int_equal(loco_ik_manoeuvre(&rv, &m, NULL, &out), LOCO_OK);
+    /* a generic point turn's ICR that far is outside any footprint */
+    m = (loco_manoeuvre_t){ .kind = LOCO_MAN_GENERIC_POINT_TURN, .yaw_rate_radps = 0.01f, .icr_x_m = 3.0e38f };
+    assert_int_equal(loco_ik_manoeuvre(&rv, &m, NULL, &out), LOCO_ERR_ICR_OUTSIDE);
+    /* a control point beyond any footprint */
+    m = (loco_manoeuvre_t){
+        .kind = LOCO_MAN_GENERIC_ACKERMANN, .speed_mps = 0.01f, .icr_y_m = 5.0f, .control_x_m = -3.0e38f
+    };
+    assert_int_equal(loco_ik_manoeuvre(&rv, &m, NULL, &out), LOCO_ERR_CONTROL_POINT);
+}
+
+/* With the joint limit at pi/2 nothing pushes the ICR away from the wheel
+ * band, so it can sit next to a control point on the footprint's edge; the
+ * yaw rate per unit speed 1/dist had no bound (issue 19, make prove). */
+static void test_generic_ackermann_icr_on_the_control_point_is_rejected(void **state)
+{
+    (void)state;
+    const loco_rover_t rv = ivbb_rover(); /* max_steer_rad = pi/2, y_max = 0.6 m */
+    loco_ik_result_t out;
+    loco_manoeuvre_t m = {
+        .kind = LOCO_MAN_GENERIC_ACKERMANN, .speed_mps = 0.01f, .control_y_m = 0.6f, .icr_y_m = 0.6000005f
+    };
+    assert_int_equal(loco_ik_manoeuvre(&rv, &m, NULL, &out), LOCO_ERR_ICR_INSIDE);
+    m.icr_y_m = 0.60001f;
+    assert_int_equal(loco_ik_manoeuvre(&rv, &m, NULL, &out), LOCO_OK);
+    for (unsigned i = 0; i < 6; i++) {
+        assert_true(isfinite(out.wheels.rate_radps[i]) && isfinite(out.wheels.steer_rad[i]));
+    }
+}
+
+/* A field the kind does not read may hold anything; the effective command
+ * carries 0 there, so that no NaN enters the sequencer's state. */
+static void test_fields_a_kind_does_not_read_are_zero_in_the_effective_command(void **state)
+{
+    (void)state;
+    const loco_rover_t rv = ivbb_rover();
+    loco_ik_result_t out;
+    loco_manoeuvre_t m = { .kind = LOCO_MAN_POINT_TURN,
+                           .yaw_rate_radps = 0.01f,
+                           .speed_mps = NAN,
+                           .icr_x_m = INFINITY,
+                           .end_distance_m = -1.0f };
+    assert_int_equal(loco_ik_manoeuvre(&rv, &m, NULL, &out), LOCO_OK);
+    assert_true(out.effective.speed_mps == 0.0f && out.effective.icr_x_m == 0.0f &&
+                out.effective.end_distance_m == 0.0f);
+    assert_true(out.effective.yaw_rate_radps == 0.01f);
+    m = (loco_manoeuvre_t){ .kind = LOCO_MAN_STRAIGHT, .speed_mps = 0.01f, .end_rotation_rad = -INFINITY };
+    assert_int_equal(loco_ik_manoeuvre(&rv, &m, NULL, &out), LOCO_OK);
+}
+
 static void test_crab_reverse_refused_when_forward_only(void **state)
 {
     (void)state;
@@ -970,6 +1108,11 @@ int main(void)
         cmocka_unit_test(test_ik_solve_rejects_bad_input),
         cmocka_unit_test(test_crab_reverse_refused_when_forward_only),
         cmocka_unit_test(test_status_names_cover_every_code),
+        cmocka_unit_test(test_rover_outside_its_physical_ranges_is_rejected),
+        cmocka_unit_test(test_ik_solve_rejects_shape_or_scale_out_of_range),
+        cmocka_unit_test(test_manoeuvre_end_beyond_its_range_is_rejected),
+        cmocka_unit_test(test_generic_ackermann_icr_on_the_control_point_is_rejected),
+        cmocka_unit_test(test_fields_a_kind_does_not_read_are_zero_in_the_effective_command),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

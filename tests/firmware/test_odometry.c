@@ -13,6 +13,7 @@
 #include <cmocka.h>
 
 #include "ik.h"
+#include "loco_float.h"
 #include "odometry.h"
 
 #define DEG          (M_PI / 180.0)
@@ -230,6 +231,31 @@ static void test_odometry_rejects_bad_input_and_leaves_output_untouched(void **s
     assert_memory_equal(&o, &before, sizeof o);
 }
 
+/* issue 19 (make prove): a geometry or a wheel rate outside its physical
+ * range is rejected, so that the fit's products and sums stay finite. */
+static void test_odometry_rejects_geometry_and_rates_out_of_range(void **state)
+{
+    (void)state;
+    const loco_rover_t rv = make_rover(0);
+    loco_wheels_t w;
+    memset(&w, 0, sizeof w);
+    loco_odometry_t o;
+    loco_geometry_t g = rv.geometry;
+    g.wheel_radius_m = 20.0f;
+    assert_int_equal(loco_odometry_estimate(&g, &w, 0x3F, &o), LOCO_ERR_BAD_GEOMETRY);
+    g = rv.geometry;
+    g.y_m[3] = 3.0e38f;
+    assert_int_equal(loco_odometry_estimate(&g, &w, 0x3F, &o), LOCO_ERR_BAD_GEOMETRY);
+    loco_wheels_t fast = w;
+    fast.rate_radps[2] = 2.0e4f;
+    assert_int_equal(loco_odometry_estimate(&rv.geometry, &fast, 0x3F, &o), LOCO_ERR_BAD_TELEMETRY);
+    /* an unused wheel is not looked at */
+    assert_int_equal(loco_odometry_estimate(&rv.geometry, &fast, 0x3B, &o), LOCO_OK);
+    fast.rate_radps[2] = -LOCO_MAX_MEAS_RATE_RADPS;
+    assert_int_equal(loco_odometry_estimate(&rv.geometry, &fast, 0x3F, &o), LOCO_OK);
+    assert_true(isfinite(o.twist.vx_mps) && isfinite(o.twist.yaw_rate_radps) && isfinite(o.residual_rms_mps));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -237,6 +263,7 @@ int main(void)
         cmocka_unit_test(test_odometry_recovers_the_twist_from_any_two_or_more_wheels),
         cmocka_unit_test(test_odometry_is_the_least_squares_minimum_on_slipping_wheels),
         cmocka_unit_test(test_odometry_rejects_bad_input_and_leaves_output_untouched),
+        cmocka_unit_test(test_odometry_rejects_geometry_and_rates_out_of_range),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1014,6 +1014,56 @@ static void test_fault_report_rejects_bits_beyond_the_wheels(void **state)
     assert_int_not_equal(r.out.state, LOCO_SEQ_FDIR);
 }
 
+/* issue 19 (make prove): a tuning value outside its physical range is
+ * rejected (an acceleration of 1e-30 made the braking distance overflow). */
+static void test_init_rejects_config_out_of_its_physical_range(void **state)
+{
+    (void)state;
+    loco_seq_t s;
+    const loco_rover_t rv = ivbb_rover();
+    const size_t offs[4] = { offsetof(loco_seq_config_t, steer_tolerance_rad),
+                             offsetof(loco_seq_config_t, max_accel_mps2),
+                             offsetof(loco_seq_config_t, max_yaw_accel_radps2),
+                             offsetof(loco_seq_config_t, max_heading_rate_radps) };
+    const float bad[4] = { 1.0e-30f, 1.0e-7f, 1.0e4f, INFINITY };
+    for (unsigned k = 0; k < 4; k++) {
+        for (unsigned b = 0; b < 4; b++) {
+            loco_seq_config_t c = ivbb_config();
+            *(float *)((char *)&c + offs[k]) = bad[b];
+            assert_int_equal(loco_seq_init(&s, &rv, &c), LOCO_ERR_BAD_CONFIG);
+        }
+        loco_seq_config_t c = ivbb_config();
+        *(float *)((char *)&c + offs[k]) = LOCO_SEQ_MIN_CFG;
+        assert_int_equal(loco_seq_init(&s, &rv, &c), LOCO_OK);
+    }
+    loco_seq_config_t c = ivbb_config();
+    c.steer_tolerance_rad = 3.2f; /* beyond pi */
+    assert_int_equal(loco_seq_init(&s, &rv, &c), LOCO_ERR_BAD_CONFIG);
+}
+
+/* A manoeuvre without an end runs until replaced: its progress saturates at
+ * LOCO_SEQ_MAX_PROGRESS instead of growing without bound (issue 19). */
+static void test_progress_saturates_at_its_bound(void **state)
+{
+    (void)state;
+    rig_t r;
+    rig_init(&r);
+    rig_to_stop(&r);
+    send(&r, (loco_manoeuvre_t){ .kind = LOCO_MAN_STRAIGHT, .speed_mps = 0.05f });
+    run_until(&r, LOCO_SEQ_MOVE, 10000);
+    r.seq.progress = LOCO_SEQ_MAX_PROGRESS - 50.0f;
+    loco_wheels_t fast;
+    memset(&fast, 0, sizeof fast);
+    for (unsigned i = 0; i < LOCO_WHEEL_COUNT; i++) {
+        fast.rate_radps[i] = 800.0f; /* 100 m/s measured: 100 m in this 1 s step */
+    }
+    assert_int_equal(loco_seq_step(&r.seq, 1.0f, &r.req, &fast, &r.out), LOCO_OK);
+    assert_true(r.out.telemetry_ok);
+    assert_true(r.out.progress == LOCO_SEQ_MAX_PROGRESS);
+    assert_int_equal(loco_seq_step(&r.seq, 1.0f, &r.req, &fast, &r.out), LOCO_OK);
+    assert_true(r.out.progress == LOCO_SEQ_MAX_PROGRESS);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1041,6 +1091,8 @@ int main(void)
         cmocka_unit_test(test_a_faulty_wheel_latches_fdir_stop_with_steering_held),
         cmocka_unit_test(test_fdir_latches_from_every_state_and_drops_a_waiting_manoeuvre),
         cmocka_unit_test(test_fault_report_rejects_bits_beyond_the_wheels),
+        cmocka_unit_test(test_init_rejects_config_out_of_its_physical_range),
+        cmocka_unit_test(test_progress_saturates_at_its_bound),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
