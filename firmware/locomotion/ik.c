@@ -16,6 +16,10 @@
 /* Whenever a wheel moves, its rate per unit scale is at least
  * LOCO_ON_ICR_M / LOCO_MAX_WHEEL_RADIUS_M = 1e-7; below this it is 0. */
 #define LOCO_MIN_UNIT_RATE 1.0e-9f
+/* Below sin(LOCO_MIN_STEER_RAD) = 9.9999983e-4. */
+#define LOCO_MIN_STEER_SIN 9.0e-4f
+/* Above |tan| of every heading below pi/2 (tan(1.57079625f) = 1.33e7). */
+#define LOCO_MAX_TAN_HEADING 2.0e7f
 
 /* A track, axle distance or wheel radius: finite and in range. */
 static loco_status_t ik_take_length(const float *src, float hi, float *dst)
@@ -59,7 +63,8 @@ static loco_status_t ik_checked_geometry(const loco_geometry_t *g, loco_geometry
     loco_status_t st = ik_take_length(&g->track_m, LOCO_MAX_LENGTH_M, &out->track_m);
     st = loco_first_error(st, ik_take_length(&g->front_m, LOCO_MAX_LENGTH_M, &out->front_m));
     st = loco_first_error(st, ik_take_length(&g->rear_m, LOCO_MAX_LENGTH_M, &out->rear_m));
-    st = loco_first_error(st, ik_take_length(&g->wheel_radius_m, LOCO_MAX_WHEEL_RADIUS_M, &out->wheel_radius_m));
+    st = loco_first_error(st,
+                          ik_take_length(&g->wheel_radius_m, LOCO_MAX_WHEEL_RADIUS_M, &out->wheel_radius_m));
     for (uint32_t i = 0U; i < LOCO_WHEEL_COUNT; i++) {
         st = loco_first_error(st, loco_take_float(&g->x_m[i], -LOCO_MAX_LENGTH_M, LOCO_MAX_LENGTH_M,
                                                   LOCO_ERR_BAD_GEOMETRY, &out->x_m[i]));
@@ -78,8 +83,10 @@ static loco_status_t ik_take_limit(const float *src, float lo, float hi, float *
  * ICR on the middle axle centre, so it must stay below. */
 static loco_status_t ik_checked_limits(const loco_limits_t *l, loco_limits_t *out)
 {
-    loco_status_t st = ik_take_limit(&l->max_heading_rad, 0.0f, LOCO_BELOW_HALF_PI_RAD, &out->max_heading_rad);
-    st = loco_first_error(st, ik_take_limit(&l->max_speed_mps, 0.0f, LOCO_MAX_SPEED_MPS, &out->max_speed_mps));
+    loco_status_t st =
+        ik_take_limit(&l->max_heading_rad, 0.0f, LOCO_BELOW_HALF_PI_RAD, &out->max_heading_rad);
+    st =
+        loco_first_error(st, ik_take_limit(&l->max_speed_mps, 0.0f, LOCO_MAX_SPEED_MPS, &out->max_speed_mps));
     st = loco_first_error(
         st, ik_take_limit(&l->max_crab_angle_rad, 0.0f, LOCO_HALF_PI_RAD, &out->max_crab_angle_rad));
     st = loco_first_error(
@@ -240,7 +247,8 @@ loco_status_t loco_ik_solve(const loco_rover_t *rover, const loco_twist_t *shape
         st, loco_take_float(&shape->vy_mps, -LOCO_MAX_SHAPE, LOCO_MAX_SHAPE, LOCO_ERR_BAD_PARAM, &sh.vy_mps));
     st = loco_first_error(st, loco_take_float(&shape->yaw_rate_radps, -LOCO_MAX_SHAPE, LOCO_MAX_SHAPE,
                                               LOCO_ERR_BAD_PARAM, &sh.yaw_rate_radps));
-    st = loco_first_error(st, loco_take_float(&scale, -LOCO_MAX_SCALE, LOCO_MAX_SCALE, LOCO_ERR_BAD_PARAM, &sc));
+    st = loco_first_error(st,
+                          loco_take_float(&scale, -LOCO_MAX_SCALE, LOCO_MAX_SCALE, LOCO_ERR_BAD_PARAM, &sc));
     if (st != LOCO_OK) {
         return st;
     }
@@ -273,10 +281,13 @@ static bool ik_in_box(const box_t *b, float x_m, float y_m)
     return (x_m >= b->x_min_m) && (x_m <= b->x_max_m) && (y_m >= b->y_min_m) && (y_m <= b->y_max_m);
 }
 
-/* cot of the joint limit, >= 0 (cosf(float(pi/2)) is slightly negative). */
+/* cot of the joint limit, >= 0 (cosf(float(pi/2)) is slightly negative).
+ * The joint limit is in [LOCO_MIN_STEER_RAD, pi/2], where the sine is at
+ * least sin(1e-3) > LOCO_MIN_STEER_SIN: the bound changes no value, it lets
+ * make prove see that the quotient is bounded. */
 static float cot_steer_limit(const loco_limits_t *l)
 {
-    return fmaxf(cosf(l->max_steer_rad), 0.0f) / sinf(l->max_steer_rad);
+    return fmaxf(cosf(l->max_steer_rad), 0.0f) / fmaxf(sinf(l->max_steer_rad), LOCO_MIN_STEER_SIN);
 }
 
 /* The bound wheel i alone sets. */
@@ -464,7 +475,9 @@ static loco_status_t ik_ackermann(const loco_rover_t *rover, loco_manoeuvre_t *m
     } else {
         shape.vx_mps = 1.0f;
         shape.vy_mps = 0.0f;
-        shape.yaw_rate_radps = tanf(phi_rad) / a_m;
+        /* |phi| < pi/2 (loco_rover_validate): the bound changes no value,
+         * it states the tangent's range for make prove. */
+        shape.yaw_rate_radps = fminf(fmaxf(tanf(phi_rad), -LOCO_MAX_TAN_HEADING), LOCO_MAX_TAN_HEADING) / a_m;
     }
     const loco_status_t st = ik_solve_shape(rover, &shape, m->speed_mps, out);
     return add_warnings(st, warn, out);

@@ -18,6 +18,7 @@ bool loco_finite_copy(const float *src, float *dst)
 {
     uint32_t bits = 0U;
     bool ok = false;
+    /* cppcheck-suppress misra-c2012-21.15 ; D-006 */
     (void)memcpy(&bits, src, sizeof bits);
     const uint32_t mag = bits & LOCO_F32_MAG_MASK;
     *dst = 0.0f;
@@ -25,6 +26,7 @@ bool loco_finite_copy(const float *src, float *dst)
         /* Rebuilt from magnitude and sign: the same value, bit for bit,
          * and one the analyser knows to be finite. */
         float f = 0.0f;
+        /* cppcheck-suppress misra-c2012-21.15 ; D-006 */
         (void)memcpy(&f, &mag, sizeof f);
         *dst = ((bits & LOCO_F32_SIGN_BIT) != 0U) ? -f : f;
         ok = true;

@@ -21,7 +21,7 @@
 /** Largest wheel radius accepted (m). */
 #define LOCO_MAX_WHEEL_RADIUS_M 10.0f
 /** Largest speed limit (m/s) and yaw rate limit (rad/s) accepted. */
-#define LOCO_MAX_SPEED_MPS    100.0f
+#define LOCO_MAX_SPEED_MPS      100.0f
 #define LOCO_MAX_YAW_RATE_RADPS 100.0f
 /** Range of the wheel rate limit (rad/s). */
 #define LOCO_MIN_WHEEL_RATE_RADPS 1.0e-2f
@@ -29,7 +29,7 @@
 /** Smallest steering joint limit accepted (rad). */
 #define LOCO_MIN_STEER_RAD 1.0e-3f
 /** Largest end distance (m) and end rotation (rad) of a manoeuvre. */
-#define LOCO_MAX_END_DISTANCE_M  1.0e6f
+#define LOCO_MAX_END_DISTANCE_M   1.0e6f
 #define LOCO_MAX_END_ROTATION_RAD 1.0e6f
 /** Largest |component| of a motion shape and |scale| loco_ik_solve accepts. */
 #define LOCO_MAX_SHAPE 1.0e6f

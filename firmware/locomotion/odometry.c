@@ -39,11 +39,13 @@ static bool odo_checked_geometry(const loco_geometry_t *g, loco_geometry_t *out)
 
 /* The checked measurement of wheel i: finite angle, finite rate within
  * LOCO_MAX_MEAS_RATE_RADPS (else LOCO_ERR_BAD_TELEMETRY). */
-static loco_status_t odo_take_wheel(const loco_wheels_t *meas, uint32_t i, float *steer_rad, float *rate_radps)
+static loco_status_t odo_take_wheel(const loco_wheels_t *meas, uint32_t i, float *steer_rad,
+                                    float *rate_radps)
 {
     const loco_status_t st = loco_finite_copy(&meas->steer_rad[i], steer_rad) ? LOCO_OK : LOCO_ERR_NOT_FINITE;
-    return loco_first_error(st, loco_take_float(&meas->rate_radps[i], -LOCO_MAX_MEAS_RATE_RADPS,
-                                                LOCO_MAX_MEAS_RATE_RADPS, LOCO_ERR_BAD_TELEMETRY, rate_radps));
+    return loco_first_error(st,
+                            loco_take_float(&meas->rate_radps[i], -LOCO_MAX_MEAS_RATE_RADPS,
+                                            LOCO_MAX_MEAS_RATE_RADPS, LOCO_ERR_BAD_TELEMETRY, rate_radps));
 }
 
 /* The fit's working set: the used wheels' ground velocities, their centroid

@@ -9,7 +9,7 @@
 
 #include "loco_float.h"
 
-#define LOCO_SEQ_PI_RAD 3.14159274f
+#define LOCO_SEQ_PI_RAD      3.14159274f
 #define LOCO_SEQ_HALF_PI_RAD 1.57079637f
 /* The applied speed or yaw rate follows a commanded one, which the IK has
  * clamped to a rover limit: never beyond the largest limit accepted. */
@@ -248,7 +248,8 @@ static void dead_reckon(loco_seq_t *seq, const loco_twist_t *t, float dt_s)
     switch (m->kind) {
     case LOCO_MAN_POINT_TURN:
     case LOCO_MAN_GENERIC_POINT_TURN:
-        seq->progress = seq_clamp_abs(seq->progress + (t->yaw_rate_radps * dir * dt_s), LOCO_SEQ_MAX_PROGRESS);
+        seq->progress =
+            seq_clamp_abs(seq->progress + (t->yaw_rate_radps * dir * dt_s), LOCO_SEQ_MAX_PROGRESS);
         break;
     case LOCO_MAN_STRAIGHT:
         seq->progress = seq_clamp_abs(seq->progress + (t->vx_mps * dir * dt_s), LOCO_SEQ_MAX_PROGRESS);

@@ -121,10 +121,11 @@ typedef enum {
 /** Sequencer tuning (part of the rover configuration). */
 typedef struct {
     /* Each float in [LOCO_SEQ_MIN_CFG, its max] (loco_seq_init). */
-    float steer_tolerance_rad;    /**< <= pi: steering axis "reached" within this */
-    float max_accel_mps2;         /**< <= LOCO_SEQ_MAX_ACCEL: speed ramp (IVBB 0.2 cm/s^2) */
-    float max_yaw_accel_radps2;   /**< <= LOCO_SEQ_MAX_ACCEL: point turn yaw rate ramp */
-    float max_heading_rate_radps; /**< <= LOCO_SEQ_MAX_ACCEL: Ackermann heading ramp while moving (IVBB 0.1 deg/s) */
+    float steer_tolerance_rad;  /**< <= pi: steering axis "reached" within this */
+    float max_accel_mps2;       /**< <= LOCO_SEQ_MAX_ACCEL: speed ramp (IVBB 0.2 cm/s^2) */
+    float max_yaw_accel_radps2; /**< <= LOCO_SEQ_MAX_ACCEL: point turn yaw rate ramp */
+    float
+        max_heading_rate_radps; /**< <= LOCO_SEQ_MAX_ACCEL: Ackermann heading ramp while moving (IVBB 0.1 deg/s) */
     uint16_t bad_telemetry_limit; /**< >= 1: consecutive bad telemetry steps before braking */
 } loco_seq_config_t;
 

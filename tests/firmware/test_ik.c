@@ -1000,12 +1000,16 @@ static void test_manoeuvre_end_beyond_its_range_is_rejected(void **state)
     assert_int_equal(loco_ik_manoeuvre(&rv, &m, NULL, &out), LOCO_OK);
     m = (loco_manoeuvre_t){ .kind = LOCO_MAN_CRAB, .speed_mps = 0.01f, .end_distance_m = 3.0e38f };
     assert_int_equal(loco_ik_manoeuvre(&rv, &m, NULL, &out), LOCO_ERR_BAD_PARAM);
-    m = (loco_manoeuvre_t){ .kind = LOCO_MAN_POINT_TURN, .yaw_rate_radps = 0.01f, .end_rotation_rad = 2.0e6f };
+    m = (loco_manoeuvre_t){ .kind = LOCO_MAN_POINT_TURN,
+                            .yaw_rate_radps = 0.01f,
+                            .end_rotation_rad = 2.0e6f };
     assert_int_equal(loco_ik_manoeuvre(&rv, &m, NULL, &out), LOCO_ERR_BAD_PARAM);
     m.end_rotation_rad = LOCO_MAX_END_ROTATION_RAD;
     assert_int_equal(loco_ik_manoeuvre(&rv, &m, NULL, &out), LOCO_OK);
     /* a generic point turn's ICR that far is outside any footprint */
-    m = (loco_manoeuvre_t){ .kind = LOCO_MAN_GENERIC_POINT_TURN, .yaw_rate_radps = 0.01f, .icr_x_m = 3.0e38f };
+    m = (loco_manoeuvre_t){ .kind = LOCO_MAN_GENERIC_POINT_TURN,
+                            .yaw_rate_radps = 0.01f,
+                            .icr_x_m = 3.0e38f };
     assert_int_equal(loco_ik_manoeuvre(&rv, &m, NULL, &out), LOCO_ERR_ICR_OUTSIDE);
     /* a control point beyond any footprint */
     m = (loco_manoeuvre_t){

@@ -45,8 +45,9 @@ static void test_non_finite_values_are_refused_and_leave_zero(void **state)
 static void test_finite_values_are_copied_bit_for_bit(void **state)
 {
     (void)state;
-    const float good[] = { 0.0f, -0.0f, 1.0f, -1.5f, FLT_MAX, -FLT_MAX, FLT_MIN, FLT_TRUE_MIN, -FLT_TRUE_MIN,
-                           from_bits(0x7F7FFFFFU), 3.14159274f };
+    const float good[] = { 0.0f,       -0.0f,   1.0f,         -1.5f,         FLT_MAX,
+                           -FLT_MAX,   FLT_MIN, FLT_TRUE_MIN, -FLT_TRUE_MIN, from_bits(0x7F7FFFFFU),
+                           3.14159274f };
     for (unsigned k = 0; k < sizeof good / sizeof good[0]; k++) {
         float out = 42.0f;
         assert_true(loco_finite_copy(&good[k], &out));
@@ -61,7 +62,8 @@ static void test_take_float_checks_the_range_and_leaves_lo_on_error(void **state
     const float in = 5.0f;
     assert_int_equal(loco_take_float(&in, 0.0f, 10.0f, LOCO_ERR_BAD_PARAM, &out), LOCO_OK);
     assert_true(out == 5.0f);
-    assert_int_equal(loco_take_float(&in, 5.0f, 5.0f, LOCO_ERR_BAD_PARAM, &out), LOCO_OK); /* bounds included */
+    assert_int_equal(loco_take_float(&in, 5.0f, 5.0f, LOCO_ERR_BAD_PARAM, &out),
+                     LOCO_OK); /* bounds included */
     assert_int_equal(loco_take_float(&in, 6.0f, 10.0f, LOCO_ERR_BAD_LIMITS, &out), LOCO_ERR_BAD_LIMITS);
     assert_true(out == 6.0f);
     assert_int_equal(loco_take_float(&in, 0.0f, 4.0f, LOCO_ERR_BAD_DT, &out), LOCO_ERR_BAD_DT);
@@ -71,7 +73,8 @@ static void test_take_float_checks_the_range_and_leaves_lo_on_error(void **state
     assert_int_equal(loco_take_float(&nan_in, 1.0f, 10.0f, LOCO_ERR_BAD_PARAM, &out), LOCO_ERR_NOT_FINITE);
     assert_true(out == 1.0f);
     const float inf_in = -INFINITY;
-    assert_int_equal(loco_take_float(&inf_in, -FLT_MAX, FLT_MAX, LOCO_ERR_BAD_PARAM, &out), LOCO_ERR_NOT_FINITE);
+    assert_int_equal(loco_take_float(&inf_in, -FLT_MAX, FLT_MAX, LOCO_ERR_BAD_PARAM, &out),
+                     LOCO_ERR_NOT_FINITE);
 }
 
 static void test_first_error_reports_not_finite_first_then_the_first_error(void **state)

@@ -41,7 +41,9 @@ float hypotf(float x, float y)
     /* Near FLT_MAX the true result may round up to infinity: that is an
      * alarm here (the assertion), not a silent infinity. */
     /*@ assert hypot_no_overflow: hi <= 2.0e38f; */
-    const float r = Frama_C_float_interval(hi * 0.99999988f, hi * 1.41421378f);
+    /* The factor drawn apart from hi, so that the interval's bounds are
+     * constants (Eva cannot order two bounds that both depend on hi). */
+    const float r = hi * Frama_C_float_interval(0.99999988f, 1.41421378f);
     return r;
 }
 

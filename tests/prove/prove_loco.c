@@ -4,9 +4,22 @@
  *
  * Not compiled into anything: Eva reads it together with the library's
  * sources and follows main() below. Every argument of every entry point is
- * any value its C type allows (issue 19): every float any bit pattern, NaN
- * and both infinities included, every enum and mask any integer of its
- * storage, drawn afresh for each call.
+ * any value its C type allows (issue 19): every float in memory (rover,
+ * tuning, manoeuvre, shape, telemetry, hold angles) any bit pattern, NaN and
+ * both infinities included, every enum and mask any integer of its storage,
+ * drawn afresh for each call.
+ *
+ * The one exception, a float passed BY VALUE (the dimensions of
+ * loco_geometry_init, the ICR and angle of the twists, the scale of
+ * loco_ik_solve, the time step of loco_seq_step), is any FINITE float here:
+ * under -warn-special-float non-finite the read of a non-finite value is
+ * itself an alarm, and C cannot pass a float without reading it, so the
+ * driver could not hand one over without an alarm in the driver. The library
+ * takes such a parameter through the same bit test as a float in memory
+ * (loco_take_float on its address, loco_float.h), which this analysis covers
+ * on every bit pattern through the memory inputs; NaN and infinities by value
+ * are fed by the unit tests (firmware/DEVIATIONS.md "Absence of runtime
+ * errors").
  *   - the stateless functions (geometry, rover validation, the twists, both
  *     IK entry points, odometry) on any arguments, each call after the last;
  *   - the sequencer: loco_seq_init on any rover and any tuning; when it
@@ -18,6 +31,8 @@
  * objects); the NULL checks of the library are exercised by its unit tests.
  */
 #include "__fc_builtin.h"
+
+#include <float.h>
 
 #include "ik.h"
 #include "odometry.h"
@@ -36,11 +51,10 @@ static void any(void *p, size_t n)
     Frama_C_make_unknown((char *)p, n);
 }
 
-static float any_float(void)
+/* A float passed by value: any finite float (see the header). */
+static float any_finite_float(void)
 {
-    float v;
-    any(&v, sizeof v);
-    return v;
+    return Frama_C_float_interval(-FLT_MAX, FLT_MAX);
 }
 
 /* Every float of a result the library accepted must be finite (issue 19: no
@@ -88,13 +102,14 @@ static void stateless_calls(void)
     uint8_t mask;
     loco_status_t st;
 
-    (void)loco_geometry_init(&geom, any_float(), any_float(), any_float(), any_float());
+    (void)loco_geometry_init(&geom, any_finite_float(), any_finite_float(), any_finite_float(),
+                             any_finite_float());
     any_rover();
     (void)loco_rover_validate(&rover);
-    shape = loco_twist_about_icr(any_float(), any_float());
-    shape = loco_twist_translation(any_float());
+    shape = loco_twist_about_icr(any_finite_float(), any_finite_float());
+    shape = loco_twist_translation(any_finite_float());
     any(&shape, sizeof shape);
-    st = loco_ik_solve(&rover, &shape, any_float(), &res);
+    st = loco_ik_solve(&rover, &shape, any_finite_float(), &res);
     check_ik(st, &res);
     any(&cmd, sizeof cmd);
     any(hold, sizeof hold);
@@ -122,7 +137,7 @@ static void sequencer_calls(void)
         while (Frama_C_nondet(0, 1) != 0) {
             any(&req, sizeof req);
             any(&tm, sizeof tm);
-            (void)loco_seq_step(&seq, any_float(), &req, &tm, &seq_out);
+            (void)loco_seq_step(&seq, any_finite_float(), &req, &tm, &seq_out);
             /* The wheel commands are output on every step, accepted or not. */
             check_wheels(&seq_out.cmd);
             check_twist(&seq_out.measured_twist);
