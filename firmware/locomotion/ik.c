@@ -20,6 +20,10 @@
 #define LOCO_MIN_STEER_SIN 9.0e-4f
 /* Above |tan| of every heading below pi/2 (tan(1.57079625f) = 1.33e7). */
 #define LOCO_MAX_TAN_HEADING 2.0e7f
+/* Twice the largest limits a rover may have (loco_rover_validate): see ik_take_command. */
+#define LOCO_CMD_SPEED_BOUND (2.0f * LOCO_MAX_SPEED_MPS)
+#define LOCO_CMD_YAW_BOUND   (2.0f * LOCO_MAX_YAW_RATE_RADPS)
+#define LOCO_CMD_ANGLE_BOUND 4.0f
 
 /* A track, axle distance or wheel radius: finite and in range. */
 static loco_status_t ik_take_length(const float *src, float hi, float *dst)
@@ -162,17 +166,23 @@ static float fold_direction(float direction_rad, float *sign)
     return steer_rad;
 }
 
+/* The within-the-limit case is tested in its positive form: Eva 25 reduces a
+ * float by a comparison that holds, not by one that fails (make prove), so
+ * this is what lets it see |result| <= limit. v is a checked copy (finite),
+ * so the last branch is never taken. */
 static float ik_clamp_abs(float v, float limit, uint32_t *warnings, uint32_t bit)
 {
-    float out = v;
+    float out = 0.0f;
     if (v > limit) {
         out = limit;
         *warnings |= bit;
     } else if (v < -limit) {
         out = -limit;
         *warnings |= bit;
+    } else if ((v >= -limit) && (v <= limit)) {
+        out = v;
     } else {
-        /* within the limit */
+        /* not a number: unreachable on a checked copy */
     }
     return out;
 }
@@ -326,6 +336,19 @@ static loco_status_t ik_take_finite(const float *src, float *dst)
     return loco_finite_copy(src, dst) ? LOCO_OK : LOCO_ERR_NOT_FINITE;
 }
 
+/* A command that is clamped later (speed, yaw rate, heading, crab angle):
+ * finite, and brought within +-bound, twice the largest limit any rover may
+ * have, so the later clamp gives the same value and the same warning. It
+ * keeps the command bounded on every path, failed solves included, which
+ * make prove needs (it cannot tie the value to the status). */
+static loco_status_t ik_take_command(const float *src, float bound, float *dst)
+{
+    uint32_t unused = 0U;
+    const loco_status_t st = ik_take_finite(src, dst);
+    *dst = ik_clamp_abs(*dst, bound, &unused, 0U);
+    return st;
+}
+
 /* ICR of a generic manoeuvre: |x|, |y| <= LOCO_ICR_MAX_M, else range_err. */
 static loco_status_t ik_take_icr(const loco_manoeuvre_t *cmd, loco_status_t range_err, loco_manoeuvre_t *m)
 {
@@ -339,7 +362,7 @@ static loco_status_t ik_take_icr(const loco_manoeuvre_t *cmd, loco_status_t rang
  * footprint and so within the longest dimension. */
 static loco_status_t ik_take_generic_ackermann(const loco_manoeuvre_t *cmd, loco_manoeuvre_t *m)
 {
-    loco_status_t st = ik_take_finite(&cmd->speed_mps, &m->speed_mps);
+    loco_status_t st = ik_take_command(&cmd->speed_mps, LOCO_CMD_SPEED_BOUND, &m->speed_mps);
     st = loco_first_error(st, ik_take_icr(cmd, LOCO_ERR_BAD_PARAM, m));
     st = loco_first_error(st, loco_take_float(&cmd->control_x_m, -LOCO_MAX_LENGTH_M, LOCO_MAX_LENGTH_M,
                                               LOCO_ERR_CONTROL_POINT, &m->control_x_m));
@@ -375,28 +398,30 @@ static loco_status_t ik_checked_manoeuvre(const loco_manoeuvre_t *cmd, loco_mano
     m->kind = cmd->kind;
     switch (cmd->kind) {
     case LOCO_MAN_STRAIGHT:
-        st = loco_first_error(ik_take_finite(&cmd->speed_mps, &m->speed_mps), ik_take_end_distance(cmd, m));
+        st = loco_first_error(ik_take_command(&cmd->speed_mps, LOCO_CMD_SPEED_BOUND, &m->speed_mps),
+                              ik_take_end_distance(cmd, m));
         break;
     case LOCO_MAN_ACKERMANN:
-        st = loco_first_error(ik_take_finite(&cmd->speed_mps, &m->speed_mps),
-                              ik_take_finite(&cmd->heading_rad, &m->heading_rad));
+        st = loco_first_error(ik_take_command(&cmd->speed_mps, LOCO_CMD_SPEED_BOUND, &m->speed_mps),
+                              ik_take_command(&cmd->heading_rad, LOCO_CMD_ANGLE_BOUND, &m->heading_rad));
         break;
     case LOCO_MAN_GENERIC_ACKERMANN:
         st = ik_take_generic_ackermann(cmd, m);
         break;
     case LOCO_MAN_POINT_TURN:
-        st = loco_first_error(ik_take_finite(&cmd->yaw_rate_radps, &m->yaw_rate_radps),
+        st = loco_first_error(ik_take_command(&cmd->yaw_rate_radps, LOCO_CMD_YAW_BOUND, &m->yaw_rate_radps),
                               ik_take_end_rotation(cmd, m));
         break;
     case LOCO_MAN_GENERIC_POINT_TURN:
         /* An ICR that far is outside the footprint, whatever the rover. */
-        st = ik_take_finite(&cmd->yaw_rate_radps, &m->yaw_rate_radps);
+        st = ik_take_command(&cmd->yaw_rate_radps, LOCO_CMD_YAW_BOUND, &m->yaw_rate_radps);
         st = loco_first_error(st, ik_take_icr(cmd, LOCO_ERR_ICR_OUTSIDE, m));
         st = loco_first_error(st, ik_take_end_rotation(cmd, m));
         break;
     case LOCO_MAN_CRAB:
-        st = loco_first_error(ik_take_finite(&cmd->speed_mps, &m->speed_mps),
-                              ik_take_finite(&cmd->crab_angle_rad, &m->crab_angle_rad));
+        st =
+            loco_first_error(ik_take_command(&cmd->speed_mps, LOCO_CMD_SPEED_BOUND, &m->speed_mps),
+                             ik_take_command(&cmd->crab_angle_rad, LOCO_CMD_ANGLE_BOUND, &m->crab_angle_rad));
         st = loco_first_error(st, ik_take_end_distance(cmd, m));
         break;
     case LOCO_MAN_STOP:

@@ -1057,6 +1057,31 @@ static void test_fields_a_kind_does_not_read_are_zero_in_the_effective_command(v
     assert_int_equal(loco_ik_manoeuvre(&rv, &m, NULL, &out), LOCO_OK);
 }
 
+/* Commands are brought within twice the largest limit at intake (so that
+ * they are bounded on every path); the clamp to the rover's own limit then
+ * gives the same value and the same warning, also at the largest limit. */
+static void test_huge_commands_clamp_to_the_limit_with_their_warning(void **state)
+{
+    (void)state;
+    loco_rover_t rv = ivbb_rover();
+    rv.limits.max_speed_mps = LOCO_MAX_SPEED_MPS;
+    rv.limits.max_wheel_rate_radps = LOCO_MAX_WHEEL_RATE_RADPS;
+    loco_ik_result_t out;
+    loco_manoeuvre_t m = { .kind = LOCO_MAN_STRAIGHT, .speed_mps = -3.0e38f };
+    assert_int_equal(loco_ik_manoeuvre(&rv, &m, NULL, &out), LOCO_OK);
+    assert_true(out.effective.speed_mps == -LOCO_MAX_SPEED_MPS);
+    assert_true((out.warnings & LOCO_WARN_SPEED) != 0U);
+    m = (loco_manoeuvre_t){ .kind = LOCO_MAN_ACKERMANN, .speed_mps = 0.01f, .heading_rad = 1.0e30f };
+    assert_int_equal(loco_ik_manoeuvre(&rv, &m, NULL, &out), LOCO_OK);
+    assert_true(out.effective.heading_rad == rv.limits.max_heading_rad);
+    assert_true((out.warnings & LOCO_WARN_HEADING) != 0U);
+    rv.limits.max_yaw_rate_radps = LOCO_MAX_YAW_RATE_RADPS;
+    m = (loco_manoeuvre_t){ .kind = LOCO_MAN_POINT_TURN, .yaw_rate_radps = 5.0e20f };
+    assert_int_equal(loco_ik_manoeuvre(&rv, &m, NULL, &out), LOCO_OK);
+    assert_true(out.effective.yaw_rate_radps == LOCO_MAX_YAW_RATE_RADPS);
+    assert_true((out.warnings & LOCO_WARN_YAW_RATE) != 0U);
+}
+
 static void test_crab_reverse_refused_when_forward_only(void **state)
 {
     (void)state;
@@ -1117,6 +1142,7 @@ int main(void)
         cmocka_unit_test(test_manoeuvre_end_beyond_its_range_is_rejected),
         cmocka_unit_test(test_generic_ackermann_icr_on_the_control_point_is_rejected),
         cmocka_unit_test(test_fields_a_kind_does_not_read_are_zero_in_the_effective_command),
+        cmocka_unit_test(test_huge_commands_clamp_to_the_limit_with_their_warning),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

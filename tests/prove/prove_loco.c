@@ -96,9 +96,13 @@ static void stateless_calls(void)
     loco_twist_t shape;
     loco_manoeuvre_t cmd;
     float hold[LOCO_WHEEL_COUNT];
-    loco_ik_result_t res;
+    /* Zeroed: on an error the library leaves its output untouched, and Eva
+     * cannot always keep the error paths apart from the LOCO_OK one by the
+     * status alone (it merges them), so an unwritten output would count as
+     * read on the LOCO_OK path. What is checked is what the library writes. */
+    loco_ik_result_t res = { 0 };
     loco_wheels_t meas;
-    loco_odometry_t odo;
+    loco_odometry_t odo = { 0 };
     uint8_t mask;
     loco_status_t st;
 
