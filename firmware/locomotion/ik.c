@@ -166,23 +166,20 @@ static float fold_direction(float direction_rad, float *sign)
     return steer_rad;
 }
 
-/* The within-the-limit case is tested in its positive form: Eva 25 reduces a
- * float by a comparison that holds, not by one that fails (make prove), so
- * this is what lets it see |result| <= limit. v is a checked copy (finite),
- * so the last branch is never taken. */
+/* The within-the-limit case is tested first and in its positive form: Eva 25
+ * reduces a float by a comparison that holds, not by one that fails (make
+ * prove), so this is what lets it see |result| <= limit. v is a checked copy
+ * (finite): outside the limit it is either above or below. */
 static float ik_clamp_abs(float v, float limit, uint32_t *warnings, uint32_t bit)
 {
-    float out = 0.0f;
-    if (v > limit) {
-        out = limit;
-        *warnings |= bit;
-    } else if (v < -limit) {
-        out = -limit;
-        *warnings |= bit;
-    } else if ((v >= -limit) && (v <= limit)) {
+    float out = limit;
+    if ((v >= -limit) && (v <= limit)) {
         out = v;
     } else {
-        /* not a number: unreachable on a checked copy */
+        *warnings |= bit;
+        if (v < -limit) {
+            out = -limit;
+        }
     }
     return out;
 }
