@@ -4,6 +4,8 @@
  */
 #include "slip_monitor.h"
 
+#include "loco_float.h"
+
 #include <math.h>
 #include <stddef.h>
 
@@ -13,23 +15,12 @@
 #define SLIP_MIN_ESTIMATE (-2.0f)
 #define SLIP_MAX_ESTIMATE 2.0f
 
-/* v into *dst when it is finite and within [lo, hi], else lo; true when it
- * was. Written with nested ifs so that the value stored is the one the
- * comparisons bounded (make prove: every stored value is then in range). */
-static bool take(float v, float lo, float hi, float *dst)
+/* *v into *dst when it is finite and within [lo, hi], else lo; true when it
+ * was. Through loco_take_float (loco_float.h): finiteness is judged on the
+ * bits, so a NaN never takes part in a comparison (make prove). */
+static bool take(const float *v, float lo, float hi, float *dst)
 {
-    bool ok = false;
-    float r = lo;
-    if (!isfinite(v)) {
-        /* rejected: NaN or infinite (r stays lo) */
-    } else {
-        if ((v >= lo) && (v <= hi)) {
-            r = v;
-            ok = true;
-        }
-    }
-    *dst = r;
-    return ok;
+    return loco_take_float(v, lo, hi, LOCO_ERR_BAD_PARAM, dst) == LOCO_OK;
 }
 
 /* An angle difference of two values in [-pi, pi], folded into [-pi, pi]. */
@@ -50,11 +41,11 @@ static float wrap_diff(float a_rad, float b_rad)
  * value was within it. out is in range whatever in holds. */
 static bool slip_cfg_copy(const loco_slip_config_t *in, loco_slip_config_t *out)
 {
-    bool ok = take(in->threshold, 1.0e-3f, SLIP_MAX_ESTIMATE, &out->threshold);
-    ok = take(in->hold_s, 0.0f, 60.0f, &out->hold_s) && ok;
-    ok = take(in->window_s, 1.0e-3f, 60.0f, &out->window_s) && ok;
-    ok = take(in->min_distance_m, 1.0e-4f, 10.0f, &out->min_distance_m) && ok;
-    ok = take(in->min_rotation_rad, 1.0e-4f, 3.0f, &out->min_rotation_rad) && ok;
+    bool ok = take(&in->threshold, 1.0e-3f, SLIP_MAX_ESTIMATE, &out->threshold);
+    ok = take(&in->hold_s, 0.0f, 60.0f, &out->hold_s) && ok;
+    ok = take(&in->window_s, 1.0e-3f, 60.0f, &out->window_s) && ok;
+    ok = take(&in->min_distance_m, 1.0e-4f, 10.0f, &out->min_distance_m) && ok;
+    ok = take(&in->min_rotation_rad, 1.0e-4f, 3.0f, &out->min_rotation_rad) && ok;
     out->enabled = in->enabled;
     return ok;
 }
@@ -107,12 +98,12 @@ loco_status_t loco_slip_odometry(loco_slip_monitor_t *m, const loco_twist_t *twi
     float w = 0.0f;
     if ((m == NULL) || (twist == NULL)) {
         st = LOCO_ERR_NULL;
-    } else if (!take(dt_s, 1.0e-6f, 1.0f, &dt)) {
+    } else if (!take(&dt_s, 1.0e-6f, 1.0f, &dt)) {
         st = LOCO_ERR_BAD_DT;
     } else {
-        bool ok = take(twist->vx_mps, -LOCO_SLIP_MAX_SPEED_MPS, LOCO_SLIP_MAX_SPEED_MPS, &vx);
-        ok = take(twist->vy_mps, -LOCO_SLIP_MAX_SPEED_MPS, LOCO_SLIP_MAX_SPEED_MPS, &vy) && ok;
-        ok = take(twist->yaw_rate_radps, -LOCO_SLIP_MAX_YAW_RATE_RADPS, LOCO_SLIP_MAX_YAW_RATE_RADPS, &w) &&
+        bool ok = take(&twist->vx_mps, -LOCO_SLIP_MAX_SPEED_MPS, LOCO_SLIP_MAX_SPEED_MPS, &vx);
+        ok = take(&twist->vy_mps, -LOCO_SLIP_MAX_SPEED_MPS, LOCO_SLIP_MAX_SPEED_MPS, &vy) && ok;
+        ok = take(&twist->yaw_rate_radps, -LOCO_SLIP_MAX_YAW_RATE_RADPS, LOCO_SLIP_MAX_YAW_RATE_RADPS, &w) &&
              ok;
         st = ok ? LOCO_OK : LOCO_ERR_BAD_TELEMETRY;
     }
@@ -137,10 +128,10 @@ loco_status_t loco_slip_odometry(loco_slip_monitor_t *m, const loco_twist_t *twi
  * the sample is not newer than the newest stored. */
 static bool vo_sample_take(const loco_slip_monitor_t *m, const loco_vo_sample_t *s, loco_vo_sample_t *out)
 {
-    bool ok = take(s->t_s, 0.0f, LOCO_SLIP_MAX_TIME_S, &out->t_s);
-    ok = take(s->x_m, -LOCO_SLIP_MAX_POS_M, LOCO_SLIP_MAX_POS_M, &out->x_m) && ok;
-    ok = take(s->y_m, -LOCO_SLIP_MAX_POS_M, LOCO_SLIP_MAX_POS_M, &out->y_m) && ok;
-    ok = take(s->yaw_rad, -SLIP_PI_RAD, SLIP_PI_RAD, &out->yaw_rad) && ok;
+    bool ok = take(&s->t_s, 0.0f, LOCO_SLIP_MAX_TIME_S, &out->t_s);
+    ok = take(&s->x_m, -LOCO_SLIP_MAX_POS_M, LOCO_SLIP_MAX_POS_M, &out->x_m) && ok;
+    ok = take(&s->y_m, -LOCO_SLIP_MAX_POS_M, LOCO_SLIP_MAX_POS_M, &out->y_m) && ok;
+    ok = take(&s->yaw_rad, -SLIP_PI_RAD, SLIP_PI_RAD, &out->yaw_rad) && ok;
     if (ok && (m->count > 0U)) {
         ok = out->t_s > m->ring[m->head % LOCO_SLIP_RING].vo.t_s;
     }
