@@ -98,11 +98,10 @@ static axis_mode_t axis_mode_of(cmd_mode_t m)
     return mode;
 }
 
-/* Returns true when the command was handed to the axis (a new command: the
+/* Returns true when the command was handed to axis i (a new command: the
  * expensive case, which ends the step's receive work, see rx_process). */
-static bool handle_axis_command(ade_t *self, const cmd_axis_t *c, uint32_t rx_tick)
+static bool command_axis(ade_t *self, uint32_t i, const cmd_axis_t *c, uint32_t rx_tick)
 {
-    const uint32_t i = c->axis;
     bool applied = false;
     self->last_cmd_tick[i] = rx_tick;
     if (!self->hb_ok) {
@@ -139,12 +138,44 @@ static bool handle_axis_command(ade_t *self, const cmd_axis_t *c, uint32_t rx_ti
     return applied;
 }
 
+/* The axis of a command is looked up by one pass over the six, so that where
+ * an axis is used its index is a constant: a static analyser then keeps the
+ * six axes' states apart (make prove; an index from the frame would merge
+ * them). cmd.c delivers only axes 0 .. ADE_AXES-1. */
+static bool handle_axis_command(ade_t *self, const cmd_axis_t *c, uint32_t rx_tick)
+{
+    bool applied = false;
+    for (uint32_t i = 0U; i < ADE_AXES; i++) {
+        if (i == c->axis) {
+            applied = command_axis(self, i, c, rx_tick);
+        }
+    }
+    return applied;
+}
+
 static void queue_rsp(ade_t *self, uint8_t pid, tm_param_status_t st, uint8_t axis, float value)
 {
     if (self->rsp_count < ADE_PARAM_RSP_QUEUE) {
         tm_pack_param_rsp(self->side, pid, st, axis, value, &self->rsp[self->rsp_count]);
         self->rsp_count++;
     }
+}
+
+/* A read or a write of an axis parameter; *value is what is read back. */
+static tm_param_status_t param_axis(axis_t *ax, const cmd_node_t *n, float *value)
+{
+    tm_param_status_t st = TM_PARAM_OK;
+    if (n->command == CMD_NODE_PARAM_WRITE) {
+        axis_params_t p = ax->p;
+        st = params_write_axis(ax->kind, &p, n->param_id, n->value);
+        if ((st == TM_PARAM_OK) && (axis_set_params(ax, &p, NULL) != AXIS_CMD_ACCEPTED)) {
+            st = TM_PARAM_NOT_ALLOWED;
+        }
+    }
+    if (st == TM_PARAM_OK) {
+        st = params_read_axis(&ax->p, n->param_id, value);
+    }
+    return st;
 }
 
 static void param_request(ade_t *self, const cmd_node_t *n)
@@ -164,21 +195,13 @@ static void param_request(ade_t *self, const cmd_node_t *n)
         if (st == TM_PARAM_OK) {
             st = params_read_node(&self->node, n->param_id, &value);
         }
-    } else if (n->axis >= ADE_AXES) {
-        st = TM_PARAM_BAD_AXIS;
     } else {
-        axis_t *ax = &self->axis[n->axis];
-        if (n->command == CMD_NODE_PARAM_WRITE) {
-            axis_params_t p = ax->p;
-            st = params_write_axis(ax->kind, &p, n->param_id, n->value);
-            if ((st == TM_PARAM_OK) && (axis_set_params(ax, &p, NULL) != AXIS_CMD_ACCEPTED)) {
-                st = TM_PARAM_NOT_ALLOWED;
+        st = TM_PARAM_BAD_AXIS;
+        /* One pass over the axes, as for axis commands (handle_axis_command). */
+        for (uint32_t i = 0U; i < ADE_AXES; i++) {
+            if (i == n->axis) {
+                st = param_axis(&self->axis[i], n, &value);
             }
-        } else {
-            st = TM_PARAM_OK;
-        }
-        if (st == TM_PARAM_OK) {
-            st = params_read_axis(&ax->p, n->param_id, &value);
         }
     }
     if ((st == TM_PARAM_OUT_OF_RANGE) || (st == TM_PARAM_UNKNOWN_ID)) {

@@ -106,6 +106,8 @@ void axis_init(axis_t *ax, axis_kind_t kind, const axis_params_t *p)
         ax->config_error = (kind_ok != AXIS_PARAM_OK) ? kind_ok : id;
         fault_latch(&ax->faults, AXIS_FAULT_CONFIG);
     }
+    /* A valid set: unchanged; the bounds are stated for make prove. */
+    axis_params_bound(kind, &ax->p);
     apply_params(ax);
     sensors_enc_reset(&ax->enc);
     sensors_pot_reset(&ax->pot);
@@ -140,6 +142,8 @@ axis_result_t axis_set_params(axis_t *ax, const axis_params_t *p, axis_param_id_
         r = AXIS_CMD_REJECTED_RANGE;
     } else {
         ax->p = *p;
+        /* Validated: unchanged; the bounds are stated for make prove. */
+        axis_params_bound(ax->kind, &ax->p);
         ax->config_ok = true;
         ax->config_error = AXIS_PARAM_OK;
         apply_params(ax);
@@ -409,7 +413,10 @@ static void run_control(axis_t *ax, bool advance_planner)
     if (is_str(ax)) {
         ax->pos_err_rad = planner_pos_rad(&ax->pl) - ax->meas.pos_rad;
     } else {
-        ax->pos_err_rad += planner_step_travel_rad(&ax->pl) - ax->meas.delta_rad;
+        /* Bounded (axis.h AXIS_POS_ERR_MAX_RAD): the following-error monitor
+         * trips long before; the limit states it for make prove. */
+        ax->pos_err_rad = fw_clamp_abs(ax->pos_err_rad + (planner_step_travel_rad(&ax->pl) - ax->meas.delta_rad),
+                                       AXIS_POS_ERR_MAX_RAD);
     }
     ctrl_in_t in;
     in.pos_err_rad = ax->pos_err_rad;

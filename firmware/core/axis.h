@@ -83,6 +83,12 @@
 #include "planner.h"
 #include "sensors.h"
 
+/* Bound of the DRV position error, which the axis accumulates step by step:
+ * 100 times the largest following-error limit (fe_limit_rad <= 100 rad), whose
+ * monitor latches a fault and clears the error long before. It keeps the
+ * error finite on an unbounded run (make prove) and never acts otherwise. */
+#define AXIS_POS_ERR_MAX_RAD 1.0e4f
+
 typedef enum {
     AXIS_STATE_DISABLED = 0,
     AXIS_STATE_IDLE = 1,

@@ -55,6 +55,13 @@
 #ifndef ADE_AXIS_PARAM_TABLE_H
 #define ADE_AXIS_PARAM_TABLE_H
 
+/* Physical lower ends of ranges that are divisors (issue 19, make prove):
+ * above 0 a subnormal value was accepted, and its reciprocal overflowed.
+ * An acceleration's step change a*dt (1 ms) stays a normal float well above
+ * 0; the back-EMF constant of the motor is 0.030 V.s/rad, 300 times this. */
+#define AXIS_ACCEL_MIN_RADPS2 1.0e-3f
+#define AXIS_BACK_EMF_MIN_VS  1.0e-4f
+
 /* One row per parameter, its columns aligned: */
 /* clang-format off */
 /* cppcheck-suppress misra-c2012-20.7 ; D-005 */
@@ -62,9 +69,9 @@
     /* --- command limits (a command's 0 means "use the default") */ \
     F(AXIS_PARAM_RATE_MAX,           2U, rate_max_radps,       "rad/s",     CHK_ABOVE,   0.0f, 10.0f, 1.0f, 0.6f, APPLY_NONE) \
     F(AXIS_PARAM_RATE_DEFAULT,       1U, rate_default_radps,   "rad/s",     CHK_ABOVE,   0.0f, p->rate_max_radps, 1.0f, 0.4f, APPLY_NONE) \
-    F(AXIS_PARAM_ACCEL_MAX,          4U, accel_max_radps2,     "rad/s^2",   CHK_ABOVE,   0.0f, 100.0f, 2.0f, 1.0f, APPLY_NONE) \
-    F(AXIS_PARAM_ACCEL_DEFAULT,      3U, accel_default_radps2, "rad/s^2",   CHK_ABOVE,   0.0f, p->accel_max_radps2, 0.5f, 0.3f, APPLY_NONE) \
-    F(AXIS_PARAM_STOP_DECEL,         5U, stop_decel_radps2,    "rad/s^2",   CHK_ABOVE,   0.0f, p->accel_max_radps2, 0.5f, 0.3f, APPLY_NONE) \
+    F(AXIS_PARAM_ACCEL_MAX,          4U, accel_max_radps2,     "rad/s^2",   CHK_ABOVE,   AXIS_ACCEL_MIN_RADPS2, 100.0f, 2.0f, 1.0f, APPLY_NONE) \
+    F(AXIS_PARAM_ACCEL_DEFAULT,      3U, accel_default_radps2, "rad/s^2",   CHK_ABOVE,   AXIS_ACCEL_MIN_RADPS2, p->accel_max_radps2, 0.5f, 0.3f, APPLY_NONE) \
+    F(AXIS_PARAM_STOP_DECEL,         5U, stop_decel_radps2,    "rad/s^2",   CHK_ABOVE,   AXIS_ACCEL_MIN_RADPS2, p->accel_max_radps2, 0.5f, 0.3f, APPLY_NONE) \
     /* STR: 50 mrad inside the +-1.75 rad hard stop; DRV: unused, kept valid */ \
     F(AXIS_PARAM_POS_MIN,            6U, pos_min_rad,          "rad",       CHK_IN,      -pos_limit_rad(kind), pos_limit_rad(kind), -3.0f, -1.70f, APPLY_NONE) \
     F(AXIS_PARAM_POS_MAX,            7U, pos_max_rad,          "rad",       CHK_ABOVE,   p->pos_min_rad, pos_limit_rad(kind), 3.0f, 1.70f, APPLY_NONE) \
@@ -117,7 +124,7 @@
     T(AXIS_PARAM_KICK_CURRENT,      50U, kick_a,               "A",         CHK_EACH_IN, 0.0f, p->out_limit_a, 0.55f, 0.45f, 0.40f, 0.55f, 0.45f, 0.40f) /* kick-start */ \
     /* --- encoder plausibility against the back-EMF (DRV, axis.h Monitoring); the motor of the rover files */ \
     F(AXIS_PARAM_WINDING_R,         53U, winding_resistance_ohm, "ohm",     CHK_ABOVE,   0.0f, 100.0f, 5.0f, 5.0f, APPLY_CAL) /* winding + bridge */ \
-    F(AXIS_PARAM_BACK_EMF,          54U, back_emf_vs_per_rad,  "V.s/rad",   CHK_ABOVE,   0.0f, 1.0f, 0.030f, 0.030f, APPLY_NONE) /* motor side k_e (= k_t in SI) */ \
+    F(AXIS_PARAM_BACK_EMF,          54U, back_emf_vs_per_rad,  "V.s/rad",   CHK_ABOVE,   AXIS_BACK_EMF_MIN_VS, 1.0f, 0.030f, 0.030f, APPLY_NONE) /* motor side k_e (= k_t in SI) */ \
     /* joint-side |emf rate - encoder rate| allowed; 0 = off; STR has no voltage reading: always 0 */ \
     F(AXIS_PARAM_EMF_TOL,           55U, emf_tol_radps,        "rad/s",     CHK_IN,      0.0f, emf_tol_limit_radps(kind), 0.1f, 0.0f, APPLY_NONE) \
     F(AXIS_PARAM_EMF_TIME,          56U, emf_time_s,           "s",         CHK_IN,      0.0f, 1.0f, 0.02f, 0.02f, APPLY_NONE) \

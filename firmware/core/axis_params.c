@@ -189,6 +189,55 @@ axis_param_id_t axis_params_validate(axis_kind_t kind, const axis_params_t *p)
     return bad;
 }
 
+/* The ranges of the table as clamps (axis_params_bound): each float field is
+ * brought into [min, max] of its row, in table order, so that a bound that is
+ * another field uses that field already bounded. A field a check accepted is
+ * inside its range, so a valid set is not changed, bit for bit. */
+static float bound(float x, float lo, float hi)
+{
+    float r = x;
+    if (x < lo) {
+        r = lo;
+    } else if (x > hi) {
+        r = hi;
+    } else {
+        /* in range: unchanged */
+    }
+    return r;
+}
+
+static void bound_table(float y[AXIS_TEMP_POINTS], float lo, float hi)
+{
+    for (uint32_t i = 0U; i < (uint32_t)AXIS_TEMP_POINTS; i++) {
+        y[i] = bound(y[i], lo, hi);
+    }
+}
+
+/* One per check of the table: the interval the check keeps a value in. */
+#define BND_CHK_IN(x, lo, hi)          (x) = bound((x), (lo), (hi))
+#define BND_CHK_ABOVE(x, lo, hi)       (x) = bound((x), (lo), (hi))
+#define BND_CHK_WEIGHTED(x, lo, hi)    (x) = bound((x), (lo), (hi))
+#define BND_CHK_EITHER_SIGN(x, lo, hi) (x) = bound((x), -(hi), (hi))
+/* STR does not check (nor use) it: left as it is. */
+#define BND_CHK_DRV_ABOVE(x, lo, hi)       \
+    if (kind == AXIS_KIND_DRV) {           \
+        (x) = bound((x), (lo), (hi));      \
+    }
+#define BND_CHK_RISING(y, lo, hi)  bound_table((y), (lo), (hi))
+#define BND_CHK_EACH_IN(y, lo, hi) bound_table((y), (lo), (hi))
+
+/* cppcheck-suppress misra-c2012-20.7 ; D-005 */
+/* cppcheck-suppress misra-c2012-20.10 ; D-005 */
+#define BOUND_ROW(e, id, field, unit, check, min, max, ...) BND_##check(p->field, min, max);
+/* The integer fields are bounded by their types and by the whole-number
+ * check of a write (params.c); they are no divisor of anything. */
+#define BOUND_NONE(...)
+
+void axis_params_bound(axis_kind_t kind, axis_params_t *p)
+{
+    AXIS_PARAM_TABLE(BOUND_ROW, BOUND_NONE, BOUND_ROW)
+}
+
 /* Where t falls in the break points x: the segment i (1..AXIS_TEMP_POINTS-1)
  * and the fraction f in it, with i = 0 below the table and i = AXIS_TEMP_POINTS
  * above it (both clamped to the end value). */

@@ -70,6 +70,14 @@ axis_param_id_t axis_params_default(axis_kind_t kind, axis_params_t *p);
  * does not check (enc_jump_radps on STR, which has no encoder) is not read. */
 axis_param_id_t axis_params_validate(axis_kind_t kind, const axis_params_t *p);
 
+/* Limits every float field to the range of its row (as axis_params_validate
+ * checks it; enc_jump_radps only on DRV), in table order. A set that
+ * axis_params_validate accepts is left unchanged, bit for bit: this states the
+ * invariant of an accepted set in code, where a static analyser (make prove,
+ * firmware/DEVIATIONS.md "Absence of runtime errors") sees it, so that it
+ * knows every divisor and factor of the derived values to be in range. */
+void axis_params_bound(axis_kind_t kind, axis_params_t *p);
+
 /*
  * Temperature-dependent currents at temp_c: linear interpolation in the
  * table, clamped to the end points outside it. A non-finite temperature uses

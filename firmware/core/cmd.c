@@ -7,6 +7,8 @@
 #include "flight.h"
 #include "fw_math.h"
 
+#include <string.h>
+
 static void count_up(uint32_t *counter)
 {
     if (*counter < UINT32_MAX) {
@@ -150,26 +152,29 @@ static cmd_kind_t decode_node(cmd_rx_t *rx, const ade_can_frame_t *frame, cmd_ms
     uint8_t command;
     uint8_t axis;
     uint8_t param_id;
-    float value;
+    /* The value's bit pattern: judged before it is read as a float (fw_float_from_bits). */
+    uint32_t value_bits = 0U;
+    float value = 0.0f;
     if (rx->side == ADE_SIDE_R) {
         struct flight_node_cmd_r_t m = { 0 };
         (void)flight_node_cmd_r_unpack(&m, frame->data, frame->len);
         command = m.command;
         axis = m.axis;
         param_id = m.param_id;
-        value = m.value;
+        (void)memcpy(&value_bits, &m.value, sizeof value_bits);
     } else {
         struct flight_node_cmd_l_t m = { 0 };
         (void)flight_node_cmd_l_unpack(&m, frame->data, frame->len);
         command = m.command;
         axis = m.axis;
         param_id = m.param_id;
-        value = m.value;
+        (void)memcpy(&value_bits, &m.value, sizeof value_bits);
     }
+    const bool finite = fw_float_from_bits(value_bits, &value);
     if (command > (uint8_t)CMD_NODE_PARAM_READ) {
         count_up(&rx->count.mode);
         msg->reject = CMD_REJ_MODE;
-    } else if (((axis >= ADE_AXES) && (axis != ADE_AXIS_ALL)) || !fw_is_finite(value)) {
+    } else if (((axis >= ADE_AXES) && (axis != ADE_AXIS_ALL)) || !finite) {
         count_up(&rx->count.range);
         msg->reject = CMD_REJ_RANGE;
     } else {

@@ -41,6 +41,11 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+/* Bound of the filtered rate and position errors (rad/s, rad): far above any
+ * joint's (the encoder's largest rate is 2e8 rad/s at one count per turn and
+ * no gear), it keeps every product of the PID finite for any input. */
+#define CTRL_ERR_MAX 1.0e9f
+
 typedef struct {
     float kp_a_per_radps;    /* proportional gain on e */
     float ki_a_per_rad;      /* integral gain on e */

@@ -25,32 +25,61 @@ AXIS_PARAM_TABLE(ID_IN_RANGE, ID_IN_RANGE, ID_IN_RANGE_TEMP)
 _Static_assert(PARAM_ID_AXIS_LAST < PARAM_ID_CMD_TIMEOUT, "axis identifiers stay below the node ones");
 _Static_assert(AXIS_TEMP_POINTS == 3, "three temperature break points per table");
 
-/* Switch cases of the float fields (a temperature table takes three). */
+/* Switch cases of the float fields (a temperature table takes three), one
+ * to read and one to write each. Each case names its field, so a read or a
+ * write touches that field only (an analyser sees the same: make prove). */
 /* cppcheck-suppress misra-c2012-20.7 ; D-005 */
-#define FLOAT_CASE(e, id, field, ...) \
-    case (id):                        \
-        f = &p->field;                \
+#define FLOAT_GET_CASE(e, id, field, ...) \
+    case (id):                            \
+        *value = p->field;                \
         break;
 /* cppcheck-suppress misra-c2012-20.7 ; D-005 */
-#define FLOAT_CASE_TEMP(e, id, field, ...) \
-    case (id):                             \
-    case ((id) + 1U):                      \
-    case ((id) + 2U):                      \
-        f = &p->field[pid - (id)];         \
+#define FLOAT_GET_CASE_TEMP(e, id, field, ...) \
+    case (id):                                 \
+    case ((id) + 1U):                          \
+    case ((id) + 2U):                          \
+        *value = p->field[pid - (id)];         \
+        break;
+/* cppcheck-suppress misra-c2012-20.7 ; D-005 */
+#define FLOAT_SET_CASE(e, id, field, ...) \
+    case (id):                            \
+        p->field = value;                 \
+        break;
+/* cppcheck-suppress misra-c2012-20.7 ; D-005 */
+#define FLOAT_SET_CASE_TEMP(e, id, field, ...) \
+    case (id):                                 \
+    case ((id) + 1U):                          \
+    case ((id) + 2U):                          \
+        p->field[pid - (id)] = value;          \
         break;
 #define NO_CASE(...)
 
-/* The float field of an axis identifier, or NULL for the integer fields and unknown ids. */
-static float *float_field(axis_params_t *p, uint8_t pid)
+/* Reads the float field of an axis identifier; false for the integer fields and unknown ids. */
+static bool float_get(const axis_params_t *p, uint8_t pid, float *value)
 {
-    float *f = NULL;
+    bool known = true;
     switch (pid) {
-        AXIS_PARAM_TABLE(FLOAT_CASE, NO_CASE, FLOAT_CASE_TEMP)
+        AXIS_PARAM_TABLE(FLOAT_GET_CASE, NO_CASE, FLOAT_GET_CASE_TEMP)
     default:
         /* integer field or unknown: handled by the caller */
+        known = false;
         break;
     }
-    return f;
+    return known;
+}
+
+/* Writes the float field of an axis identifier; false for the integer fields and unknown ids. */
+static bool float_set(axis_params_t *p, uint8_t pid, float value)
+{
+    bool known = true;
+    switch (pid) {
+        AXIS_PARAM_TABLE(FLOAT_SET_CASE, NO_CASE, FLOAT_SET_CASE_TEMP)
+    default:
+        /* integer field or unknown: handled by the caller */
+        known = false;
+        break;
+    }
+    return known;
 }
 
 /* cppcheck-suppress misra-c2012-20.7 ; D-005 */
@@ -104,10 +133,8 @@ static tm_param_status_t int_set(axis_params_t *p, uint8_t pid, float value)
 tm_param_status_t params_read_axis(const axis_params_t *p, uint8_t pid, float *value)
 {
     tm_param_status_t st = TM_PARAM_OK;
-    axis_params_t copy = *p;
-    const float *f = float_field(&copy, pid);
-    if (f != NULL) {
-        *value = *f;
+    if (float_get(p, pid, value)) {
+        /* float field read */
     } else if (!int_get(p, pid, value)) {
         st = TM_PARAM_UNKNOWN_ID;
     } else {
@@ -120,11 +147,11 @@ tm_param_status_t params_write_axis(axis_kind_t kind, axis_params_t *p, uint8_t 
 {
     tm_param_status_t st = TM_PARAM_OK;
     axis_params_t copy = *p;
-    float *f = float_field(&copy, pid);
-    if (f == NULL) {
+    float present;
+    if (!float_get(p, pid, &present)) {
         st = int_set(&copy, pid, value);
     } else if (fw_is_finite(value)) {
-        *f = value;
+        (void)float_set(&copy, pid, value);
     } else {
         st = TM_PARAM_OUT_OF_RANGE;
     }

@@ -15,11 +15,13 @@
  * step (see step_position). */
 #define PLANNER_LANDING_SLACK 0.25f
 
-static bool pl_limits_ok(float rate_max_radps, float accel_max_radps2)
-{
-    return fw_is_finite(rate_max_radps) && fw_is_finite(accel_max_radps2) && (rate_max_radps > 0.0f) &&
-           (accel_max_radps2 > 0.0f);
-}
+/* The limits and positions the planner takes (planner.h, "Domain"). The
+ * checks are written out where each value is taken, not in a helper, so that
+ * a static analyser sees the value itself bounded (make prove). A NaN fails
+ * every comparison, so it is refused with the rest. */
+#define PL_RATE_OK(v)  (((v) > 0.0f) && ((v) <= PLANNER_RATE_MAX_RADPS))
+#define PL_ACCEL_OK(a) (((a) >= PLANNER_ACCEL_MIN_RADPS2) && ((a) <= PLANNER_ACCEL_MAX_RADPS2))
+#define PL_POS_OK(x)   (((x) >= -PLANNER_POS_MAX_RAD) && ((x) <= PLANNER_POS_MAX_RAD))
 
 static float pl_sign_of(float x)
 {
@@ -28,8 +30,8 @@ static float pl_sign_of(float x)
 
 float planner_braking_distance_rad(float rate_radps, float accel_radps2, float dt_s)
 {
-    if (!fw_is_finite(rate_radps) || !fw_is_finite(accel_radps2) || !fw_is_finite(dt_s) ||
-        (accel_radps2 <= 0.0f) || (dt_s <= 0.0f) || (rate_radps <= 0.0f)) {
+    if (!(rate_radps > 0.0f) || !(rate_radps <= PLANNER_RATE_MAX_RADPS) || !PL_ACCEL_OK(accel_radps2) ||
+        !(dt_s >= PLANNER_DT_MIN_S) || !(dt_s <= PLANNER_DT_MAX_S)) {
         return 0.0f;
     }
     float dv = accel_radps2 * dt_s;
@@ -74,7 +76,8 @@ static float rate_cap_for_distance(float d_rad, float dv, float dt_s)
 
 bool planner_init(planner_t *pl, float dt_s, float rate_max_radps, float accel_max_radps2)
 {
-    bool ok = fw_is_finite(dt_s) && (dt_s > 0.0f) && pl_limits_ok(rate_max_radps, accel_max_radps2);
+    bool ok = (dt_s >= PLANNER_DT_MIN_S) && (dt_s <= PLANNER_DT_MAX_S) && PL_RATE_OK(rate_max_radps) &&
+              PL_ACCEL_OK(accel_max_radps2);
     pl->mode = PLANNER_MODE_POSITION;
     pl->dt_s = ok ? dt_s : 1.0e-3f;
     pl->target = 0.0f;
@@ -88,7 +91,7 @@ bool planner_init(planner_t *pl, float dt_s, float rate_max_radps, float accel_m
 
 bool planner_reset(planner_t *pl, float pos_rad, float rate_radps)
 {
-    if (!fw_is_finite(pos_rad) || !fw_is_finite(rate_radps)) {
+    if (!PL_POS_OK(pos_rad) || !fw_is_finite(rate_radps)) {
         return false;
     }
     float rate = fw_clamp_abs(rate_radps, pl->rate_max_radps);
@@ -112,14 +115,14 @@ bool planner_reset(planner_t *pl, float pos_rad, float rate_radps)
 bool planner_set_position_target(planner_t *pl, float target_rad, float from_pos_rad, float rate_max_radps,
                                  float accel_max_radps2)
 {
-    if (!fw_is_finite(target_rad) || !fw_is_finite(from_pos_rad) ||
-        !pl_limits_ok(rate_max_radps, accel_max_radps2)) {
+    if (!PL_POS_OK(target_rad) || !PL_POS_OK(from_pos_rad) || !PL_RATE_OK(rate_max_radps) ||
+        !PL_ACCEL_OK(accel_max_radps2)) {
         return false;
     }
     if (pl->mode == PLANNER_MODE_POSITION) {
         /* Shift by the change of target so an unchanged target keeps the
          * remaining distance bit for bit. */
-        pl->remaining_rad += target_rad - pl->target;
+        pl->remaining_rad = fw_clamp_abs(pl->remaining_rad + (target_rad - pl->target), PLANNER_DIST_MAX_RAD);
     } else {
         pl->mode = PLANNER_MODE_POSITION;
         pl->remaining_rad = target_rad - from_pos_rad;
@@ -133,7 +136,7 @@ bool planner_set_position_target(planner_t *pl, float target_rad, float from_pos
 
 bool planner_set_rate_target(planner_t *pl, float target_radps, float rate_max_radps, float accel_max_radps2)
 {
-    if (!fw_is_finite(target_radps) || !pl_limits_ok(rate_max_radps, accel_max_radps2)) {
+    if (!fw_is_finite(target_radps) || !PL_RATE_OK(rate_max_radps) || !PL_ACCEL_OK(accel_max_radps2)) {
         return false;
     }
     pl->mode = PLANNER_MODE_RATE;
@@ -147,7 +150,7 @@ bool planner_set_rate_target(planner_t *pl, float target_radps, float rate_max_r
 
 bool planner_stop(planner_t *pl, float decel_radps2)
 {
-    if (!fw_is_finite(decel_radps2) || (decel_radps2 <= 0.0f)) {
+    if (!PL_ACCEL_OK(decel_radps2)) {
         return false;
     }
     pl->accel_max_radps2 = decel_radps2;
@@ -164,7 +167,7 @@ bool planner_stop(planner_t *pl, float decel_radps2)
         /* The next step already brakes to |v| - dv, so the stop point is the
          * braking distance from that rate, not from the present one. */
         float d = planner_braking_distance_rad(fabsf(pl->rate_radps) - dv, decel_radps2, pl->dt_s);
-        pl->remaining_rad = s * d;
+        pl->remaining_rad = fw_clamp_abs(s * d, PLANNER_DIST_MAX_RAD);
         pl->target = pos + pl->remaining_rad;
         break;
     }
@@ -182,7 +185,7 @@ static void step_rate(planner_t *pl)
         pl->rate_radps = target;
         pl->done = true;
     } else {
-        pl->rate_radps += pl_sign_of(diff) * dv;
+        pl->rate_radps = fw_clamp_abs(pl->rate_radps + (pl_sign_of(diff) * dv), PLANNER_RATE_MAX_RADPS);
         pl->done = false;
     }
 }
@@ -239,8 +242,10 @@ static void step_position(planner_t *pl)
     } else {
         /* u_des is within one step: take it. */
     }
-    pl->rate_radps = s * u_new;
-    pl->remaining_rad -= s * u_new * dt;
+    /* Neither clamp acts on a planner inside its domain (planner.h): they
+     * state the bounds of the state where an analyser sees them. */
+    pl->rate_radps = fw_clamp_abs(s * u_new, PLANNER_RATE_MAX_RADPS);
+    pl->remaining_rad = fw_clamp_abs(pl->remaining_rad - (s * u_new * dt), PLANNER_DIST_MAX_RAD);
     pl->done = false;
 }
 
@@ -263,6 +268,18 @@ void planner_step(planner_t *pl)
     }
 }
 
+/* The domain of the closed form (planner.h): with every argument in it, no
+ * intermediate overflows or underflows to 0 (T >= 1e-10 s, so T^2 stays a
+ * normal float). */
+static bool rtr_args_ok(float h_rad, float rate_max_radps, float accel_max_radps2, float lambda)
+{
+    const bool accel_ok = !(accel_max_radps2 > 0.0f) ||
+                          ((accel_max_radps2 >= PLANNER_RTR_LIMIT_MIN) && (accel_max_radps2 <= PLANNER_RTR_LIMIT_MAX));
+    return fw_is_finite(h_rad) && fw_is_finite(accel_max_radps2) && (fabsf(h_rad) <= PLANNER_RTR_DIST_MAX_RAD) &&
+           (rate_max_radps >= PLANNER_RTR_LIMIT_MIN) && (rate_max_radps <= PLANNER_RTR_LIMIT_MAX) && accel_ok &&
+           (lambda >= PLANNER_RTR_LAMBDA_MIN) && (lambda <= 0.5f);
+}
+
 bool planner_rest_to_rest(float h_rad, float rate_max_radps, float accel_max_radps2, float lambda,
                           planner_rtr_t *out)
 {
@@ -270,12 +287,13 @@ bool planner_rest_to_rest(float h_rad, float rate_max_radps, float accel_max_rad
     out->accel_radps2 = 0.0f;
     out->peak_rate_radps = 0.0f;
     out->accel_time_s = 0.0f;
-    if (!fw_is_finite(h_rad) || !fw_is_finite(rate_max_radps) || !fw_is_finite(accel_max_radps2) ||
-        !fw_is_finite(lambda) || (rate_max_radps <= 0.0f) || !(lambda > 0.0f) || (lambda > 0.5f)) {
+    if (!rtr_args_ok(h_rad, rate_max_radps, accel_max_radps2, lambda)) {
         return false;
     }
     float h = fabsf(h_rad);
-    if (!(h > 0.0f)) {
+    /* Below the resolution of any joint sensor: no move (a subnormal h made
+     * T^2 underflow to 0 and the acceleration infinite). */
+    if (!(h >= PLANNER_RTR_DIST_MIN_RAD)) {
         return true;
     }
     float c_v = 1.0f / (1.0f - lambda);

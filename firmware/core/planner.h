@@ -36,7 +36,25 @@
  * Errors: the set/reset functions reject non-finite or non-positive limits and
  * non-finite targets by returning false and leaving the planner unchanged. No
  * function asserts on its inputs.
+ *
+ * Domain (issue 19: no overflow, no division by 0 for any input): positions
+ * and targets within +-PLANNER_POS_MAX_RAD, rate limits in (0,
+ * PLANNER_RATE_MAX_RADPS], accelerations in [PLANNER_ACCEL_MIN_RADPS2,
+ * PLANNER_ACCEL_MAX_RADPS2], the step in [PLANNER_DT_MIN_S, PLANNER_DT_MAX_S];
+ * anything else is refused like a non-finite value. The smallest acceleration
+ * is far below the resolution of a command's limit on the bus (1e-4 rad/s^2),
+ * so every command the bus can carry is taken. Inside the domain the remaining
+ * distance stays within +-PLANNER_DIST_MAX_RAD (the braking distance from the
+ * largest rate at the smallest acceleration) and the rate within the largest
+ * rate limit; the planner keeps both there in code, where an analyser sees it.
  */
+#define PLANNER_POS_MAX_RAD      1.0e7f
+#define PLANNER_DIST_MAX_RAD     1.0e14f
+#define PLANNER_RATE_MAX_RADPS   1.0e4f
+#define PLANNER_ACCEL_MIN_RADPS2 1.0e-6f
+#define PLANNER_ACCEL_MAX_RADPS2 1.0e6f
+#define PLANNER_DT_MIN_S         1.0e-6f
+#define PLANNER_DT_MAX_S         1.0f
 #ifndef ADE_PLANNER_H
 #define ADE_PLANNER_H
 
@@ -146,14 +164,24 @@ static inline bool planner_done(const planner_t *pl)
  */
 float planner_braking_distance_rad(float rate_radps, float accel_radps2, float dt_s);
 
+/* The domain of planner_rest_to_rest (issue 19: no overflow for any input):
+ * |h| up to 1e4 rad, rate and acceleration limits in [1e-6, 1e4], lambda from
+ * 1e-3; a displacement below 1e-6 rad is no move. Far outside any joint's. */
+#define PLANNER_RTR_DIST_MAX_RAD 1.0e4f
+#define PLANNER_RTR_DIST_MIN_RAD 1.0e-6f
+#define PLANNER_RTR_LIMIT_MIN    1.0e-6f
+#define PLANNER_RTR_LIMIT_MAX    1.0e4f
+#define PLANNER_RTR_LAMBDA_MIN   1.0e-3f
+
 /*
  * Closed-form rest-to-rest trapezoid of source 6.6.1 for displacement |h_rad|:
  * C_v = 1/(1-lambda), C_a = 1/(lambda(1-lambda)),
  * T = max(|h|*C_v/rate_max, sqrt(|h|*C_a/accel_max)); accel_max <= 0 means
  * "no acceleration constraint" (the thesis' STR case: T from the rate only).
  * lambda = T_ramp/T must be in (0, 0.5]. h = 0 gives T = 0 and zero rates (no
- * division). Returns false and zeroes *out on a bad lambda, rate_max <= 0 or a
- * non-finite argument.
+ * division), and so does |h| below PLANNER_RTR_DIST_MIN_RAD. Returns false and
+ * zeroes *out on an argument outside the domain above (a bad lambda, a
+ * rate_max <= 0, a non-finite argument among them).
  */
 bool planner_rest_to_rest(float h_rad, float rate_max_radps, float accel_max_radps2, float lambda,
                           planner_rtr_t *out);

@@ -132,6 +132,10 @@ static void test_axis_params_validate_names_each_out_of_range_field(void **s)
         BADF(accel_default_radps2, 5.0f, AXIS_PARAM_ACCEL_DEFAULT),
         BADF(accel_max_radps2, 0.0f, AXIS_PARAM_ACCEL_MAX),
         BADF(stop_decel_radps2, 0.0f, AXIS_PARAM_STOP_DECEL),
+        /* subnormal divisors (issue 19): accepted before, their a*dt was 0 */
+        BADF(accel_max_radps2, 1.0e-40f, AXIS_PARAM_ACCEL_MAX),
+        BADF(accel_default_radps2, 1.0e-40f, AXIS_PARAM_ACCEL_DEFAULT),
+        BADF(stop_decel_radps2, 1.0e-40f, AXIS_PARAM_STOP_DECEL),
         BADF(pos_min_rad, -4.0f, AXIS_PARAM_POS_MIN),
         BADF(pos_max_rad, -1.8f, AXIS_PARAM_POS_MAX), /* below min */
         BADF(kp_a_per_radps, -0.1f, AXIS_PARAM_KP),
@@ -170,6 +174,8 @@ static void test_axis_params_validate_names_each_out_of_range_field(void **s)
         BADF(kick_a[0], 1.6f, AXIS_PARAM_KICK_CURRENT),
         BADF(winding_resistance_ohm, 0.0f, AXIS_PARAM_WINDING_R),
         BADF(back_emf_vs_per_rad, 2.0f, AXIS_PARAM_BACK_EMF),
+        /* its reciprocal, emf_joint_radps_per_v, was infinite */
+        BADF(back_emf_vs_per_rad, 1.0e-40f, AXIS_PARAM_BACK_EMF),
         BADF(emf_tol_radps, 0.1f, AXIS_PARAM_EMF_TOL), /* STR has no voltage reading */
         BADF(emf_time_s, 2.0f, AXIS_PARAM_EMF_TIME),
     };
@@ -202,6 +208,32 @@ static void test_axis_params_validate_names_each_out_of_range_field(void **s)
     p.w_rate = 0.0f;
     p.w_pos_per_s = 0.0f;
     assert_int_equal(axis_params_validate(AXIS_KIND_DRV, &p), AXIS_PARAM_W_POS);
+}
+
+/* axis_params_bound: a valid set (the defaults of each kind) is left as it
+ * is, bit for bit; an out-of-range field is brought to the end of its range. */
+static void test_axis_params_bound_keeps_valid_sets_and_clamps_out_of_range_fields(void **s)
+{
+    (void)s;
+    const axis_kind_t kinds[] = { AXIS_KIND_DRV, AXIS_KIND_STR };
+    for (size_t k = 0; k < 2; k++) {
+        axis_params_t p;
+        axis_params_default(kinds[k], &p);
+        axis_params_t q = p;
+        axis_params_bound(kinds[k], &q);
+        assert_memory_equal(&p, &q, sizeof p);
+    }
+    axis_params_t p;
+    axis_params_default(AXIS_KIND_DRV, &p);
+    p.gear_ratio = 1.0e30f;
+    p.back_emf_vs_per_rad = -5.0f;
+    p.pot_rad_per_count = -3.0f;
+    p.kick_a[1] = 99.0f;
+    axis_params_bound(AXIS_KIND_DRV, &p);
+    assert_true(p.gear_ratio == 1.0e5f);
+    assert_true(p.back_emf_vs_per_rad > 0.0f);
+    assert_true(p.pot_rad_per_count == -1.0f);
+    assert_true(p.kick_a[1] == p.out_limit_a);
 }
 
 static void test_axis_temperature_lookup_interpolates_and_clamps(void **s)
@@ -1099,6 +1131,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_axis_defaults_are_valid_and_unknown_kind_is_reported),
         cmocka_unit_test(test_axis_params_validate_names_each_out_of_range_field),
+        cmocka_unit_test(test_axis_params_bound_keeps_valid_sets_and_clamps_out_of_range_fields),
         cmocka_unit_test(test_axis_temperature_lookup_interpolates_and_clamps),
         cmocka_unit_test(test_axis_bad_params_latch_config_fault_until_a_valid_set),
         cmocka_unit_test(test_axis_set_params_is_refused_while_moving),

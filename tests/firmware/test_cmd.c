@@ -5,6 +5,7 @@
 #include <stdint.h>
 #include <string.h>
 #include <math.h>
+#include <float.h>
 #include <cmocka.h>
 
 #include "cmd.h"
@@ -220,6 +221,30 @@ static void test_node_commands_decode_and_bad_ones_are_counted(void **state)
     assert_int_equal(rx.count.range, 3);
 }
 
+/* The value's bits are judged before they are read as a float (fw_float_from_bits):
+ * every NaN and infinity of either sign is refused and counted, the extremes of
+ * the finite ones are taken. */
+static void test_node_value_nan_and_infinities_of_either_sign_are_refused_by_their_bits(void **state)
+{
+    (void)state;
+    cmd_rx_t rx;
+    cmd_msg_t msg;
+    cmd_init(&rx, ADE_SIDE_L, 2U);
+    const float bad[] = { NAN, -NAN, INFINITY, -INFINITY };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        ade_can_frame_t f = node_frame(0x0C0, CMD_NODE_PARAM_WRITE, 0, 1, bad[i]);
+        assert_int_equal(cmd_receive(&rx, &f, &msg), CMD_KIND_NONE);
+        assert_int_equal(msg.reject, CMD_REJ_RANGE);
+    }
+    assert_int_equal(rx.count.range, 4);
+    ade_can_frame_t f = node_frame(0x0C0, CMD_NODE_PARAM_WRITE, 0, 1, -FLT_MAX);
+    assert_int_equal(cmd_receive(&rx, &f, &msg), CMD_KIND_NODE);
+    assert_true(msg.node.value == -FLT_MAX);
+    f = node_frame(0x0C0, CMD_NODE_PARAM_WRITE, 0, 1, FLT_MAX);
+    assert_int_equal(cmd_receive(&rx, &f, &msg), CMD_KIND_NODE);
+    assert_true(msg.node.value == FLT_MAX);
+}
+
 static void test_right_node_command_uses_the_right_block(void **state)
 {
     (void)state;
@@ -301,6 +326,7 @@ int main(void)
         cmocka_unit_test_setup(test_unknown_mode_is_rejected_and_counted, setup),
         cmocka_unit_test_setup(test_unknown_id_inside_the_block_is_rejected_and_counted, setup),
         cmocka_unit_test_setup(test_node_commands_decode_and_bad_ones_are_counted, setup),
+        cmocka_unit_test_setup(test_node_value_nan_and_infinities_of_either_sign_are_refused_by_their_bits, setup),
         cmocka_unit_test_setup(test_right_node_command_uses_the_right_block, setup),
         cmocka_unit_test_setup(test_heartbeat_decodes_and_unknown_obc_mode_is_rejected, setup),
         cmocka_unit_test_setup(test_resync_accepts_a_fresh_sender_after_a_timeout, setup),

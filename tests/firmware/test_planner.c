@@ -107,6 +107,30 @@ static void test_planner_closed_form_zero_length_and_bad_arguments(void **s)
     assert_true(r.duration_s == 0.0f);
 }
 
+/* The closed form's domain (planner.h): a subnormal displacement made T^2
+ * underflow to 0 and the acceleration infinite; it is now no move. Arguments
+ * outside the domain are refused. */
+static void test_planner_closed_form_tiny_move_is_no_move_and_huge_arguments_are_refused(void **s)
+{
+    (void)s;
+    planner_rtr_t r;
+    assert_true(planner_rest_to_rest(1.0e-40f, 0.4f, 0.0f, 0.3f, &r));
+    assert_true(r.duration_s == 0.0f && r.accel_radps2 == 0.0f && r.peak_rate_radps == 0.0f);
+    assert_true(planner_rest_to_rest(-1.0e-7f, 0.4f, 0.3f, 0.3f, &r));
+    assert_true(r.duration_s == 0.0f && r.accel_radps2 == 0.0f);
+    assert_true(planner_rest_to_rest(2.0e-6f, 1.0e4f, 0.0f, 0.5f, &r));
+    assert_true(isfinite(r.accel_radps2) && r.accel_radps2 > 0.0f);
+    assert_false(planner_rest_to_rest(1.0e30f, 0.4f, 0.0f, 0.3f, &r));
+    assert_false(planner_rest_to_rest(1.0f, 1.0e-30f, 0.0f, 0.3f, &r));
+    assert_false(planner_rest_to_rest(1.0f, 1.0e30f, 0.0f, 0.3f, &r));
+    assert_false(planner_rest_to_rest(1.0f, 0.4f, 1.0e-30f, 0.3f, &r));
+    assert_false(planner_rest_to_rest(1.0f, 0.4f, 1.0e30f, 0.3f, &r));
+    assert_false(planner_rest_to_rest(1.0f, 0.4f, -INFINITY, 0.3f, &r));
+    assert_false(planner_rest_to_rest(1.0f, 0.4f, 0.0f, 1.0e-30f, &r));
+    assert_false(planner_rest_to_rest(1.0f, 0.4f, 0.0f, NAN, &r));
+    assert_true(r.duration_s == 0.0f);
+}
+
 static void test_planner_online_reproduces_closed_form_duration_within_half_percent(void **s)
 {
     (void)s;
@@ -567,6 +591,7 @@ int main(void)
         cmocka_unit_test(test_planner_closed_form_reproduces_reference_example),
         cmocka_unit_test(test_planner_closed_form_takes_the_more_limiting_constraint),
         cmocka_unit_test(test_planner_closed_form_zero_length_and_bad_arguments),
+        cmocka_unit_test(test_planner_closed_form_tiny_move_is_no_move_and_huge_arguments_are_refused),
         cmocka_unit_test(test_planner_online_reproduces_closed_form_duration_within_half_percent),
         cmocka_unit_test(test_planner_never_exceeds_limits_and_ends_on_target_on_random_moves),
         cmocka_unit_test(test_planner_zero_length_move_is_done_after_one_step),

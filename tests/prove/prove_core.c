@@ -24,6 +24,8 @@
  */
 #include "__fc_builtin.h"
 
+#include <float.h>
+
 #include "ade.h"
 
 static ade_t ade;
@@ -98,7 +100,12 @@ static void test_interface_calls(void)
         const float integ = ctrl_integrator_a(&ade.axis[i].ctrl);
         /*@ assert integrator_finite: \is_finite(integ); */
     }
-    Frama_C_make_unknown((char *)f, sizeof f);
+    /* Every finite float: a NaN or an infinity passed by value is a float
+     * read, an alarm in the driver itself; the core never calls this function
+     * (only tests/firmware/test_planner.c does, with NaN and infinities). */
+    for (uint32_t i = 0U; i < 4U; i++) {
+        f[i] = Frama_C_float_interval(-FLT_MAX, FLT_MAX);
+    }
     if (planner_rest_to_rest(f[0], f[1], f[2], f[3], &rtr)) {
         /*@ assert rtr_finite: \is_finite(rtr.duration_s) && \is_finite(rtr.accel_radps2) &&
                    \is_finite(rtr.peak_rate_radps) && \is_finite(rtr.accel_time_s); */
