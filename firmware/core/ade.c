@@ -391,7 +391,9 @@ static void rx_process(ade_t *self)
     uint32_t budget = ADE_RX_PER_STEP;
     for (uint32_t k = 0U; k < ADE_RX_PER_STEP; k++) {
         if ((self->rxq_count > 0U) && (budget > 0U)) {
-            const uint32_t head = self->rxq_head;
+            /* rxq_head < ADE_RX_QUEUE always; the modulo states it where an
+             * analyser sees it (make prove). */
+            const uint32_t head = self->rxq_head % ADE_RX_QUEUE;
             const uint32_t cost = rx_cost(self, &self->rxq[head]);
             if (cost <= budget) {
                 budget -= cost;

@@ -29,7 +29,8 @@
  *            CHK_EITHER_SIGN  min <= x <= max or -max <= x <= -min
  *            CHK_DRV_ABOVE    min <  x <= max on a DRV axis; STR: not used
  *            CHK_WEIGHTED     CHK_IN, and w_rate + x > 0
- *            CHK_RISING       (T) each value CHK_IN, strictly increasing
+ *            CHK_RISING       (T) each value CHK_IN, increasing by at least
+ *                             0.1 (the interpolation divides by the step)
  *            CHK_EACH_IN      (T) each value CHK_IN
  *          Any comparison with NaN fails, so a non-finite value is refused.
  *   min, max  the bounds; an expression may use the kind and the fields of

@@ -152,11 +152,16 @@ static bool table_in(const float y[AXIS_TEMP_POINTS], float lo, float hi)
     return ok;
 }
 
+/* Smallest step between two temperature break points: the interpolation
+ * divides by it (issue 19: a step of 1e-30 degC was accepted, and only the
+ * order of the points kept the fraction finite). */
+#define AXIS_TEMP_STEP_MIN_C 0.1f
+
 static bool table_rising(const float y[AXIS_TEMP_POINTS], float lo, float hi)
 {
     bool ok = in_range(y[0], lo, hi);
     for (uint32_t i = 1U; i < (uint32_t)AXIS_TEMP_POINTS; i++) {
-        ok = ok && in_range(y[i], lo, hi) && (y[i] > y[i - 1U]);
+        ok = ok && in_range(y[i], lo, hi) && ((y[i] - y[i - 1U]) >= AXIS_TEMP_STEP_MIN_C);
     }
     return ok;
 }
@@ -195,13 +200,14 @@ axis_param_id_t axis_params_validate(axis_kind_t kind, const axis_params_t *p)
  * inside its range, so a valid set is not changed, bit for bit. */
 static float bound(float x, float lo, float hi)
 {
-    float r = x;
+    float r;
     if (x < lo) {
         r = lo;
     } else if (x > hi) {
         r = hi;
     } else {
-        /* in range: unchanged */
+        /* in range: unchanged (assigned here, where x is known in range) */
+        r = x;
     }
     return r;
 }
@@ -254,8 +260,11 @@ static temp_seg_t temp_segment(const float *x, float t)
     } else {
         for (uint32_t i = 1U; i < (uint32_t)AXIS_TEMP_POINTS; i++) {
             if (t <= x[i]) {
+                /* A valid table's step is at least AXIS_TEMP_STEP_MIN_C
+                 * (table_rising); the test states it for make prove. */
+                const float step = x[i] - x[i - 1U];
                 seg.i = i;
-                seg.f = (t - x[i - 1U]) / (x[i] - x[i - 1U]);
+                seg.f = (step >= AXIS_TEMP_STEP_MIN_C) ? ((t - x[i - 1U]) / step) : 0.0f;
                 break;
             }
         }

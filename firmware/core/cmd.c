@@ -161,6 +161,7 @@ static cmd_kind_t decode_node(cmd_rx_t *rx, const ade_can_frame_t *frame, cmd_ms
         command = m.command;
         axis = m.axis;
         param_id = m.param_id;
+        /* cppcheck-suppress misra-c2012-21.15 ; D-006 */
         (void)memcpy(&value_bits, &m.value, sizeof value_bits);
     } else {
         struct flight_node_cmd_l_t m = { 0 };
@@ -168,6 +169,7 @@ static cmd_kind_t decode_node(cmd_rx_t *rx, const ade_can_frame_t *frame, cmd_ms
         command = m.command;
         axis = m.axis;
         param_id = m.param_id;
+        /* cppcheck-suppress misra-c2012-21.15 ; D-006 */
         (void)memcpy(&value_bits, &m.value, sizeof value_bits);
     }
     const bool finite = fw_float_from_bits(value_bits, &value);

@@ -26,7 +26,6 @@ static inline bool fw_is_finite(float x)
 #define FW_FLOAT_BITS_NEG_MAX 0xFF7FFFFFU
 
 /* The two views of a received 32-bit float (D-006). */
-/* cppcheck-suppress misra-c2012-19.2 ; D-006 */
 typedef union {
     uint32_t bits;
     float value;
@@ -43,17 +42,18 @@ typedef union {
 static inline bool fw_float_from_bits(uint32_t bits, float *out)
 {
     bool finite = false;
+    /* cppcheck-suppress misra-c2012-19.2 ; D-006 */
     fw_float_bits_t u;
     u.bits = bits;
-    /* One branch per sign: each is one interval of patterns, all finite. */
+    /* One test per sign, each one interval of patterns, all finite (so that
+     * an analyser sees each read finite); the rest is an infinity or a NaN. */
     if (u.bits <= FW_FLOAT_BITS_POS_MAX) {
         *out = u.value;
         finite = true;
-    } else if ((u.bits >= FW_FLOAT_BITS_NEG_MIN) && (u.bits <= FW_FLOAT_BITS_NEG_MAX)) {
+    }
+    if ((u.bits >= FW_FLOAT_BITS_NEG_MIN) && (u.bits <= FW_FLOAT_BITS_NEG_MAX)) {
         *out = u.value;
         finite = true;
-    } else {
-        /* an infinity or a NaN */
     }
     return finite;
 }
@@ -75,13 +75,15 @@ static inline int8_t fw_sign_i8(float x)
 /** x limited to [-limit, +limit] (limit >= 0). */
 static inline float fw_clamp_abs(float x, float limit)
 {
-    float r = x;
+    float r;
     if (x > limit) {
         r = limit;
     } else if (x < -limit) {
         r = -limit;
     } else {
-        /* within the limit */
+        /* within the limit: assigned here, where x is known to be, so that
+         * an analyser sees the result bounded (make prove) */
+        r = x;
     }
     return r;
 }

@@ -133,12 +133,11 @@ static tm_param_status_t int_set(axis_params_t *p, uint8_t pid, float value)
 tm_param_status_t params_read_axis(const axis_params_t *p, uint8_t pid, float *value)
 {
     tm_param_status_t st = TM_PARAM_OK;
-    if (float_get(p, pid, value)) {
-        /* float field read */
-    } else if (!int_get(p, pid, value)) {
-        st = TM_PARAM_UNKNOWN_ID;
-    } else {
-        /* integer field read */
+    /* A float field, else an integer field, else unknown. */
+    if (!float_get(p, pid, value)) {
+        if (!int_get(p, pid, value)) {
+            st = TM_PARAM_UNKNOWN_ID;
+        }
     }
     return st;
 }

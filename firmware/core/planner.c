@@ -268,18 +268,6 @@ void planner_step(planner_t *pl)
     }
 }
 
-/* The domain of the closed form (planner.h): with every argument in it, no
- * intermediate overflows or underflows to 0 (T >= 1e-10 s, so T^2 stays a
- * normal float). */
-static bool rtr_args_ok(float h_rad, float rate_max_radps, float accel_max_radps2, float lambda)
-{
-    const bool accel_ok = !(accel_max_radps2 > 0.0f) ||
-                          ((accel_max_radps2 >= PLANNER_RTR_LIMIT_MIN) && (accel_max_radps2 <= PLANNER_RTR_LIMIT_MAX));
-    return fw_is_finite(h_rad) && fw_is_finite(accel_max_radps2) && (fabsf(h_rad) <= PLANNER_RTR_DIST_MAX_RAD) &&
-           (rate_max_radps >= PLANNER_RTR_LIMIT_MIN) && (rate_max_radps <= PLANNER_RTR_LIMIT_MAX) && accel_ok &&
-           (lambda >= PLANNER_RTR_LAMBDA_MIN) && (lambda <= 0.5f);
-}
-
 bool planner_rest_to_rest(float h_rad, float rate_max_radps, float accel_max_radps2, float lambda,
                           planner_rtr_t *out)
 {
@@ -287,7 +275,17 @@ bool planner_rest_to_rest(float h_rad, float rate_max_radps, float accel_max_rad
     out->accel_radps2 = 0.0f;
     out->peak_rate_radps = 0.0f;
     out->accel_time_s = 0.0f;
-    if (!rtr_args_ok(h_rad, rate_max_radps, accel_max_radps2, lambda)) {
+    /* The domain of the closed form (planner.h), written out here so that an
+     * analyser sees each argument bounded: with every argument in it no
+     * intermediate overflows or underflows to 0 (T >= 1e-10 s, so T^2 stays
+     * a normal float). An acceleration limit is either <= 0 (none) or in
+     * [PLANNER_RTR_LIMIT_MIN, PLANNER_RTR_LIMIT_MAX]. */
+    const bool no_accel_limit = !(accel_max_radps2 > 0.0f);
+    if (!(h_rad >= -PLANNER_RTR_DIST_MAX_RAD) || !(h_rad <= PLANNER_RTR_DIST_MAX_RAD) ||
+        !(rate_max_radps >= PLANNER_RTR_LIMIT_MIN) || !(rate_max_radps <= PLANNER_RTR_LIMIT_MAX) ||
+        !(lambda >= PLANNER_RTR_LAMBDA_MIN) || !(lambda <= 0.5f) || !fw_is_finite(accel_max_radps2) ||
+        (!no_accel_limit && !(accel_max_radps2 >= PLANNER_RTR_LIMIT_MIN)) ||
+        !(accel_max_radps2 <= PLANNER_RTR_LIMIT_MAX)) {
         return false;
     }
     float h = fabsf(h_rad);
@@ -299,7 +297,8 @@ bool planner_rest_to_rest(float h_rad, float rate_max_radps, float accel_max_rad
     float c_v = 1.0f / (1.0f - lambda);
     float c_a = 1.0f / (lambda * (1.0f - lambda));
     float t = h * c_v / rate_max_radps;
-    if (accel_max_radps2 > 0.0f) {
+    /* Same as accel_max_radps2 > 0 here (the domain above). */
+    if (accel_max_radps2 >= PLANNER_RTR_LIMIT_MIN) {
         float t_a = sqrtf(h * c_a / accel_max_radps2);
         if (t_a > t) {
             t = t_a;

@@ -55,6 +55,15 @@ static void enc_carry(sensors_enc_t *s)
     } else {
         /* Still inside the present chunk. */
     }
+    /* |counts| < one chunk now: it was inside one before the step's change of
+     * at most 32768 counts, and the carry took a whole chunk off. Written out
+     * (it changes nothing) so that an analyser sees the bound (make prove). */
+    if (s->counts >= SENSORS_ENC_CHUNK_COUNTS) {
+        s->counts = SENSORS_ENC_CHUNK_COUNTS - 1;
+    }
+    if (s->counts <= -SENSORS_ENC_CHUNK_COUNTS) {
+        s->counts = 1 - SENSORS_ENC_CHUNK_COUNTS;
+    }
 }
 
 void sensors_enc_update(sensors_enc_t *s, const sensors_cal_t *cal, uint16_t counts, float dt_s,
