@@ -415,8 +415,8 @@ static void run_control(axis_t *ax, bool advance_planner)
     } else {
         /* Bounded (axis.h AXIS_POS_ERR_MAX_RAD): the following-error monitor
          * trips long before; the limit states it for make prove. */
-        ax->pos_err_rad = fw_clamp_abs(ax->pos_err_rad + (planner_step_travel_rad(&ax->pl) - ax->meas.delta_rad),
-                                       AXIS_POS_ERR_MAX_RAD);
+        ax->pos_err_rad = fw_clamp_abs(
+            ax->pos_err_rad + (planner_step_travel_rad(&ax->pl) - ax->meas.delta_rad), AXIS_POS_ERR_MAX_RAD);
     }
     ctrl_in_t in;
     in.pos_err_rad = ax->pos_err_rad;

@@ -225,9 +225,9 @@ static void bound_table(float y[AXIS_TEMP_POINTS], float lo, float hi)
 #define BND_CHK_WEIGHTED(x, lo, hi)    (x) = bound((x), (lo), (hi))
 #define BND_CHK_EITHER_SIGN(x, lo, hi) (x) = bound((x), -(hi), (hi))
 /* STR does not check (nor use) it: left as it is. */
-#define BND_CHK_DRV_ABOVE(x, lo, hi)       \
-    if (kind == AXIS_KIND_DRV) {           \
-        (x) = bound((x), (lo), (hi));      \
+#define BND_CHK_DRV_ABOVE(x, lo, hi)  \
+    if (kind == AXIS_KIND_DRV) {      \
+        (x) = bound((x), (lo), (hi)); \
     }
 #define BND_CHK_RISING(y, lo, hi)  bound_table((y), (lo), (hi))
 #define BND_CHK_EACH_IN(y, lo, hi) bound_table((y), (lo), (hi))

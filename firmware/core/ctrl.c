@@ -130,8 +130,10 @@ void ctrl_step(ctrl_t *c, const ctrl_in_t *in, ctrl_out_t *out)
         c->rate_err_f = fw_clamp_abs(rate_err, CTRL_ERR_MAX);
         c->pos_err_f = fw_clamp_abs(in->pos_err_rad, CTRL_ERR_MAX);
     } else {
-        c->rate_err_f = fw_clamp_abs(c->rate_err_f + (c->alpha_rate * (rate_err - c->rate_err_f)), CTRL_ERR_MAX);
-        c->pos_err_f = fw_clamp_abs(c->pos_err_f + (c->alpha_pos * (in->pos_err_rad - c->pos_err_f)), CTRL_ERR_MAX);
+        c->rate_err_f =
+            fw_clamp_abs(c->rate_err_f + (c->alpha_rate * (rate_err - c->rate_err_f)), CTRL_ERR_MAX);
+        c->pos_err_f =
+            fw_clamp_abs(c->pos_err_f + (c->alpha_pos * (in->pos_err_rad - c->pos_err_f)), CTRL_ERR_MAX);
     }
     float e = (k->w_rate * c->rate_err_f) + (k->w_pos_per_s * c->pos_err_f);
     float de = c->primed ? ((e - c->prev_err) / c->dt_s) : 0.0f;

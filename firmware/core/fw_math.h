@@ -26,6 +26,7 @@ static inline bool fw_is_finite(float x)
 #define FW_FLOAT_BITS_NEG_MAX 0xFF7FFFFFU
 
 /* The two views of a received 32-bit float (D-006). */
+/* cppcheck-suppress misra-c2012-19.2 ; D-006 */
 typedef union {
     uint32_t bits;
     float value;

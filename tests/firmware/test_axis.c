@@ -170,7 +170,8 @@ static void test_axis_params_validate_names_each_out_of_range_field(void **s)
         BADF(pot_rad_per_count, 0.0f, AXIS_PARAM_POT_RAD_PER_COUNT),
         BADF(rate_sensor_radps_per_count, 0.0f, AXIS_PARAM_RATE_SENSOR_SCALE),
         BADF(temp_c[1], -70.0f, AXIS_PARAM_TEMP_C), /* not increasing */
-        BADF(temp_c[1], -59.95f, AXIS_PARAM_TEMP_C), /* a step below 0.1 degC: the interpolation divides by it */
+        BADF(temp_c[1], -59.95f,
+             AXIS_PARAM_TEMP_C), /* a step below 0.1 degC: the interpolation divides by it */
         BADF(keepgoing_a[2], -0.1f, AXIS_PARAM_KEEPGOING),
         BADF(kick_a[0], 1.6f, AXIS_PARAM_KICK_CURRENT),
         BADF(winding_resistance_ohm, 0.0f, AXIS_PARAM_WINDING_R),
