@@ -62,6 +62,10 @@
  * 0; the back-EMF constant of the motor is 0.030 V.s/rad, 300 times this. */
 #define AXIS_ACCEL_MIN_RADPS2 1.0e-3f
 #define AXIS_BACK_EMF_MIN_VS  1.0e-4f
+/* Upper ends of the encoder resolution and the gear ratio, which the encoder
+ * alias limit divides by (axis_params.c). */
+#define AXIS_ENC_COUNTS_MAX 1.0e6f
+#define AXIS_GEAR_RATIO_MAX 1.0e5f
 
 /* One row per parameter, its columns aligned: */
 /* clang-format off */
@@ -110,8 +114,8 @@
     F(AXIS_PARAM_SENSOR_TIME,       34U, sensor_time_s,        "s",         CHK_IN,      0.0f, 1.0f, 0.005f, 0.005f, APPLY_NONE) /* pot range, encoder jump, overspeed */ \
     F(AXIS_PARAM_OVERSPEED,         35U, overspeed_radps,      "rad/s",     CHK_ABOVE,   p->rate_max_radps, 100.0f, 3.0f, 1.5f, APPLY_CAL) \
     /* --- sensor calibration (sensors.h) */ \
-    F(AXIS_PARAM_ENC_COUNTS_PER_REV, 37U, enc_counts_per_rev,  "counts",    CHK_IN,      1.0f, 1.0e6f, 2048.0f, 2048.0f, APPLY_CAL) /* DRV, motor side */ \
-    F(AXIS_PARAM_GEAR_RATIO,        38U, gear_ratio,           "-",         CHK_IN,      1.0f, 1.0e5f, 1000.0f, 1000.0f, APPLY_CAL) /* motor turns per joint turn */ \
+    F(AXIS_PARAM_ENC_COUNTS_PER_REV, 37U, enc_counts_per_rev,  "counts",    CHK_IN,      1.0f, AXIS_ENC_COUNTS_MAX, 2048.0f, 2048.0f, APPLY_CAL) /* DRV, motor side */ \
+    F(AXIS_PARAM_GEAR_RATIO,        38U, gear_ratio,           "-",         CHK_IN,      1.0f, AXIS_GEAR_RATIO_MAX, 1000.0f, 1000.0f, APPLY_CAL) /* motor turns per joint turn */ \
     /* DRV: a step's count change implying more is a glitch; above the overspeed, below aliasing */ \
     F(AXIS_PARAM_ENC_JUMP,          36U, enc_jump_radps,       "rad/s",     CHK_DRV_ABOVE, p->overspeed_radps, enc_alias_limit_radps(p), enc_jump_drv_default(p), 10.0f, APPLY_CAL) \
     F(AXIS_PARAM_POT_ZERO,          39U, pot_zero_counts,      "counts",    CHK_IN,      0.0f, 4095.0f, 2048.0f, 2048.0f, APPLY_CAL) /* STR: ADC counts at 0 rad */ \

@@ -71,6 +71,24 @@ static bool in_range(float x, float lo, float hi)
     return (x >= lo) && (x <= hi); /* false for NaN */
 }
 
+/* The ranges of the table as clamps (axis_params_bound): each float field is
+ * brought into [min, max] of its row, in table order, so that a bound that is
+ * another field uses that field already bounded. A field a check accepted is
+ * inside its range, so a valid set is not changed, bit for bit. */
+static float bound(float x, float lo, float hi)
+{
+    float r;
+    if (x < lo) {
+        r = lo;
+    } else if (x > hi) {
+        r = hi;
+    } else {
+        /* in range: unchanged (assigned here, where x is known in range) */
+        r = x;
+    }
+    return r;
+}
+
 /* |position target| limit: STR inside its hard stops, DRV (unused) wide. */
 static float pos_limit_rad(axis_kind_t kind)
 {
@@ -87,8 +105,12 @@ static float emf_tol_limit_radps(axis_kind_t kind)
  * range, so the modular difference cannot alias (with 10 % margin). */
 static float enc_alias_limit_radps(const axis_params_t *p)
 {
-    return 0.9f * 32767.0f * AXIS_PARAMS_TWO_PI / (p->enc_counts_per_rev * p->gear_ratio) *
-           (float)ADE_STEP_HZ;
+    /* Only used once the encoder and gear rows have passed (table order), so
+     * both are in their ranges; bounded here as well so that an analyser,
+     * which merges the refused sets in, sees the product finite. */
+    const float counts = bound(p->enc_counts_per_rev, 1.0f, AXIS_ENC_COUNTS_MAX);
+    const float gear = bound(p->gear_ratio, 1.0f, AXIS_GEAR_RATIO_MAX);
+    return 0.9f * 32767.0f * AXIS_PARAMS_TWO_PI / (counts * gear) * (float)ADE_STEP_HZ;
 }
 
 /* DRV encoder glitch rate: 10 rad/s, or less where the counter would alias. */
@@ -192,24 +214,6 @@ axis_param_id_t axis_params_validate(axis_kind_t kind, const axis_params_t *p)
     }
     AXIS_PARAM_TABLE(CHECK_ROW, CHECK_ROW, CHECK_ROW)
     return bad;
-}
-
-/* The ranges of the table as clamps (axis_params_bound): each float field is
- * brought into [min, max] of its row, in table order, so that a bound that is
- * another field uses that field already bounded. A field a check accepted is
- * inside its range, so a valid set is not changed, bit for bit. */
-static float bound(float x, float lo, float hi)
-{
-    float r;
-    if (x < lo) {
-        r = lo;
-    } else if (x > hi) {
-        r = hi;
-    } else {
-        /* in range: unchanged (assigned here, where x is known in range) */
-        r = x;
-    }
-    return r;
 }
 
 static void bound_table(float y[AXIS_TEMP_POINTS], float lo, float hi)

@@ -135,8 +135,10 @@ void ctrl_step(ctrl_t *c, const ctrl_in_t *in, ctrl_out_t *out)
         c->pos_err_f =
             fw_clamp_abs(c->pos_err_f + (c->alpha_pos * (in->pos_err_rad - c->pos_err_f)), CTRL_ERR_MAX);
     }
-    float e = (k->w_rate * c->rate_err_f) + (k->w_pos_per_s * c->pos_err_f);
-    float de = c->primed ? ((e - c->prev_err) / c->dt_s) : 0.0f;
+    /* e and the last e are limited to CTRL_E_MAX (ctrl.h) where they are
+     * used, for the same reason as the filter states. */
+    float e = fw_clamp_abs((k->w_rate * c->rate_err_f) + (k->w_pos_per_s * c->pos_err_f), CTRL_E_MAX);
+    float de = c->primed ? ((e - fw_clamp_abs(c->prev_err, CTRL_E_MAX)) / c->dt_s) : 0.0f;
     c->prev_err = e;
     c->primed = true;
 

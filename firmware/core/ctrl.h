@@ -45,6 +45,9 @@
  * joint's (the encoder's largest rate is 2e8 rad/s at one count per turn and
  * no gear), it keeps every product of the PID finite for any input. */
 #define CTRL_ERR_MAX 1.0e9f
+/* Bound of the weighted error e (rad/s): both errors at CTRL_ERR_MAX times
+ * the largest weights the axis parameters allow (1000) stay below it. */
+#define CTRL_E_MAX 1.0e13f
 
 typedef struct {
     float kp_a_per_radps;    /* proportional gain on e */

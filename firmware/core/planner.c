@@ -122,7 +122,8 @@ bool planner_set_position_target(planner_t *pl, float target_rad, float from_pos
     if (pl->mode == PLANNER_MODE_POSITION) {
         /* Shift by the change of target so an unchanged target keeps the
          * remaining distance bit for bit. */
-        pl->remaining_rad = fw_clamp_abs(pl->remaining_rad + (target_rad - pl->target), PLANNER_DIST_MAX_RAD);
+        pl->remaining_rad = fw_clamp_abs(
+            planner_stored_remaining(pl) + (target_rad - planner_stored_target(pl)), PLANNER_DIST_MAX_RAD);
     } else {
         pl->mode = PLANNER_MODE_POSITION;
         pl->remaining_rad = target_rad - from_pos_rad;
@@ -161,14 +162,14 @@ bool planner_stop(planner_t *pl, float decel_radps2)
     case PLANNER_MODE_POSITION:
     default: {
         pl->mode = PLANNER_MODE_POSITION;
-        float pos = pl->target - pl->remaining_rad;
+        float pos = planner_stored_target(pl) - planner_stored_remaining(pl);
         float s = pl_sign_of(pl->rate_radps);
         float dv = decel_radps2 * pl->dt_s;
         /* The next step already brakes to |v| - dv, so the stop point is the
          * braking distance from that rate, not from the present one. */
         float d = planner_braking_distance_rad(fabsf(pl->rate_radps) - dv, decel_radps2, pl->dt_s);
         pl->remaining_rad = fw_clamp_abs(s * d, PLANNER_DIST_MAX_RAD);
-        pl->target = pos + pl->remaining_rad;
+        pl->target = fw_clamp_abs(pos + pl->remaining_rad, PLANNER_TARGET_MAX_RAD);
         break;
     }
     }
@@ -196,7 +197,7 @@ static void step_position(planner_t *pl)
     float dv = pl->accel_max_radps2 * dt;
     /* On the target the "towards" direction is the present motion, so a rate
      * left over after landing counts as arriving, not as leaving. */
-    float r = pl->remaining_rad;
+    float r = planner_stored_remaining(pl);
     float s = (r > 0.0f) ? 1.0f : ((r < 0.0f) ? -1.0f : pl_sign_of(pl->rate_radps));
     float d = fabsf(r);
     float u = s * pl->rate_radps; /* rate towards the target, < 0 if moving away */
@@ -245,7 +246,7 @@ static void step_position(planner_t *pl)
     /* Neither clamp acts on a planner inside its domain (planner.h): they
      * state the bounds of the state where an analyser sees them. */
     pl->rate_radps = fw_clamp_abs(s * u_new, PLANNER_RATE_MAX_RADPS);
-    pl->remaining_rad = fw_clamp_abs(pl->remaining_rad - (s * u_new * dt), PLANNER_DIST_MAX_RAD);
+    pl->remaining_rad = fw_clamp_abs(r - (s * u_new * dt), PLANNER_DIST_MAX_RAD);
     pl->done = false;
 }
 

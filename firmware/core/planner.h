@@ -48,8 +48,10 @@
  * largest rate at the smallest acceleration) and the rate within the largest
  * rate limit; the planner keeps both there in code, where an analyser sees it.
  */
-#define PLANNER_POS_MAX_RAD      1.0e7f
-#define PLANNER_DIST_MAX_RAD     1.0e14f
+#define PLANNER_POS_MAX_RAD  1.0e7f
+#define PLANNER_DIST_MAX_RAD 1.0e14f
+/* A stop's target: a position of the domain plus a braking distance. */
+#define PLANNER_TARGET_MAX_RAD   2.0e14f
 #define PLANNER_RATE_MAX_RADPS   1.0e4f
 #define PLANNER_ACCEL_MIN_RADPS2 1.0e-6f
 #define PLANNER_ACCEL_MAX_RADPS2 1.0e6f
@@ -59,6 +61,8 @@
 #define ADE_PLANNER_H
 
 #include <stdbool.h>
+
+#include "fw_math.h"
 
 typedef enum {
     PLANNER_MODE_POSITION = 0, /* track a position target (STR) */
@@ -127,6 +131,20 @@ bool planner_stop(planner_t *pl, float decel_radps2);
 /* Advances the reference by one step dt. */
 void planner_step(planner_t *pl);
 
+/* The stored target and remaining distance as they are read: the planner
+ * keeps them within PLANNER_TARGET_MAX_RAD and PLANNER_DIST_MAX_RAD (Domain
+ * above), so these limits change nothing; they state the bounds where each
+ * value is read, so that a static analyser sees them (make prove). */
+static inline float planner_stored_target(const planner_t *pl)
+{
+    return fw_clamp_abs(pl->target, PLANNER_TARGET_MAX_RAD);
+}
+
+static inline float planner_stored_remaining(const planner_t *pl)
+{
+    return fw_clamp_abs(pl->remaining_rad, PLANNER_DIST_MAX_RAD);
+}
+
 /* The four accessors below are static inline: the axis reads them several
  * times per tick, and a call into planner.c cost more than each body. */
 
@@ -134,7 +152,8 @@ void planner_step(planner_t *pl);
  * DRV reference position is tracked as an error by the axis, see axis.h). */
 static inline float planner_pos_rad(const planner_t *pl)
 {
-    return (pl->mode == PLANNER_MODE_POSITION) ? (pl->target - pl->remaining_rad) : 0.0f;
+    return (pl->mode == PLANNER_MODE_POSITION) ? (planner_stored_target(pl) - planner_stored_remaining(pl))
+                                               : 0.0f;
 }
 
 /* Reference rate after the last step. */

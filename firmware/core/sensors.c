@@ -55,15 +55,23 @@ static void enc_carry(sensors_enc_t *s)
     } else {
         /* Still inside the present chunk. */
     }
-    /* |counts| < one chunk now: it was inside one before the step's change of
-     * at most 32768 counts, and the carry took a whole chunk off. Written out
-     * (it changes nothing) so that an analyser sees the bound (make prove). */
-    if (s->counts >= SENSORS_ENC_CHUNK_COUNTS) {
-        s->counts = SENSORS_ENC_CHUNK_COUNTS - 1;
+}
+
+/* counts itself: |counts| < one chunk always (enc_carry takes a whole chunk
+ * off after each step's change of at most 32768 counts). Written out where
+ * the count is summed (it changes nothing), so that an analyser sees the sum
+ * cannot overflow (make prove). */
+static int32_t enc_within_chunk(int32_t counts)
+{
+    int32_t c;
+    if (counts >= SENSORS_ENC_CHUNK_COUNTS) {
+        c = SENSORS_ENC_CHUNK_COUNTS - 1;
+    } else if (counts <= -SENSORS_ENC_CHUNK_COUNTS) {
+        c = 1 - SENSORS_ENC_CHUNK_COUNTS;
+    } else {
+        c = counts;
     }
-    if (s->counts <= -SENSORS_ENC_CHUNK_COUNTS) {
-        s->counts = 1 - SENSORS_ENC_CHUNK_COUNTS;
-    }
+    return c;
 }
 
 void sensors_enc_update(sensors_enc_t *s, const sensors_cal_t *cal, uint16_t counts, float dt_s,
@@ -85,7 +93,7 @@ void sensors_enc_update(sensors_enc_t *s, const sensors_cal_t *cal, uint16_t cou
             out->flags |= SENS_FLAG_ENC_JUMP;
         } else {
             /* |dc| <= 32768 is far below a chunk, so one carry suffices. */
-            s->counts += dc;
+            s->counts = enc_within_chunk(s->counts) + dc;
             enc_carry(s);
             s->rate_radps = rate;
             out->delta_rad = delta;
