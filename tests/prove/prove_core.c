@@ -91,7 +91,8 @@ static void port_calls(void)
 
 /* The functions only the unit tests call (they are part of the modules'
  * tested interfaces): the integrator of every axis, which must stay finite
- * (ctrl.h: bounded by its clamp), and the closed-form planner on any floats. */
+ * (ctrl.h: bounded by its clamp), and the closed-form planner on any finite
+ * floats (see below). */
 static void test_interface_calls(void)
 {
     planner_rtr_t rtr;
