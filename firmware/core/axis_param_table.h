@@ -29,7 +29,8 @@
  *            CHK_EITHER_SIGN  min <= x <= max or -max <= x <= -min
  *            CHK_DRV_ABOVE    min <  x <= max on a DRV axis; STR: not used
  *            CHK_WEIGHTED     CHK_IN, and w_rate + x > 0
- *            CHK_RISING       (T) each value CHK_IN, strictly increasing
+ *            CHK_RISING       (T) each value CHK_IN, increasing by at least
+ *                             0.1 (the interpolation divides by the step)
  *            CHK_EACH_IN      (T) each value CHK_IN
  *          Any comparison with NaN fails, so a non-finite value is refused.
  *   min, max  the bounds; an expression may use the kind and the fields of
@@ -55,6 +56,17 @@
 #ifndef ADE_AXIS_PARAM_TABLE_H
 #define ADE_AXIS_PARAM_TABLE_H
 
+/* Physical lower ends of ranges that are divisors (issue 19, make prove):
+ * above 0 a subnormal value was accepted, and its reciprocal overflowed.
+ * An acceleration's step change a*dt (1 ms) stays a normal float well above
+ * 0; the back-EMF constant of the motor is 0.030 V.s/rad, 300 times this. */
+#define AXIS_ACCEL_MIN_RADPS2 1.0e-3f
+#define AXIS_BACK_EMF_MIN_VS  1.0e-4f
+/* Upper ends of the encoder resolution and the gear ratio, which the encoder
+ * alias limit divides by (axis_params.c). */
+#define AXIS_ENC_COUNTS_MAX 1.0e6f
+#define AXIS_GEAR_RATIO_MAX 1.0e5f
+
 /* One row per parameter, its columns aligned: */
 /* clang-format off */
 /* cppcheck-suppress misra-c2012-20.7 ; D-005 */
@@ -62,9 +74,9 @@
     /* --- command limits (a command's 0 means "use the default") */ \
     F(AXIS_PARAM_RATE_MAX,           2U, rate_max_radps,       "rad/s",     CHK_ABOVE,   0.0f, 10.0f, 1.0f, 0.6f, APPLY_NONE) \
     F(AXIS_PARAM_RATE_DEFAULT,       1U, rate_default_radps,   "rad/s",     CHK_ABOVE,   0.0f, p->rate_max_radps, 1.0f, 0.4f, APPLY_NONE) \
-    F(AXIS_PARAM_ACCEL_MAX,          4U, accel_max_radps2,     "rad/s^2",   CHK_ABOVE,   0.0f, 100.0f, 2.0f, 1.0f, APPLY_NONE) \
-    F(AXIS_PARAM_ACCEL_DEFAULT,      3U, accel_default_radps2, "rad/s^2",   CHK_ABOVE,   0.0f, p->accel_max_radps2, 0.5f, 0.3f, APPLY_NONE) \
-    F(AXIS_PARAM_STOP_DECEL,         5U, stop_decel_radps2,    "rad/s^2",   CHK_ABOVE,   0.0f, p->accel_max_radps2, 0.5f, 0.3f, APPLY_NONE) \
+    F(AXIS_PARAM_ACCEL_MAX,          4U, accel_max_radps2,     "rad/s^2",   CHK_ABOVE,   AXIS_ACCEL_MIN_RADPS2, 100.0f, 2.0f, 1.0f, APPLY_NONE) \
+    F(AXIS_PARAM_ACCEL_DEFAULT,      3U, accel_default_radps2, "rad/s^2",   CHK_ABOVE,   AXIS_ACCEL_MIN_RADPS2, p->accel_max_radps2, 0.5f, 0.3f, APPLY_NONE) \
+    F(AXIS_PARAM_STOP_DECEL,         5U, stop_decel_radps2,    "rad/s^2",   CHK_ABOVE,   AXIS_ACCEL_MIN_RADPS2, p->accel_max_radps2, 0.5f, 0.3f, APPLY_NONE) \
     /* STR: 50 mrad inside the +-1.75 rad hard stop; DRV: unused, kept valid */ \
     F(AXIS_PARAM_POS_MIN,            6U, pos_min_rad,          "rad",       CHK_IN,      -pos_limit_rad(kind), pos_limit_rad(kind), -3.0f, -1.70f, APPLY_NONE) \
     F(AXIS_PARAM_POS_MAX,            7U, pos_max_rad,          "rad",       CHK_ABOVE,   p->pos_min_rad, pos_limit_rad(kind), 3.0f, 1.70f, APPLY_NONE) \
@@ -102,8 +114,8 @@
     F(AXIS_PARAM_SENSOR_TIME,       34U, sensor_time_s,        "s",         CHK_IN,      0.0f, 1.0f, 0.005f, 0.005f, APPLY_NONE) /* pot range, encoder jump, overspeed */ \
     F(AXIS_PARAM_OVERSPEED,         35U, overspeed_radps,      "rad/s",     CHK_ABOVE,   p->rate_max_radps, 100.0f, 3.0f, 1.5f, APPLY_CAL) \
     /* --- sensor calibration (sensors.h) */ \
-    F(AXIS_PARAM_ENC_COUNTS_PER_REV, 37U, enc_counts_per_rev,  "counts",    CHK_IN,      1.0f, 1.0e6f, 2048.0f, 2048.0f, APPLY_CAL) /* DRV, motor side */ \
-    F(AXIS_PARAM_GEAR_RATIO,        38U, gear_ratio,           "-",         CHK_IN,      1.0f, 1.0e5f, 1000.0f, 1000.0f, APPLY_CAL) /* motor turns per joint turn */ \
+    F(AXIS_PARAM_ENC_COUNTS_PER_REV, 37U, enc_counts_per_rev,  "counts",    CHK_IN,      1.0f, AXIS_ENC_COUNTS_MAX, 2048.0f, 2048.0f, APPLY_CAL) /* DRV, motor side */ \
+    F(AXIS_PARAM_GEAR_RATIO,        38U, gear_ratio,           "-",         CHK_IN,      1.0f, AXIS_GEAR_RATIO_MAX, 1000.0f, 1000.0f, APPLY_CAL) /* motor turns per joint turn */ \
     /* DRV: a step's count change implying more is a glitch; above the overspeed, below aliasing */ \
     F(AXIS_PARAM_ENC_JUMP,          36U, enc_jump_radps,       "rad/s",     CHK_DRV_ABOVE, p->overspeed_radps, enc_alias_limit_radps(p), enc_jump_drv_default(p), 10.0f, APPLY_CAL) \
     F(AXIS_PARAM_POT_ZERO,          39U, pot_zero_counts,      "counts",    CHK_IN,      0.0f, 4095.0f, 2048.0f, 2048.0f, APPLY_CAL) /* STR: ADC counts at 0 rad */ \
@@ -117,7 +129,7 @@
     T(AXIS_PARAM_KICK_CURRENT,      50U, kick_a,               "A",         CHK_EACH_IN, 0.0f, p->out_limit_a, 0.55f, 0.45f, 0.40f, 0.55f, 0.45f, 0.40f) /* kick-start */ \
     /* --- encoder plausibility against the back-EMF (DRV, axis.h Monitoring); the motor of the rover files */ \
     F(AXIS_PARAM_WINDING_R,         53U, winding_resistance_ohm, "ohm",     CHK_ABOVE,   0.0f, 100.0f, 5.0f, 5.0f, APPLY_CAL) /* winding + bridge */ \
-    F(AXIS_PARAM_BACK_EMF,          54U, back_emf_vs_per_rad,  "V.s/rad",   CHK_ABOVE,   0.0f, 1.0f, 0.030f, 0.030f, APPLY_NONE) /* motor side k_e (= k_t in SI) */ \
+    F(AXIS_PARAM_BACK_EMF,          54U, back_emf_vs_per_rad,  "V.s/rad",   CHK_ABOVE,   AXIS_BACK_EMF_MIN_VS, 1.0f, 0.030f, 0.030f, APPLY_NONE) /* motor side k_e (= k_t in SI) */ \
     /* joint-side |emf rate - encoder rate| allowed; 0 = off; STR has no voltage reading: always 0 */ \
     F(AXIS_PARAM_EMF_TOL,           55U, emf_tol_radps,        "rad/s",     CHK_IN,      0.0f, emf_tol_limit_radps(kind), 0.1f, 0.0f, APPLY_NONE) \
     F(AXIS_PARAM_EMF_TIME,          56U, emf_time_s,           "s",         CHK_IN,      0.0f, 1.0f, 0.02f, 0.02f, APPLY_NONE) \

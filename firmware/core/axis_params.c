@@ -71,6 +71,24 @@ static bool in_range(float x, float lo, float hi)
     return (x >= lo) && (x <= hi); /* false for NaN */
 }
 
+/* The ranges of the table as clamps (axis_params_bound): each float field is
+ * brought into [min, max] of its row, in table order, so that a bound that is
+ * another field uses that field already bounded. A field a check accepted is
+ * inside its range, so a valid set is not changed, bit for bit. */
+static float bound(float x, float lo, float hi)
+{
+    float r;
+    if (x < lo) {
+        r = lo;
+    } else if (x > hi) {
+        r = hi;
+    } else {
+        /* in range: unchanged (assigned here, where x is known in range) */
+        r = x;
+    }
+    return r;
+}
+
 /* |position target| limit: STR inside its hard stops, DRV (unused) wide. */
 static float pos_limit_rad(axis_kind_t kind)
 {
@@ -87,8 +105,12 @@ static float emf_tol_limit_radps(axis_kind_t kind)
  * range, so the modular difference cannot alias (with 10 % margin). */
 static float enc_alias_limit_radps(const axis_params_t *p)
 {
-    return 0.9f * 32767.0f * AXIS_PARAMS_TWO_PI / (p->enc_counts_per_rev * p->gear_ratio) *
-           (float)ADE_STEP_HZ;
+    /* Only used once the encoder and gear rows have passed (table order), so
+     * both are in their ranges; bounded here as well so that an analyser,
+     * which merges the refused sets in, sees the product finite. */
+    const float counts = bound(p->enc_counts_per_rev, 1.0f, AXIS_ENC_COUNTS_MAX);
+    const float gear = bound(p->gear_ratio, 1.0f, AXIS_GEAR_RATIO_MAX);
+    return 0.9f * 32767.0f * AXIS_PARAMS_TWO_PI / (counts * gear) * (float)ADE_STEP_HZ;
 }
 
 /* DRV encoder glitch rate: 10 rad/s, or less where the counter would alias. */
@@ -152,11 +174,16 @@ static bool table_in(const float y[AXIS_TEMP_POINTS], float lo, float hi)
     return ok;
 }
 
+/* Smallest step between two temperature break points: the interpolation
+ * divides by it (issue 19: a step of 1e-30 degC was accepted, and only the
+ * order of the points kept the fraction finite). */
+#define AXIS_TEMP_STEP_MIN_C 0.1f
+
 static bool table_rising(const float y[AXIS_TEMP_POINTS], float lo, float hi)
 {
     bool ok = in_range(y[0], lo, hi);
     for (uint32_t i = 1U; i < (uint32_t)AXIS_TEMP_POINTS; i++) {
-        ok = ok && in_range(y[i], lo, hi) && (y[i] > y[i - 1U]);
+        ok = ok && in_range(y[i], lo, hi) && ((y[i] - y[i - 1U]) >= AXIS_TEMP_STEP_MIN_C);
     }
     return ok;
 }
@@ -189,6 +216,38 @@ axis_param_id_t axis_params_validate(axis_kind_t kind, const axis_params_t *p)
     return bad;
 }
 
+static void bound_table(float y[AXIS_TEMP_POINTS], float lo, float hi)
+{
+    for (uint32_t i = 0U; i < (uint32_t)AXIS_TEMP_POINTS; i++) {
+        y[i] = bound(y[i], lo, hi);
+    }
+}
+
+/* One per check of the table: the interval the check keeps a value in. */
+#define BND_CHK_IN(x, lo, hi)          (x) = bound((x), (lo), (hi))
+#define BND_CHK_ABOVE(x, lo, hi)       (x) = bound((x), (lo), (hi))
+#define BND_CHK_WEIGHTED(x, lo, hi)    (x) = bound((x), (lo), (hi))
+#define BND_CHK_EITHER_SIGN(x, lo, hi) (x) = bound((x), -(hi), (hi))
+/* STR does not check (nor use) it: left as it is. */
+#define BND_CHK_DRV_ABOVE(x, lo, hi)  \
+    if (kind == AXIS_KIND_DRV) {      \
+        (x) = bound((x), (lo), (hi)); \
+    }
+#define BND_CHK_RISING(y, lo, hi)  bound_table((y), (lo), (hi))
+#define BND_CHK_EACH_IN(y, lo, hi) bound_table((y), (lo), (hi))
+
+/* cppcheck-suppress misra-c2012-20.7 ; D-005 */
+/* cppcheck-suppress misra-c2012-20.10 ; D-005 */
+#define BOUND_ROW(e, id, field, unit, check, min, max, ...) BND_##check(p->field, min, max);
+/* The integer fields are bounded by their types and by the whole-number
+ * check of a write (params.c); they are no divisor of anything. */
+#define BOUND_NONE(...)
+
+void axis_params_bound(axis_kind_t kind, axis_params_t *p)
+{
+    AXIS_PARAM_TABLE(BOUND_ROW, BOUND_NONE, BOUND_ROW)
+}
+
 /* Where t falls in the break points x: the segment i (1..AXIS_TEMP_POINTS-1)
  * and the fraction f in it, with i = 0 below the table and i = AXIS_TEMP_POINTS
  * above it (both clamped to the end value). */
@@ -205,8 +264,11 @@ static temp_seg_t temp_segment(const float *x, float t)
     } else {
         for (uint32_t i = 1U; i < (uint32_t)AXIS_TEMP_POINTS; i++) {
             if (t <= x[i]) {
+                /* A valid table's step is at least AXIS_TEMP_STEP_MIN_C
+                 * (table_rising); the test states it for make prove. */
+                const float step = x[i] - x[i - 1U];
                 seg.i = i;
-                seg.f = (t - x[i - 1U]) / (x[i] - x[i - 1U]);
+                seg.f = (step >= AXIS_TEMP_STEP_MIN_C) ? ((t - x[i - 1U]) / step) : 0.0f;
                 break;
             }
         }
