@@ -166,10 +166,21 @@ static tm_param_status_t param_axis(axis_t *ax, const cmd_node_t *n, float *valu
 {
     tm_param_status_t st = TM_PARAM_OK;
     if (n->command == CMD_NODE_PARAM_WRITE) {
+        /* The new set is validated once, by axis_set_params; a set out of
+         * range is refused as such even while the axis is busy, as
+         * params_write_axis would (the worst tick of M1 is a write: issue 15). */
         axis_params_t p = ax->p;
-        st = params_write_axis(ax->kind, &p, n->param_id, n->value);
-        if ((st == TM_PARAM_OK) && (axis_set_params(ax, &p, NULL) != AXIS_CMD_ACCEPTED)) {
-            st = TM_PARAM_NOT_ALLOWED;
+        st = params_set_axis_field(&p, n->param_id, n->value);
+        if (st == TM_PARAM_OK) {
+            axis_param_id_t bad = AXIS_PARAM_OK;
+            const axis_result_t r = axis_set_params(ax, &p, &bad);
+            if (bad != AXIS_PARAM_OK) {
+                st = TM_PARAM_OUT_OF_RANGE;
+            } else if (r != AXIS_CMD_ACCEPTED) {
+                st = TM_PARAM_NOT_ALLOWED;
+            } else {
+                /* accepted: read back below */
+            }
         }
     }
     if (st == TM_PARAM_OK) {

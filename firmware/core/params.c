@@ -142,18 +142,24 @@ tm_param_status_t params_read_axis(const axis_params_t *p, uint8_t pid, float *v
     return st;
 }
 
-tm_param_status_t params_write_axis(axis_kind_t kind, axis_params_t *p, uint8_t pid, float value)
+tm_param_status_t params_set_axis_field(axis_params_t *p, uint8_t pid, float value)
 {
     tm_param_status_t st = TM_PARAM_OK;
-    axis_params_t copy = *p;
     float present;
     if (!float_get(p, pid, &present)) {
-        st = int_set(&copy, pid, value);
+        st = int_set(p, pid, value); /* leaves *p alone when it refuses */
     } else if (fw_is_finite(value)) {
-        (void)float_set(&copy, pid, value);
+        (void)float_set(p, pid, value);
     } else {
         st = TM_PARAM_OUT_OF_RANGE;
     }
+    return st;
+}
+
+tm_param_status_t params_write_axis(axis_kind_t kind, axis_params_t *p, uint8_t pid, float value)
+{
+    axis_params_t copy = *p;
+    tm_param_status_t st = params_set_axis_field(&copy, pid, value);
     if ((st == TM_PARAM_OK) && (axis_params_validate(kind, &copy) != AXIS_PARAM_OK)) {
         st = TM_PARAM_OUT_OF_RANGE;
     }

@@ -69,6 +69,15 @@ bool params_is_node(uint8_t pid);
 
 tm_param_status_t params_read_axis(const axis_params_t *p, uint8_t pid, float *value);
 
+/**
+ * Writes one field of *p and does not validate the set: the caller does, once
+ * (the ADE's PARAM_WRITE through axis_set_params). TM_PARAM_UNKNOWN_ID for an
+ * unknown identifier, TM_PARAM_OUT_OF_RANGE for a non-finite value or, for an
+ * integer field, anything but a whole number up to its maximum; *p is left
+ * unchanged on either.
+ */
+tm_param_status_t params_set_axis_field(axis_params_t *p, uint8_t pid, float value);
+
 /** Writes one field of a copy of *p, validates the copy for kind, and stores it in *p if valid. */
 tm_param_status_t params_write_axis(axis_kind_t kind, axis_params_t *p, uint8_t pid, float value);
 

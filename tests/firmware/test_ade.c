@@ -514,6 +514,14 @@ static void test_parameter_writes_are_validated_and_answered(void **s)
     assert_non_null(f);
     flight_param_rsp_l_unpack(&m, f->data, 8);
     assert_int_equal(m.status, TM_PARAM_NOT_ALLOWED);
+    /* a value out of range is refused as such, moving or not (one validation) */
+    send_node(r, CMD_NODE_PARAM_WRITE, 0, (uint8_t)AXIS_PARAM_OUT_LIMIT, 50.0f);
+    run(r, &keep, 0);
+    rig_step(r);
+    f = find_tx(r, 0x302u);
+    assert_non_null(f);
+    flight_param_rsp_l_unpack(&m, f->data, 8);
+    assert_int_equal(m.status, TM_PARAM_OUT_OF_RANGE);
     free(r);
 }
 

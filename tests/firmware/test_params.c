@@ -139,6 +139,28 @@ static void test_out_of_range_writes_are_refused_and_change_nothing(void **state
     assert_memory_equal(&before, &p, sizeof p);
 }
 
+/* params_set_axis_field writes one field and leaves the set's validation to
+ * its caller (the ADE validates once, in axis_set_params); what it refuses by
+ * itself leaves the set unchanged. */
+static void test_set_field_writes_without_validating_and_refuses_what_it_cannot_store(void **state)
+{
+    (void)state;
+    axis_params_t p;
+    axis_params_default(AXIS_KIND_STR, &p);
+    const axis_params_t before = p;
+    assert_int_equal(params_set_axis_field(&p, 99U, 1.0f), TM_PARAM_UNKNOWN_ID);
+    assert_int_equal(params_set_axis_field(&p, (uint8_t)AXIS_PARAM_KP, NAN), TM_PARAM_OUT_OF_RANGE);
+    assert_int_equal(params_set_axis_field(&p, (uint8_t)AXIS_PARAM_KP, -INFINITY), TM_PARAM_OUT_OF_RANGE);
+    assert_int_equal(params_set_axis_field(&p, (uint8_t)AXIS_PARAM_INVERT_OUTPUT, 0.5f), TM_PARAM_OUT_OF_RANGE);
+    assert_memory_equal(&before, &p, sizeof p);
+    /* out of its row's range, but stored: the set's validation refuses it */
+    assert_int_equal(params_set_axis_field(&p, (uint8_t)AXIS_PARAM_OUT_LIMIT, 100.0f), TM_PARAM_OK);
+    assert_true(p.out_limit_a == 100.0f);
+    assert_int_not_equal(axis_params_validate(AXIS_KIND_STR, &p), AXIS_PARAM_OK);
+    assert_int_equal(params_set_axis_field(&p, (uint8_t)AXIS_PARAM_INVERT_OUTPUT, 1.0f), TM_PARAM_OK);
+    assert_int_equal(p.invert_output, 1);
+}
+
 static void test_integer_fields_take_whole_numbers(void **state)
 {
     (void)state;
@@ -244,6 +266,7 @@ int main(void)
         cmocka_unit_test(test_integer_fields_take_whole_numbers),
         cmocka_unit_test(test_back_emf_check_is_tunable_per_drive_axis_and_refused_on_steering),
         cmocka_unit_test(test_unknown_identifiers_are_reported),
+        cmocka_unit_test(test_set_field_writes_without_validating_and_refuses_what_it_cannot_store),
         cmocka_unit_test(test_node_parameters_validate_and_read_only_ones_refuse_writes),
     };
     return cmocka_run_group_tests_name("params", tests, NULL, NULL);

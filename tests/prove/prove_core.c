@@ -27,6 +27,9 @@
 #include <float.h>
 
 #include "ade.h"
+#include "axis_params.h"
+#include "fw_math.h"
+#include "params.h"
 
 static ade_t ade;
 static ade_can_frame_t frames[ADE_RX_MAX];
@@ -101,6 +104,17 @@ static void test_interface_calls(void)
     uint8_t bytes[E2E_FRAME_LEN];
     Frama_C_make_unknown((char *)bytes, sizeof bytes);
     (void)e2e_crc8_update(any_u8(), bytes, (uint32_t)Frama_C_interval(0, (int)E2E_FRAME_LEN));
+    /* params_write_axis (the validating write of one field; the ADE's own
+     * PARAM_WRITE validates once, in axis_set_params): on a kind's default set,
+     * as the ADE keeps one, with any identifier and a value taken from any bit
+     * pattern as the bus's is (fw_float_from_bits). */
+    const axis_kind_t kind = (Frama_C_nondet(0, 1) != 0) ? AXIS_KIND_DRV : AXIS_KIND_STR;
+    axis_params_t set;
+    (void)axis_params_default(kind, &set);
+    float value = 0.0f;
+    if (fw_float_from_bits(any_u32(), &value)) {
+        (void)params_write_axis(kind, &set, any_u8(), value);
+    }
     for (uint32_t i = 0U; i < ADE_AXES; i++) {
         const float integ = ctrl_integrator_a(&ade.axis[i].ctrl);
         /*@ assert integrator_finite: \is_finite(integ); */
