@@ -124,7 +124,7 @@ static int replay(const uint8_t *data, size_t size, pass_t *ps, const char *name
             if (ps->want_loco) {
                 CALLGRIND_TOGGLE_COLLECT;
             }
-            const loco_status_t st = loco_seq_step(&h.seq, h.dt_s, &h.request, &h.tm, &out);
+            const loco_status_t st = loco_seq_step(&h.seq, &h.dt_s, &h.request, &h.tm, &out);
             if (ps->want_loco) {
                 CALLGRIND_TOGGLE_COLLECT;
                 if (ps->dump_each) {

@@ -20,9 +20,9 @@
 
 void __real_ade_step(ade_t *self, uint32_t tick, const ade_inputs_t *in, ade_outputs_t *out);
 void __wrap_ade_step(ade_t *self, uint32_t tick, const ade_inputs_t *in, ade_outputs_t *out);
-loco_status_t __real_loco_seq_step(loco_seq_t *seq, float dt_s, const loco_request_t *request,
+loco_status_t __real_loco_seq_step(loco_seq_t *seq, const float *dt_s, const loco_request_t *request,
                                    const loco_wheels_t *tm, loco_seq_output_t *out);
-loco_status_t __wrap_loco_seq_step(loco_seq_t *seq, float dt_s, const loco_request_t *request,
+loco_status_t __wrap_loco_seq_step(loco_seq_t *seq, const float *dt_s, const loco_request_t *request,
                                    const loco_wheels_t *tm, loco_seq_output_t *out);
 
 static FILE *rec;
@@ -80,7 +80,7 @@ void __wrap_ade_step(ade_t *self, uint32_t tick, const ade_inputs_t *in, ade_out
     }
 }
 
-loco_status_t __wrap_loco_seq_step(loco_seq_t *seq, float dt_s, const loco_request_t *request,
+loco_status_t __wrap_loco_seq_step(loco_seq_t *seq, const float *dt_s, const loco_request_t *request,
                                    const loco_wheels_t *tm, loco_seq_output_t *out)
 {
     FILE *f = rec_file();
@@ -89,7 +89,7 @@ loco_status_t __wrap_loco_seq_step(loco_seq_t *seq, float dt_s, const loco_reque
         memset(&h, 0, sizeof h);
         h.kind = BENCH_REC_LOCO;
         h.seq = *seq;
-        h.dt_s = dt_s;
+        h.dt_s = *dt_s;
         h.request = *request;
         h.tm = *tm;
         put(f, &h, sizeof h);

@@ -5,6 +5,8 @@
 
 #include <float.h>
 #include <math.h>
+#include <stddef.h>
+#include <string.h>
 
 /* Above this many braking steps the integer-exact inverse of D(v) is no longer
  * representable in float; the continuous formula is then exact enough, since
@@ -284,13 +286,43 @@ void planner_step(planner_t *pl)
     }
 }
 
-bool planner_rest_to_rest(float h_rad, float rate_max_radps, float accel_max_radps2, float lambda,
-                          planner_rtr_t *out)
+/* One argument of planner_rest_to_rest: its bit pattern judged before it is
+ * read as a float (fw_float_from_bits); false for an infinity or a NaN. */
+static bool rtr_take(const float *src, float *dst)
 {
+    uint32_t bits = 0U;
+    /* cppcheck-suppress misra-c2012-21.15 ; D-006 */
+    (void)memcpy(&bits, src, sizeof bits);
+    return fw_float_from_bits(bits, dst);
+}
+
+/* The four arguments, all finite, or false. */
+static bool rtr_take_args(const planner_rtr_args_t *args, planner_rtr_args_t *a)
+{
+    const bool h_ok = rtr_take(&args->h_rad, &a->h_rad);
+    const bool v_ok = rtr_take(&args->rate_max_radps, &a->rate_max_radps);
+    const bool acc_ok = rtr_take(&args->accel_max_radps2, &a->accel_max_radps2);
+    const bool lam_ok = rtr_take(&args->lambda, &a->lambda);
+    return h_ok && v_ok && acc_ok && lam_ok;
+}
+
+bool planner_rest_to_rest(const planner_rtr_args_t *args, planner_rtr_t *out)
+{
+    if (out == NULL) {
+        return false;
+    }
     out->duration_s = 0.0f;
     out->accel_radps2 = 0.0f;
     out->peak_rate_radps = 0.0f;
     out->accel_time_s = 0.0f;
+    planner_rtr_args_t a = { 0.0f, 0.0f, 0.0f, 0.0f };
+    if ((args == NULL) || !rtr_take_args(args, &a)) {
+        return false;
+    }
+    const float h_rad = a.h_rad;
+    const float rate_max_radps = a.rate_max_radps;
+    const float accel_max_radps2 = a.accel_max_radps2;
+    const float lambda = a.lambda;
     /* The domain of the closed form (planner.h), written out here so that an
      * analyser sees each argument bounded: with every argument in it no
      * intermediate overflows or underflows to 0 (T >= 1e-10 s, so T^2 stays

@@ -192,6 +192,16 @@ float planner_braking_distance_rad(float rate_radps, float accel_radps2, float d
 #define PLANNER_RTR_LIMIT_MAX    1.0e4f
 #define PLANNER_RTR_LAMBDA_MIN   1.0e-3f
 
+/* The arguments of planner_rest_to_rest, taken through a pointer so that each
+ * float is judged on its bit pattern (fw_float_from_bits) before it is read:
+ * any bit pattern is a valid input (issue 19). */
+typedef struct {
+    float h_rad;            /* displacement */
+    float rate_max_radps;   /* rate limit */
+    float accel_max_radps2; /* acceleration limit, <= 0: none */
+    float lambda;           /* T_ramp/T */
+} planner_rtr_args_t;
+
 /*
  * Closed-form rest-to-rest trapezoid of source 6.6.1 for displacement |h_rad|:
  * C_v = 1/(1-lambda), C_a = 1/(lambda(1-lambda)),
@@ -200,9 +210,9 @@ float planner_braking_distance_rad(float rate_radps, float accel_radps2, float d
  * lambda = T_ramp/T must be in (0, 0.5]. h = 0 gives T = 0 and zero rates (no
  * division), and so does |h| below PLANNER_RTR_DIST_MIN_RAD. Returns false and
  * zeroes *out on an argument outside the domain above (a bad lambda, a
- * rate_max <= 0, a non-finite argument among them).
+ * rate_max <= 0, a non-finite argument among them). The arguments are the
+ * members of *args; a NULL args or out returns false (*out, if any, zeroed).
  */
-bool planner_rest_to_rest(float h_rad, float rate_max_radps, float accel_max_radps2, float lambda,
-                          planner_rtr_t *out);
+bool planner_rest_to_rest(const planner_rtr_args_t *args, planner_rtr_t *out);
 
 #endif /* ADE_PLANNER_H */

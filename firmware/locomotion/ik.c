@@ -31,18 +31,17 @@ static loco_status_t ik_take_length(const float *src, float hi, float *dst)
     return loco_take_float(src, LOCO_MIN_LENGTH_M, hi, LOCO_ERR_BAD_GEOMETRY, dst);
 }
 
-loco_status_t loco_geometry_init(loco_geometry_t *geom, float track_m, float front_m, float rear_m,
-                                 float wheel_radius_m)
+loco_status_t loco_geometry_init(loco_geometry_t *geom, const loco_geometry_dims_t *dims_in)
 {
-    if (geom == NULL) {
+    if ((geom == NULL) || (dims_in == NULL)) {
         return LOCO_ERR_NULL;
     }
     /* The checked copies (loco_float.h): dims[] is what is used below. */
     float dims[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
-    loco_status_t st = ik_take_length(&track_m, LOCO_MAX_LENGTH_M, &dims[0]);
-    st = loco_first_error(st, ik_take_length(&front_m, LOCO_MAX_LENGTH_M, &dims[1]));
-    st = loco_first_error(st, ik_take_length(&rear_m, LOCO_MAX_LENGTH_M, &dims[2]));
-    st = loco_first_error(st, ik_take_length(&wheel_radius_m, LOCO_MAX_WHEEL_RADIUS_M, &dims[3]));
+    loco_status_t st = ik_take_length(&dims_in->track_m, LOCO_MAX_LENGTH_M, &dims[0]);
+    st = loco_first_error(st, ik_take_length(&dims_in->front_m, LOCO_MAX_LENGTH_M, &dims[1]));
+    st = loco_first_error(st, ik_take_length(&dims_in->rear_m, LOCO_MAX_LENGTH_M, &dims[2]));
+    st = loco_first_error(st, ik_take_length(&dims_in->wheel_radius_m, LOCO_MAX_WHEEL_RADIUS_M, &dims[3]));
     if (st != LOCO_OK) {
         return st;
     }
@@ -136,16 +135,50 @@ loco_status_t loco_rover_validate(const loco_rover_t *rover)
     return loco_rover_check(rover, &checked);
 }
 
-loco_twist_t loco_twist_about_icr(float icr_x_m, float icr_y_m)
+/* The shapes on values already checked finite (the library's own callers). */
+static loco_twist_t twist_about_icr(float icr_x_m, float icr_y_m)
 {
     const loco_twist_t t = { icr_y_m, -icr_x_m, 1.0f };
     return t;
 }
 
-loco_twist_t loco_twist_translation(float angle_rad)
+static loco_twist_t twist_translation(float angle_rad)
 {
     const loco_twist_t t = { cosf(angle_rad), sinf(angle_rad), 0.0f };
     return t;
+}
+
+loco_status_t loco_twist_about_icr(const float *icr_x_m, const float *icr_y_m, loco_twist_t *out)
+{
+    if ((icr_x_m == NULL) || (icr_y_m == NULL) || (out == NULL)) {
+        return LOCO_ERR_NULL;
+    }
+    float x = 0.0f;
+    float y = 0.0f;
+    const bool x_ok = loco_finite_copy(icr_x_m, &x);
+    const bool y_ok = loco_finite_copy(icr_y_m, &y);
+    if (!x_ok || !y_ok) {
+        const loco_twist_t zero = { 0.0f, 0.0f, 0.0f };
+        *out = zero;
+        return LOCO_ERR_NOT_FINITE;
+    }
+    *out = twist_about_icr(x, y);
+    return LOCO_OK;
+}
+
+loco_status_t loco_twist_translation(const float *angle_rad, loco_twist_t *out)
+{
+    if ((angle_rad == NULL) || (out == NULL)) {
+        return LOCO_ERR_NULL;
+    }
+    float a = 0.0f;
+    if (!loco_finite_copy(angle_rad, &a)) {
+        const loco_twist_t zero = { 0.0f, 0.0f, 0.0f };
+        *out = zero;
+        return LOCO_ERR_NOT_FINITE;
+    }
+    *out = twist_translation(a);
+    return LOCO_OK;
 }
 
 /* Direction folded into [-pi/2, pi/2]; *sign becomes -1 when it was folded,
@@ -236,10 +269,10 @@ static loco_status_t ik_solve_shape(const loco_rover_t *rover, const loco_twist_
     return LOCO_OK;
 }
 
-loco_status_t loco_ik_solve(const loco_rover_t *rover, const loco_twist_t *shape, float scale,
+loco_status_t loco_ik_solve(const loco_rover_t *rover, const loco_twist_t *shape, const float *scale,
                             loco_ik_result_t *out)
 {
-    if ((shape == NULL) || (out == NULL)) {
+    if ((shape == NULL) || (scale == NULL) || (out == NULL)) {
         return LOCO_ERR_NULL;
     }
     loco_rover_t rv;
@@ -255,7 +288,7 @@ loco_status_t loco_ik_solve(const loco_rover_t *rover, const loco_twist_t *shape
     st = loco_first_error(st, loco_take_float(&shape->yaw_rate_radps, -LOCO_MAX_SHAPE, LOCO_MAX_SHAPE,
                                               LOCO_ERR_BAD_PARAM, &sh.yaw_rate_radps));
     st = loco_first_error(st,
-                          loco_take_float(&scale, -LOCO_MAX_SCALE, LOCO_MAX_SCALE, LOCO_ERR_BAD_PARAM, &sc));
+                          loco_take_float(scale, -LOCO_MAX_SCALE, LOCO_MAX_SCALE, LOCO_ERR_BAD_PARAM, &sc));
     if (st != LOCO_OK) {
         return st;
     }
@@ -464,7 +497,7 @@ static loco_status_t ik_straight(const loco_rover_t *rover, loco_manoeuvre_t *m,
 {
     uint32_t warn = 0U;
     m->speed_mps = ik_clamp_abs(m->speed_mps, rover->limits.max_speed_mps, &warn, LOCO_WARN_SPEED);
-    const loco_twist_t shape = loco_twist_translation(0.0f);
+    const loco_twist_t shape = twist_translation(0.0f);
     const loco_status_t st = ik_solve_shape(rover, &shape, m->speed_mps, out);
     return add_warnings(st, warn, out);
 }
@@ -537,7 +570,7 @@ static loco_status_t ik_generic_ackermann(const loco_rover_t *rover, loco_manoeu
         return LOCO_ERR_ICR_INSIDE;
     }
     const float omega_per_speed = copysignf(1.0f, m->icr_y_m - m->control_y_m) / dist_m;
-    loco_twist_t shape = loco_twist_about_icr(m->icr_x_m, m->icr_y_m);
+    loco_twist_t shape = twist_about_icr(m->icr_x_m, m->icr_y_m);
     shape.vx_mps *= omega_per_speed;
     shape.vy_mps *= omega_per_speed;
     shape.yaw_rate_radps *= omega_per_speed;
@@ -560,7 +593,7 @@ static loco_status_t ik_point_turn(const loco_rover_t *rover, loco_manoeuvre_t *
     uint32_t warn = 0U;
     m->yaw_rate_radps =
         ik_clamp_abs(m->yaw_rate_radps, rover->limits.max_yaw_rate_radps, &warn, LOCO_WARN_YAW_RATE);
-    const loco_twist_t shape = loco_twist_about_icr(m->icr_x_m, m->icr_y_m);
+    const loco_twist_t shape = twist_about_icr(m->icr_x_m, m->icr_y_m);
     const loco_status_t st = ik_solve_shape(rover, &shape, m->yaw_rate_radps, out);
     return add_warnings(st, warn, out);
 }
@@ -577,7 +610,7 @@ static loco_status_t ik_crab(const loco_rover_t *rover, loco_manoeuvre_t *m, loc
         warn |= LOCO_WARN_CRAB_REVERSE;
     }
     m->speed_mps = ik_clamp_abs(m->speed_mps, l->max_crab_speed_mps, &warn, LOCO_WARN_CRAB_SPEED);
-    const loco_twist_t shape = loco_twist_translation(angle_rad);
+    const loco_twist_t shape = twist_translation(angle_rad);
     const loco_status_t st = ik_solve_shape(rover, &shape, m->speed_mps, out);
     return add_warnings(st, warn, out);
 }

@@ -48,18 +48,27 @@ typedef struct {
 } loco_ik_result_t;
 
 /**
+ * The dimensions loco_geometry_init builds a geometry from. Taken through a
+ * pointer, like every float input of the library, so that each is judged on
+ * its bit pattern (loco_float.h) before it is read as a float.
+ */
+typedef struct {
+    float track_m;        /**< w in [LOCO_MIN_LENGTH_M, LOCO_MAX_LENGTH_M] (loco_float.h) */
+    float front_m;        /**< a, likewise (middle axle to front axle) */
+    float rear_m;         /**< b, likewise (middle axle to rear axle) */
+    float wheel_radius_m; /**< r in [LOCO_MIN_LENGTH_M, LOCO_MAX_WHEEL_RADIUS_M] */
+} loco_geometry_dims_t;
+
+/**
  * Builds the geometry of a six-wheel rover with wheels at
  * FL (a, w/2), FR (a, -w/2), ML (0, w/2), MR (0, -w/2), RL (-b, w/2), RR (-b, -w/2).
  *
- * @param geom            output, written only on LOCO_OK
- * @param track_m         w in [LOCO_MIN_LENGTH_M, LOCO_MAX_LENGTH_M] (loco_float.h)
- * @param front_m         a, likewise (middle axle to front axle)
- * @param rear_m          b, likewise (middle axle to rear axle)
- * @param wheel_radius_m  r in [LOCO_MIN_LENGTH_M, LOCO_MAX_WHEEL_RADIUS_M]
- * @return LOCO_OK; LOCO_ERR_NULL; LOCO_ERR_NOT_FINITE; LOCO_ERR_BAD_GEOMETRY (a value out of range)
+ * @param geom  output, written only on LOCO_OK
+ * @param dims  w, a, b and r (loco_geometry_dims_t), any bit pattern
+ * @return LOCO_OK; LOCO_ERR_NULL (geom or dims); LOCO_ERR_NOT_FINITE;
+ *         LOCO_ERR_BAD_GEOMETRY (a value out of range)
  */
-loco_status_t loco_geometry_init(loco_geometry_t *geom, float track_m, float front_m, float rear_m,
-                                 float wheel_radius_m);
+loco_status_t loco_geometry_init(loco_geometry_t *geom, const loco_geometry_dims_t *dims);
 
 /**
  * Checks a rover description against its physical ranges (loco_float.h):
@@ -84,17 +93,22 @@ loco_status_t loco_rover_validate(const loco_rover_t *rover);
 loco_status_t loco_rover_check(const loco_rover_t *rover, loco_rover_t *out);
 
 /**
- * Motion shape of a rotation about the ICR (icr_x_m, icr_y_m): the twist at
+ * Motion shape of a rotation about the ICR (*icr_x_m, *icr_y_m): the twist at
  * the origin per rad/s of yaw rate, (y_c, -x_c, 1), in m (per rad/s).
- * Pure arithmetic, no checks.
+ *
+ * @return LOCO_OK; LOCO_ERR_NULL (any pointer, *out untouched);
+ *         LOCO_ERR_NOT_FINITE (a coordinate is NaN or infinite: *out = 0)
  */
-loco_twist_t loco_twist_about_icr(float icr_x_m, float icr_y_m);
+loco_status_t loco_twist_about_icr(const float *icr_x_m, const float *icr_y_m, loco_twist_t *out);
 
 /**
- * Motion shape of a translation in the direction angle_rad from the rover x
- * axis (positive towards +y): (cos, sin, 0) per m/s. Pure arithmetic, no checks.
+ * Motion shape of a translation in the direction *angle_rad from the rover x
+ * axis (positive towards +y): (cos, sin, 0) per m/s.
+ *
+ * @return LOCO_OK; LOCO_ERR_NULL (either pointer, *out untouched);
+ *         LOCO_ERR_NOT_FINITE (the angle is NaN or infinite: *out = 0)
  */
-loco_twist_t loco_twist_translation(float angle_rad);
+loco_status_t loco_twist_translation(const float *angle_rad, loco_twist_t *out);
 
 /**
  * The general rule: wheel steering angles and rates for the motion
@@ -105,12 +119,13 @@ loco_twist_t loco_twist_translation(float angle_rad);
  * @param rover  validated with loco_rover_validate() by this call
  * @param shape  twist per unit scale; all components finite, |.| <= LOCO_MAX_SHAPE
  * @param scale  signed speed (m/s) or yaw rate (rad/s), finite, |.| <= LOCO_MAX_SCALE
+ *               (taken from memory: any bit pattern is judged, loco_float.h)
  * @return LOCO_OK; LOCO_ERR_NULL; LOCO_ERR_NOT_FINITE; LOCO_ERR_BAD_PARAM
  *         (a component or the scale out of range); errors of
  *         loco_rover_validate; LOCO_ERR_STEER_LIMIT (a wheel would need more
  *         than max_steer_rad; out untouched)
  */
-loco_status_t loco_ik_solve(const loco_rover_t *rover, const loco_twist_t *shape, float scale,
+loco_status_t loco_ik_solve(const loco_rover_t *rover, const loco_twist_t *shape, const float *scale,
                             loco_ik_result_t *out);
 
 /**

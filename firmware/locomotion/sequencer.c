@@ -590,17 +590,17 @@ static void seq_fill_output(const loco_seq_t *seq, const step_ctx_t *ctx, const 
     out->slip_estimate = seq->slip.has_estimate ? seq->slip.slip : 0.0f;
 }
 
-loco_status_t loco_seq_step(loco_seq_t *seq, float dt_s, const loco_request_t *request,
+loco_status_t loco_seq_step(loco_seq_t *seq, const float *dt_s, const loco_request_t *request,
                             const loco_wheels_t *tm, loco_seq_output_t *out)
 {
-    if ((seq == NULL) || (tm == NULL) || (out == NULL)) {
+    if ((seq == NULL) || (dt_s == NULL) || (tm == NULL) || (out == NULL)) {
         return LOCO_ERR_NULL;
     }
     step_ctx_t ctx = { false, LOCO_REASON_NONE, false, false };
     loco_twist_t meas = { 0.0f, 0.0f, 0.0f };
     /* (0, LOCO_SEQ_MAX_DT_S], checked on a copy (loco_float.h) */
     float dt = 0.0f;
-    if (loco_take_float(&dt_s, FLT_TRUE_MIN, LOCO_SEQ_MAX_DT_S, LOCO_ERR_BAD_DT, &dt) != LOCO_OK) {
+    if (loco_take_float(dt_s, FLT_TRUE_MIN, LOCO_SEQ_MAX_DT_S, LOCO_ERR_BAD_DT, &dt) != LOCO_OK) {
         seq_fill_output(seq, &ctx, &meas, out);
         return LOCO_ERR_BAD_DT;
     }

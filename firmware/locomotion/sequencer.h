@@ -209,17 +209,19 @@ loco_status_t loco_seq_init(loco_seq_t *seq, const loco_rover_t *rover, const lo
  * One sequencer step.
  *
  * @param seq      initialised with loco_seq_init
- * @param dt_s     time since the previous step, 0 < dt_s <= LOCO_SEQ_MAX_DT_S
+ * @param dt_s     time since the previous step, 0 < *dt_s <= LOCO_SEQ_MAX_DT_S
+ *                 (taken from memory: any bit pattern is judged, loco_float.h)
  * @param request  latest request (NULL: none); acted on when its id is new
  * @param tm       measured steering angles and wheel rates (ADE telemetry)
  * @param out      written on every return except LOCO_ERR_NULL; on an error
  *                 it holds the previous targets and the state is unchanged
  * @return LOCO_OK (also when a request was rejected or the telemetry was bad:
- *         see out->request_status and out->telemetry_ok); LOCO_ERR_NULL;
+ *         see out->request_status and out->telemetry_ok); LOCO_ERR_NULL (seq,
+ *         dt_s, tm or out);
  *         LOCO_ERR_BAD_DT; LOCO_ERR_INTERNAL (state was corrupted: the
  *         sequencer went to BRAKE)
  */
-loco_status_t loco_seq_step(loco_seq_t *seq, float dt_s, const loco_request_t *request,
+loco_status_t loco_seq_step(loco_seq_t *seq, const float *dt_s, const loco_request_t *request,
                             const loco_wheels_t *tm, loco_seq_output_t *out);
 
 /**

@@ -552,7 +552,7 @@ static void run_locomotion(obc_emu_t *e, uint64_t t_ns)
         dt_s = LOCO_SEQ_MAX_DT_S;
     }
     loco_seq_output_t o;
-    const loco_status_t st = loco_seq_step(&e->seq, dt_s, &e->request, &meas, &o);
+    const loco_status_t st = loco_seq_step(&e->seq, &dt_s, &e->request, &meas, &o);
     e->count.seq_steps++;
     if (st != LOCO_OK) {
         e->count.seq_errors++;

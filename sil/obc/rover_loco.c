@@ -59,8 +59,9 @@ int rover_loco_from_config(const rover_model_t *cfg, rover_loco_t *out, char *er
     rover_loco_t r;
     memset(&r, 0, sizeof r);
     const rover_geometry_t *g = &cfg->geometry;
-    loco_status_t st = loco_geometry_init(&r.rover.geometry, (float)g->track_m, (float)g->front_m,
-                                          (float)g->rear_m, (float)g->wheel_radius_m);
+    const loco_geometry_dims_t dims = { (float)g->track_m, (float)g->front_m, (float)g->rear_m,
+                                        (float)g->wheel_radius_m };
+    loco_status_t st = loco_geometry_init(&r.rover.geometry, &dims);
     if (st != LOCO_OK) {
         snprintf(err, errlen, "%s: geometry rejected by the locomotion library: %s", src,
                  loco_status_name(st));

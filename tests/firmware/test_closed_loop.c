@@ -111,7 +111,8 @@ static void test_str_step_of_pi_over_6_settles_within_1pct_with_overshoot_under_
     axis_params_t p;
     axis_params_default(AXIS_KIND_STR, &p);
     double t_profile = h / p.rate_default_radps + p.rate_default_radps / p.accel_default_radps2;
-    assert_true(planner_rest_to_rest((float)h, p.rate_default_radps, p.accel_default_radps2, 0.5f, &rtr));
+    const planner_rtr_args_t args = { (float)h, p.rate_default_radps, p.accel_default_radps2, 0.5f };
+    assert_true(planner_rest_to_rest(&args, &rtr));
     double ov, ts, fe;
     axis_state_t st;
     str_step_response(0.0, h, 1u, &ov, &ts, &fe, &st);

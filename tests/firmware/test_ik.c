@@ -18,6 +18,35 @@
 #include "ik.h"
 #include "loco_float.h"
 
+/* loco_geometry_init on four values (its dimensions go through a struct). */
+static loco_status_t geom_init(loco_geometry_t *g, float track, float front, float rear, float radius)
+{
+    const loco_geometry_dims_t d = { track, front, rear, radius };
+    return loco_geometry_init(g, &d);
+}
+
+/* loco_ik_solve with the scale as a value (the library takes its address). */
+static loco_status_t ik_solve_at(const loco_rover_t *rv, const loco_twist_t *shape, float scale,
+                                 loco_ik_result_t *out)
+{
+    return loco_ik_solve(rv, shape, &scale, out);
+}
+
+/* The twist helpers on values; a finite value is expected (LOCO_OK). */
+static loco_twist_t twist_icr(float x, float y)
+{
+    loco_twist_t t;
+    assert_int_equal(loco_twist_about_icr(&x, &y, &t), LOCO_OK);
+    return t;
+}
+
+static loco_twist_t twist_tr(float angle)
+{
+    loco_twist_t t;
+    assert_int_equal(loco_twist_translation(&angle, &t), LOCO_OK);
+    return t;
+}
+
 #define DEG             (M_PI / 180.0)
 #define RANDOM_CASES    1000
 #define NO_SLIP_TOL_MPS 1.0e-5
@@ -53,7 +82,7 @@ static loco_rover_t ivbb_rover(void)
 {
     loco_rover_t r;
     memset(&r, 0, sizeof r);
-    assert_int_equal(loco_geometry_init(&r.geometry, 1.20f, 0.70f, 0.70f, 0.125f), LOCO_OK);
+    assert_int_equal(geom_init(&r.geometry, 1.20f, 0.70f, 0.70f, 0.125f), LOCO_OK);
     r.limits.max_heading_rad = (float)(35.0 * DEG);
     r.limits.max_speed_mps = 0.10f;
     r.limits.max_crab_angle_rad = (float)(60.0 * DEG);
@@ -71,7 +100,7 @@ static loco_rover_t exomars_rover(void)
 {
     loco_rover_t r;
     memset(&r, 0, sizeof r);
-    assert_int_equal(loco_geometry_init(&r.geometry, 1.44f, 0.65f, 0.805f, 0.1425f), LOCO_OK);
+    assert_int_equal(geom_init(&r.geometry, 1.44f, 0.65f, 0.805f, 0.1425f), LOCO_OK);
     r.limits.max_heading_rad = (float)(35.0 * DEG);
     r.limits.max_speed_mps = 0.10f;
     r.limits.max_crab_angle_rad = (float)(60.0 * DEG);
@@ -680,7 +709,7 @@ static void test_geometry_init_places_wheels_in_fl_fr_ml_mr_rl_rr_order(void **s
 {
     (void)state;
     loco_geometry_t g;
-    assert_int_equal(loco_geometry_init(&g, 1.44f, 0.65f, 0.805f, 0.1425f), LOCO_OK);
+    assert_int_equal(geom_init(&g, 1.44f, 0.65f, 0.805f, 0.1425f), LOCO_OK);
     const float x[6] = { 0.65f, 0.65f, 0.0f, 0.0f, -0.805f, -0.805f };
     const float y[6] = { 0.72f, -0.72f, 0.72f, -0.72f, 0.72f, -0.72f };
     for (unsigned i = 0; i < 6; i++) {
@@ -691,12 +720,62 @@ static void test_geometry_init_places_wheels_in_fl_fr_ml_mr_rl_rr_order(void **s
                 g.rear_m == 0.805f);
 }
 
+/* The twists take their floats from memory: a NULL is LOCO_ERR_NULL and
+ * leaves *out alone; a NaN or an infinity is LOCO_ERR_NOT_FINITE, *out = 0. */
+static void test_twist_helpers_reject_null_and_non_finite_inputs(void **state)
+{
+    (void)state;
+    const float one = 1.0f;
+    const float bad[3] = { NAN, INFINITY, -INFINITY };
+    const loco_twist_t zero = { 0.0f, 0.0f, 0.0f };
+    loco_twist_t t = { 5.0f, 5.0f, 5.0f };
+    const loco_twist_t before = t;
+    assert_int_equal(loco_twist_about_icr(NULL, &one, &t), LOCO_ERR_NULL);
+    assert_int_equal(loco_twist_about_icr(&one, NULL, &t), LOCO_ERR_NULL);
+    assert_int_equal(loco_twist_about_icr(&one, &one, NULL), LOCO_ERR_NULL);
+    assert_int_equal(loco_twist_translation(NULL, &t), LOCO_ERR_NULL);
+    assert_int_equal(loco_twist_translation(&one, NULL), LOCO_ERR_NULL);
+    assert_memory_equal(&t, &before, sizeof t);
+    for (unsigned k = 0; k < 3; k++) {
+        t = before;
+        assert_int_equal(loco_twist_about_icr(&bad[k], &one, &t), LOCO_ERR_NOT_FINITE);
+        assert_memory_equal(&t, &zero, sizeof t);
+        t = before;
+        assert_int_equal(loco_twist_about_icr(&one, &bad[k], &t), LOCO_ERR_NOT_FINITE);
+        assert_memory_equal(&t, &zero, sizeof t);
+        t = before;
+        assert_int_equal(loco_twist_translation(&bad[k], &t), LOCO_ERR_NOT_FINITE);
+        assert_memory_equal(&t, &zero, sizeof t);
+    }
+}
+
+/* A NULL dimensions struct or scale pointer is LOCO_ERR_NULL, output untouched. */
+static void test_geometry_and_ik_solve_reject_null_float_pointers(void **state)
+{
+    (void)state;
+    loco_geometry_t g;
+    memset(&g, 0x5A, sizeof g);
+    const loco_geometry_t g_before = g;
+    assert_int_equal(loco_geometry_init(&g, NULL), LOCO_ERR_NULL);
+    assert_memory_equal(&g, &g_before, sizeof g);
+    const loco_rover_t rv = ivbb_rover();
+    const loco_twist_t shape = { 1.0f, 0.0f, 0.0f };
+    loco_ik_result_t out;
+    memset(&out, 0x11, sizeof out);
+    loco_ik_result_t before;
+    memcpy(&before, &out, sizeof out);
+    assert_int_equal(loco_ik_solve(&rv, &shape, NULL, &out), LOCO_ERR_NULL);
+    const float inf = INFINITY;
+    assert_int_equal(loco_ik_solve(&rv, &shape, &inf, &out), LOCO_ERR_NOT_FINITE);
+    assert_memory_equal(&out, &before, sizeof out);
+}
+
 static void test_twist_helpers_build_rotation_and_translation_shapes(void **state)
 {
     (void)state;
-    const loco_twist_t t = loco_twist_about_icr(2.0f, -3.0f);
+    const loco_twist_t t = twist_icr(2.0f, -3.0f);
     assert_true(t.vx_mps == -3.0f && t.vy_mps == -2.0f && t.yaw_rate_radps == 1.0f);
-    const loco_twist_t c = loco_twist_translation((float)(M_PI / 6.0));
+    const loco_twist_t c = twist_tr((float)(M_PI / 6.0));
     assert_near(c.vx_mps, cos(M_PI / 6.0), 1e-7);
     assert_near(c.vy_mps, 0.5, 1e-7);
     assert_true(c.yaw_rate_radps == 0.0f);
@@ -706,9 +785,9 @@ static void test_ik_solve_clamps_wheel_rate_uniformly(void **state)
 {
     (void)state;
     const loco_rover_t rv = ivbb_rover();
-    const loco_twist_t shape = loco_twist_about_icr(0.0f, 2.0f);
+    const loco_twist_t shape = twist_icr(0.0f, 2.0f);
     loco_ik_result_t r;
-    assert_int_equal(loco_ik_solve(&rv, &shape, 1.0f, &r), LOCO_OK); /* 1 rad/s about 2 m: far too fast */
+    assert_int_equal(ik_solve_at(&rv, &shape, 1.0f, &r), LOCO_OK); /* 1 rad/s about 2 m: far too fast */
     assert_true(r.warnings == LOCO_WARN_WHEEL_RATE);
     double max_rate = 0.0;
     for (unsigned i = 0; i < 6; i++) {
@@ -727,19 +806,19 @@ static void test_geometry_init_rejects_null_nan_and_non_positive_dimensions(void
     loco_geometry_t g;
     memset(&g, 0x5A, sizeof g);
     const loco_geometry_t before = g;
-    assert_int_equal(loco_geometry_init(NULL, 1.0f, 1.0f, 1.0f, 1.0f), LOCO_ERR_NULL);
+    assert_int_equal(geom_init(NULL, 1.0f, 1.0f, 1.0f, 1.0f), LOCO_ERR_NULL);
     const float good[4] = { 1.2f, 0.7f, 0.7f, 0.125f };
     for (unsigned k = 0; k < 4; k++) {
         float v[4];
         memcpy(v, good, sizeof v);
         v[k] = NAN;
-        assert_int_equal(loco_geometry_init(&g, v[0], v[1], v[2], v[3]), LOCO_ERR_NOT_FINITE);
+        assert_int_equal(geom_init(&g, v[0], v[1], v[2], v[3]), LOCO_ERR_NOT_FINITE);
         v[k] = INFINITY;
-        assert_int_equal(loco_geometry_init(&g, v[0], v[1], v[2], v[3]), LOCO_ERR_NOT_FINITE);
+        assert_int_equal(geom_init(&g, v[0], v[1], v[2], v[3]), LOCO_ERR_NOT_FINITE);
         v[k] = 0.0f;
-        assert_int_equal(loco_geometry_init(&g, v[0], v[1], v[2], v[3]), LOCO_ERR_BAD_GEOMETRY);
+        assert_int_equal(geom_init(&g, v[0], v[1], v[2], v[3]), LOCO_ERR_BAD_GEOMETRY);
         v[k] = -1.0f;
-        assert_int_equal(loco_geometry_init(&g, v[0], v[1], v[2], v[3]), LOCO_ERR_BAD_GEOMETRY);
+        assert_int_equal(geom_init(&g, v[0], v[1], v[2], v[3]), LOCO_ERR_BAD_GEOMETRY);
     }
     assert_memory_equal(&g, &before, sizeof g);
 }
@@ -903,16 +982,16 @@ static void test_ik_solve_rejects_bad_input(void **state)
     memset(&out, 0x11, sizeof out);
     loco_ik_result_t before;
     memcpy(&before, &out, sizeof out);
-    assert_int_equal(loco_ik_solve(&rv, NULL, 1.0f, &out), LOCO_ERR_NULL);
-    assert_int_equal(loco_ik_solve(&rv, &shape, 1.0f, NULL), LOCO_ERR_NULL);
-    assert_int_equal(loco_ik_solve(NULL, &shape, 1.0f, &out), LOCO_ERR_NULL);
-    assert_int_equal(loco_ik_solve(&rv, &shape, NAN, &out), LOCO_ERR_NOT_FINITE);
+    assert_int_equal(ik_solve_at(&rv, NULL, 1.0f, &out), LOCO_ERR_NULL);
+    assert_int_equal(ik_solve_at(&rv, &shape, 1.0f, NULL), LOCO_ERR_NULL);
+    assert_int_equal(ik_solve_at(NULL, &shape, 1.0f, &out), LOCO_ERR_NULL);
+    assert_int_equal(ik_solve_at(&rv, &shape, NAN, &out), LOCO_ERR_NOT_FINITE);
     shape.yaw_rate_radps = INFINITY;
-    assert_int_equal(loco_ik_solve(&rv, &shape, 1.0f, &out), LOCO_ERR_NOT_FINITE);
+    assert_int_equal(ik_solve_at(&rv, &shape, 1.0f, &out), LOCO_ERR_NOT_FINITE);
     loco_rover_t stiff = rv;
     stiff.limits.max_steer_rad = 0.5f;
-    shape = loco_twist_translation(0.6f);
-    assert_int_equal(loco_ik_solve(&stiff, &shape, 0.01f, &out), LOCO_ERR_STEER_LIMIT);
+    shape = twist_tr(0.6f);
+    assert_int_equal(ik_solve_at(&stiff, &shape, 0.01f, &out), LOCO_ERR_STEER_LIMIT);
     assert_memory_equal(&out, &before, sizeof out);
 }
 
@@ -923,15 +1002,15 @@ static void test_rover_outside_its_physical_ranges_is_rejected(void **state)
 {
     (void)state;
     loco_geometry_t g;
-    assert_int_equal(loco_geometry_init(&g, 200.0f, 0.7f, 0.7f, 0.125f), LOCO_ERR_BAD_GEOMETRY);
-    assert_int_equal(loco_geometry_init(&g, 1.2f, 0.7f, 0.7f, 20.0f), LOCO_ERR_BAD_GEOMETRY);
-    assert_int_equal(loco_geometry_init(&g, 1.2f, 1.0e-4f, 0.7f, 0.125f), LOCO_ERR_BAD_GEOMETRY);
-    assert_int_equal(loco_geometry_init(&g, 3.0e38f, 0.7f, 0.7f, 0.125f), LOCO_ERR_BAD_GEOMETRY);
-    assert_int_equal(loco_geometry_init(&g, LOCO_MAX_LENGTH_M, LOCO_MIN_LENGTH_M, LOCO_MAX_LENGTH_M,
-                                        LOCO_MAX_WHEEL_RADIUS_M),
-                     LOCO_OK);
+    assert_int_equal(geom_init(&g, 200.0f, 0.7f, 0.7f, 0.125f), LOCO_ERR_BAD_GEOMETRY);
+    assert_int_equal(geom_init(&g, 1.2f, 0.7f, 0.7f, 20.0f), LOCO_ERR_BAD_GEOMETRY);
+    assert_int_equal(geom_init(&g, 1.2f, 1.0e-4f, 0.7f, 0.125f), LOCO_ERR_BAD_GEOMETRY);
+    assert_int_equal(geom_init(&g, 3.0e38f, 0.7f, 0.7f, 0.125f), LOCO_ERR_BAD_GEOMETRY);
+    assert_int_equal(
+        geom_init(&g, LOCO_MAX_LENGTH_M, LOCO_MIN_LENGTH_M, LOCO_MAX_LENGTH_M, LOCO_MAX_WHEEL_RADIUS_M),
+        LOCO_OK);
     /* a NaN is reported before a range error */
-    assert_int_equal(loco_geometry_init(&g, 200.0f, NAN, 0.7f, 0.125f), LOCO_ERR_NOT_FINITE);
+    assert_int_equal(geom_init(&g, 200.0f, NAN, 0.7f, 0.125f), LOCO_ERR_NOT_FINITE);
 
     loco_rover_t rv = ivbb_rover();
     rv.geometry.x_m[2] = 150.0f;
@@ -977,16 +1056,16 @@ static void test_ik_solve_rejects_shape_or_scale_out_of_range(void **state)
     const loco_rover_t rv = ivbb_rover();
     loco_twist_t shape = { 1.0f, 0.0f, 0.0f };
     loco_ik_result_t out;
-    assert_int_equal(loco_ik_solve(&rv, &shape, 2.0f * LOCO_MAX_SCALE, &out), LOCO_ERR_BAD_PARAM);
-    assert_int_equal(loco_ik_solve(&rv, &shape, -3.0e38f, &out), LOCO_ERR_BAD_PARAM);
-    assert_int_equal(loco_ik_solve(&rv, &shape, LOCO_MAX_SCALE, &out), LOCO_OK);
+    assert_int_equal(ik_solve_at(&rv, &shape, 2.0f * LOCO_MAX_SCALE, &out), LOCO_ERR_BAD_PARAM);
+    assert_int_equal(ik_solve_at(&rv, &shape, -3.0e38f, &out), LOCO_ERR_BAD_PARAM);
+    assert_int_equal(ik_solve_at(&rv, &shape, LOCO_MAX_SCALE, &out), LOCO_OK);
     shape.yaw_rate_radps = 2.0f * LOCO_MAX_SHAPE;
-    assert_int_equal(loco_ik_solve(&rv, &shape, 0.01f, &out), LOCO_ERR_BAD_PARAM);
+    assert_int_equal(ik_solve_at(&rv, &shape, 0.01f, &out), LOCO_ERR_BAD_PARAM);
     shape.yaw_rate_radps = 0.0f;
     shape.vy_mps = -3.0e38f;
-    assert_int_equal(loco_ik_solve(&rv, &shape, 0.01f, &out), LOCO_ERR_BAD_PARAM);
+    assert_int_equal(ik_solve_at(&rv, &shape, 0.01f, &out), LOCO_ERR_BAD_PARAM);
     shape.vy_mps = NAN; /* not finite wins over out of range */
-    assert_int_equal(loco_ik_solve(&rv, &shape, 1.0e9f, &out), LOCO_ERR_NOT_FINITE);
+    assert_int_equal(ik_solve_at(&rv, &shape, 1.0e9f, &out), LOCO_ERR_NOT_FINITE);
 }
 
 static void test_manoeuvre_end_beyond_its_range_is_rejected(void **state)
@@ -1130,6 +1209,8 @@ int main(void)
         cmocka_unit_test(test_wheel_on_the_icr_only_pivots),
         cmocka_unit_test(test_geometry_init_places_wheels_in_fl_fr_ml_mr_rl_rr_order),
         cmocka_unit_test(test_twist_helpers_build_rotation_and_translation_shapes),
+        cmocka_unit_test(test_twist_helpers_reject_null_and_non_finite_inputs),
+        cmocka_unit_test(test_geometry_and_ik_solve_reject_null_float_pointers),
         cmocka_unit_test(test_ik_solve_clamps_wheel_rate_uniformly),
         cmocka_unit_test(test_geometry_init_rejects_null_nan_and_non_positive_dimensions),
         cmocka_unit_test(test_rover_validate_rejects_each_bad_field),

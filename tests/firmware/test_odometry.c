@@ -16,6 +16,13 @@
 #include "loco_float.h"
 #include "odometry.h"
 
+/* loco_geometry_init on four values (its dimensions go through a struct). */
+static loco_status_t geom_init(loco_geometry_t *g, float track, float front, float rear, float radius)
+{
+    const loco_geometry_dims_t d = { track, front, rear, radius };
+    return loco_geometry_init(g, &d);
+}
+
 #define DEG          (M_PI / 180.0)
 #define RANDOM_CASES 1000
 
@@ -44,10 +51,10 @@ static loco_rover_t make_rover(int exomars)
     loco_rover_t r;
     memset(&r, 0, sizeof r);
     if (exomars) {
-        assert_int_equal(loco_geometry_init(&r.geometry, 1.44f, 0.65f, 0.805f, 0.1425f), LOCO_OK);
+        assert_int_equal(geom_init(&r.geometry, 1.44f, 0.65f, 0.805f, 0.1425f), LOCO_OK);
         r.speed_ref = LOCO_SPEED_AT_CM;
     } else {
-        assert_int_equal(loco_geometry_init(&r.geometry, 1.20f, 0.70f, 0.70f, 0.125f), LOCO_OK);
+        assert_int_equal(geom_init(&r.geometry, 1.20f, 0.70f, 0.70f, 0.125f), LOCO_OK);
         r.speed_ref = LOCO_SPEED_AT_VIRTUAL_WHEEL;
     }
     r.limits.max_heading_rad = (float)(35.0 * DEG);

@@ -9,6 +9,13 @@
 
 #include "planner.h"
 
+/* planner_rest_to_rest on four values (its arguments go through a struct). */
+static bool rtr_of(float h, float rate, float accel, float lambda, planner_rtr_t *out)
+{
+    const planner_rtr_args_t a = { h, rate, accel, lambda };
+    return planner_rest_to_rest(&a, out);
+}
+
 #define DT 1.0e-3f
 /* Float tolerances: the limits are enforced by construction, these only
  * absorb the rounding of the comparisons themselves. */
@@ -63,7 +70,7 @@ static void test_planner_closed_form_reproduces_reference_example(void **s)
 {
     (void)s;
     planner_rtr_t r;
-    assert_true(planner_rest_to_rest((float)(M_PI / 3.0), 0.4f, 0.0f, 1.0f / 3.0f, &r));
+    assert_true(rtr_of((float)(M_PI / 3.0), 0.4f, 0.0f, 1.0f / 3.0f, &r));
     /* docs/reference.md §4: T = 3.927 s, accel 0.3056 rad/s^2. */
     assert_float_equal(r.duration_s, 3.927f, 0.0005f);
     assert_float_equal(r.accel_radps2, 0.3056f, 0.00005f);
@@ -81,7 +88,7 @@ static void test_planner_closed_form_takes_the_more_limiting_constraint(void **s
         float a = rnd_uniform(0.05f, 2.0f);
         float lam = rnd_uniform(0.05f, 0.5f);
         planner_rtr_t r;
-        assert_true(planner_rest_to_rest(h, v, a, lam, &r));
+        assert_true(rtr_of(h, v, a, lam, &r));
         float t_v = fabsf(h) / (1.0f - lam) / v;
         float t_a = sqrtf(fabsf(h) / (lam * (1.0f - lam)) / a);
         assert_float_equal(r.duration_s, fmaxf(t_v, t_a), 1e-5f * fmaxf(t_v, t_a));
@@ -93,17 +100,42 @@ static void test_planner_closed_form_takes_the_more_limiting_constraint(void **s
     }
 }
 
+/* The arguments come through a struct: NULL args is false with *out zeroed,
+ * NULL out is false; every non-finite pattern in any member is refused. */
+static void test_planner_closed_form_rejects_null_and_non_finite_through_the_struct(void **state)
+{
+    (void)state;
+    planner_rtr_t r = { 1.0f, 1.0f, 1.0f, 1.0f };
+    assert_false(planner_rest_to_rest(NULL, &r));
+    assert_true(r.duration_s == 0.0f && r.accel_radps2 == 0.0f && r.peak_rate_radps == 0.0f &&
+                r.accel_time_s == 0.0f);
+    const planner_rtr_args_t good = { 1.0f, 0.4f, 0.3f, 0.3f };
+    assert_false(planner_rest_to_rest(&good, NULL));
+    assert_true(planner_rest_to_rest(&good, &r));
+    const float bad[3] = { NAN, INFINITY, -INFINITY };
+    for (unsigned m = 0; m < 4; m++) {
+        for (unsigned k = 0; k < 3; k++) {
+            planner_rtr_args_t a = good;
+            float *f[4] = { &a.h_rad, &a.rate_max_radps, &a.accel_max_radps2, &a.lambda };
+            *f[m] = bad[k];
+            r.duration_s = 1.0f;
+            assert_false(planner_rest_to_rest(&a, &r));
+            assert_true(r.duration_s == 0.0f);
+        }
+    }
+}
+
 static void test_planner_closed_form_zero_length_and_bad_arguments(void **s)
 {
     (void)s;
     planner_rtr_t r;
-    assert_true(planner_rest_to_rest(0.0f, 0.4f, 0.3f, 0.3f, &r));
+    assert_true(rtr_of(0.0f, 0.4f, 0.3f, 0.3f, &r));
     assert_true(r.duration_s == 0.0f && r.accel_radps2 == 0.0f && r.peak_rate_radps == 0.0f);
-    assert_false(planner_rest_to_rest(1.0f, 0.4f, 0.0f, 0.0f, &r));
-    assert_false(planner_rest_to_rest(1.0f, 0.4f, 0.0f, 0.6f, &r));
-    assert_false(planner_rest_to_rest(1.0f, 0.0f, 0.0f, 0.3f, &r));
-    assert_false(planner_rest_to_rest(NAN, 0.4f, 0.0f, 0.3f, &r));
-    assert_false(planner_rest_to_rest(1.0f, INFINITY, 0.0f, 0.3f, &r));
+    assert_false(rtr_of(1.0f, 0.4f, 0.0f, 0.0f, &r));
+    assert_false(rtr_of(1.0f, 0.4f, 0.0f, 0.6f, &r));
+    assert_false(rtr_of(1.0f, 0.0f, 0.0f, 0.3f, &r));
+    assert_false(rtr_of(NAN, 0.4f, 0.0f, 0.3f, &r));
+    assert_false(rtr_of(1.0f, INFINITY, 0.0f, 0.3f, &r));
     assert_true(r.duration_s == 0.0f);
 }
 
@@ -114,20 +146,20 @@ static void test_planner_closed_form_tiny_move_is_no_move_and_huge_arguments_are
 {
     (void)s;
     planner_rtr_t r;
-    assert_true(planner_rest_to_rest(1.0e-40f, 0.4f, 0.0f, 0.3f, &r));
+    assert_true(rtr_of(1.0e-40f, 0.4f, 0.0f, 0.3f, &r));
     assert_true(r.duration_s == 0.0f && r.accel_radps2 == 0.0f && r.peak_rate_radps == 0.0f);
-    assert_true(planner_rest_to_rest(-1.0e-7f, 0.4f, 0.3f, 0.3f, &r));
+    assert_true(rtr_of(-1.0e-7f, 0.4f, 0.3f, 0.3f, &r));
     assert_true(r.duration_s == 0.0f && r.accel_radps2 == 0.0f);
-    assert_true(planner_rest_to_rest(2.0e-6f, 1.0e4f, 0.0f, 0.5f, &r));
+    assert_true(rtr_of(2.0e-6f, 1.0e4f, 0.0f, 0.5f, &r));
     assert_true(isfinite(r.accel_radps2) && r.accel_radps2 > 0.0f);
-    assert_false(planner_rest_to_rest(1.0e30f, 0.4f, 0.0f, 0.3f, &r));
-    assert_false(planner_rest_to_rest(1.0f, 1.0e-30f, 0.0f, 0.3f, &r));
-    assert_false(planner_rest_to_rest(1.0f, 1.0e30f, 0.0f, 0.3f, &r));
-    assert_false(planner_rest_to_rest(1.0f, 0.4f, 1.0e-30f, 0.3f, &r));
-    assert_false(planner_rest_to_rest(1.0f, 0.4f, 1.0e30f, 0.3f, &r));
-    assert_false(planner_rest_to_rest(1.0f, 0.4f, -INFINITY, 0.3f, &r));
-    assert_false(planner_rest_to_rest(1.0f, 0.4f, 0.0f, 1.0e-30f, &r));
-    assert_false(planner_rest_to_rest(1.0f, 0.4f, 0.0f, NAN, &r));
+    assert_false(rtr_of(1.0e30f, 0.4f, 0.0f, 0.3f, &r));
+    assert_false(rtr_of(1.0f, 1.0e-30f, 0.0f, 0.3f, &r));
+    assert_false(rtr_of(1.0f, 1.0e30f, 0.0f, 0.3f, &r));
+    assert_false(rtr_of(1.0f, 0.4f, 1.0e-30f, 0.3f, &r));
+    assert_false(rtr_of(1.0f, 0.4f, 1.0e30f, 0.3f, &r));
+    assert_false(rtr_of(1.0f, 0.4f, -INFINITY, 0.3f, &r));
+    assert_false(rtr_of(1.0f, 0.4f, 0.0f, 1.0e-30f, &r));
+    assert_false(rtr_of(1.0f, 0.4f, 0.0f, NAN, &r));
     assert_true(r.duration_s == 0.0f);
 }
 
@@ -136,7 +168,7 @@ static void test_planner_online_reproduces_closed_form_duration_within_half_perc
     (void)s;
     planner_rtr_t r;
     const float h = (float)(M_PI / 3.0);
-    assert_true(planner_rest_to_rest(h, 0.4f, 0.0f, 1.0f / 3.0f, &r));
+    assert_true(rtr_of(h, 0.4f, 0.0f, 1.0f / 3.0f, &r));
     planner_t pl;
     assert_true(planner_init(&pl, DT, 0.4f, r.accel_radps2));
     assert_true(planner_set_position_target(&pl, h, 0.0f, 0.4f, r.accel_radps2));
@@ -591,6 +623,7 @@ int main(void)
         cmocka_unit_test(test_planner_closed_form_reproduces_reference_example),
         cmocka_unit_test(test_planner_closed_form_takes_the_more_limiting_constraint),
         cmocka_unit_test(test_planner_closed_form_zero_length_and_bad_arguments),
+        cmocka_unit_test(test_planner_closed_form_rejects_null_and_non_finite_through_the_struct),
         cmocka_unit_test(test_planner_closed_form_tiny_move_is_no_move_and_huge_arguments_are_refused),
         cmocka_unit_test(test_planner_online_reproduces_closed_form_duration_within_half_percent),
         cmocka_unit_test(test_planner_never_exceeds_limits_and_ends_on_target_on_random_moves),

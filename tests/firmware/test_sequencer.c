@@ -20,6 +20,20 @@
 
 #include "sequencer.h"
 
+/* loco_geometry_init on four values (its dimensions go through a struct). */
+static loco_status_t geom_init(loco_geometry_t *g, float track, float front, float rear, float radius)
+{
+    const loco_geometry_dims_t d = { track, front, rear, radius };
+    return loco_geometry_init(g, &d);
+}
+
+/* loco_seq_step with the time step as a value (the library takes its address). */
+static loco_status_t seq_step_dt(loco_seq_t *seq, float dt_s, const loco_request_t *req,
+                                 const loco_wheels_t *tm, loco_seq_output_t *out)
+{
+    return loco_seq_step(seq, &dt_s, req, tm, out);
+}
+
 #define DEG  (M_PI / 180.0)
 #define DT_S 0.02f /* 50 Hz OBC */
 
@@ -47,7 +61,7 @@ static loco_rover_t ivbb_rover(void)
 {
     loco_rover_t r;
     memset(&r, 0, sizeof r);
-    assert_int_equal(loco_geometry_init(&r.geometry, 1.20f, 0.70f, 0.70f, 0.125f), LOCO_OK);
+    assert_int_equal(geom_init(&r.geometry, 1.20f, 0.70f, 0.70f, 0.125f), LOCO_OK);
     r.limits.max_heading_rad = (float)(35.0 * DEG);
     r.limits.max_speed_mps = 0.10f;
     r.limits.max_crab_angle_rad = (float)(60.0 * DEG);
@@ -141,7 +155,7 @@ static void rig_step(rig_t *r)
 {
     const loco_wheels_t meas_used = r->meas;
     r->prev = r->out;
-    assert_int_equal(loco_seq_step(&r->seq, DT_S, &r->req, &meas_used, &r->out), LOCO_OK);
+    assert_int_equal(seq_step_dt(&r->seq, DT_S, &r->req, &meas_used, &r->out), LOCO_OK);
     const loco_seq_output_t *o = &r->out;
     const loco_seq_output_t *p = &r->prev;
     const double tol = r->cfg.steer_tolerance_rad;
@@ -686,7 +700,7 @@ static void test_request_ids_decide_what_is_new(void **state)
     assert_int_equal(r.out.state, LOCO_SEQ_MOVE);
     /* NULL request: keep going */
     loco_seq_output_t o;
-    assert_int_equal(loco_seq_step(&r.seq, DT_S, NULL, &r.meas, &o), LOCO_OK);
+    assert_int_equal(seq_step_dt(&r.seq, DT_S, NULL, &r.meas, &o), LOCO_OK);
     assert_int_equal(o.state, LOCO_SEQ_MOVE);
 }
 
@@ -731,14 +745,15 @@ static void test_step_rejects_null_and_bad_time_steps_without_changing_state(voi
     run_until(&r, LOCO_SEQ_MOVE, 1000);
     run_steps(&r, 50);
     loco_seq_output_t o;
-    assert_int_equal(loco_seq_step(NULL, DT_S, &r.req, &r.meas, &o), LOCO_ERR_NULL);
-    assert_int_equal(loco_seq_step(&r.seq, DT_S, &r.req, NULL, &o), LOCO_ERR_NULL);
-    assert_int_equal(loco_seq_step(&r.seq, DT_S, &r.req, &r.meas, NULL), LOCO_ERR_NULL);
+    assert_int_equal(seq_step_dt(NULL, DT_S, &r.req, &r.meas, &o), LOCO_ERR_NULL);
+    assert_int_equal(loco_seq_step(&r.seq, NULL, &r.req, &r.meas, &o), LOCO_ERR_NULL);
+    assert_int_equal(seq_step_dt(&r.seq, DT_S, &r.req, NULL, &o), LOCO_ERR_NULL);
+    assert_int_equal(seq_step_dt(&r.seq, DT_S, &r.req, &r.meas, NULL), LOCO_ERR_NULL);
     const loco_seq_t before = r.seq;
     const float bad_dt[5] = { NAN, INFINITY, 0.0f, -0.01f, 1.5f };
     send(&r, (loco_manoeuvre_t){ .kind = LOCO_MAN_STOP });
     for (unsigned k = 0; k < 5; k++) {
-        assert_int_equal(loco_seq_step(&r.seq, bad_dt[k], &r.req, &r.meas, &o), LOCO_ERR_BAD_DT);
+        assert_int_equal(seq_step_dt(&r.seq, bad_dt[k], &r.req, &r.meas, &o), LOCO_ERR_BAD_DT);
         assert_memory_equal(&r.seq, &before, sizeof before);
         assert_int_equal(o.state, LOCO_SEQ_MOVE);
         assert_memory_equal(&o.cmd, &before.cmd, sizeof o.cmd); /* previous targets held */
@@ -797,7 +812,7 @@ static void test_bad_telemetry_is_counted_and_never_judged(void **state)
         tm.steer_rad[2] = r.meas.steer_rad[2] + bad_values[b][0];
         tm.rate_radps[4] = bad_values[b][1];
         loco_seq_output_t o;
-        assert_int_equal(loco_seq_step(&r.seq, DT_S, &r.req, &tm, &o), LOCO_OK);
+        assert_int_equal(seq_step_dt(&r.seq, DT_S, &r.req, &tm, &o), LOCO_OK);
         assert_false(o.telemetry_ok);
         assert_int_equal(o.state, LOCO_SEQ_STEER);
         assert_int_equal(o.bad_telemetry_steps, b + 1);
@@ -812,15 +827,15 @@ static void test_bad_telemetry_is_counted_and_never_judged(void **state)
     tm.rate_radps[0] = INFINITY;
     loco_seq_output_t o;
     for (unsigned k = 1; k < r.cfg.bad_telemetry_limit; k++) {
-        assert_int_equal(loco_seq_step(&r.seq, DT_S, &r.req, &tm, &o), LOCO_OK);
+        assert_int_equal(seq_step_dt(&r.seq, DT_S, &r.req, &tm, &o), LOCO_OK);
         assert_int_equal(o.state, LOCO_SEQ_MOVE);
     }
-    assert_int_equal(loco_seq_step(&r.seq, DT_S, &r.req, &tm, &o), LOCO_OK);
+    assert_int_equal(seq_step_dt(&r.seq, DT_S, &r.req, &tm, &o), LOCO_OK);
     assert_int_equal(o.state, LOCO_SEQ_BRAKE);
     assert_int_equal(o.reason, LOCO_REASON_TELEMETRY_LOST);
     /* braking needs no telemetry; realignment waits for good telemetry */
     for (int k = 0; k < 1000; k++) {
-        assert_int_equal(loco_seq_step(&r.seq, DT_S, &r.req, &tm, &o), LOCO_OK);
+        assert_int_equal(seq_step_dt(&r.seq, DT_S, &r.req, &tm, &o), LOCO_OK);
     }
     assert_int_equal(o.state, LOCO_SEQ_REALIGN);
     assert_false(any_rate(&o.cmd));
@@ -849,7 +864,7 @@ static void test_corrupted_state_brakes_and_reports_an_internal_fault(void **sta
             send(&r, reqs[k]);
         }
         loco_seq_output_t o;
-        assert_int_equal(loco_seq_step(&r.seq, DT_S, &r.req, &r.meas, &o), LOCO_ERR_INTERNAL);
+        assert_int_equal(seq_step_dt(&r.seq, DT_S, &r.req, &r.meas, &o), LOCO_ERR_INTERNAL);
         assert_int_equal(o.state, LOCO_SEQ_BRAKE);
         assert_int_equal(o.reason, LOCO_REASON_INTERNAL_FAULT);
         assert_true(fabs(o.applied_scale) < fabs(r.out.applied_scale)); /* ramping down */
@@ -871,7 +886,7 @@ static void test_corrupted_active_manoeuvre_stops_the_wheels(void **state)
     /* a new request meets the corrupted kind in the compatibility check */
     send(&r, (loco_manoeuvre_t){ .kind = LOCO_MAN_CRAB, .speed_mps = 0.01f, .crab_angle_rad = 0.2f });
     loco_seq_output_t o;
-    assert_int_equal(loco_seq_step(&r.seq, DT_S, &r.req, &r.meas, &o), LOCO_OK);
+    assert_int_equal(seq_step_dt(&r.seq, DT_S, &r.req, &r.meas, &o), LOCO_OK);
     assert_int_equal(o.state, LOCO_SEQ_BRAKE);
     assert_int_equal(o.reason, LOCO_REASON_INCOMPATIBLE);
     assert_false(any_rate(&o.cmd)); /* the corrupted manoeuvre cannot be solved: rates 0 at once */
@@ -883,7 +898,7 @@ static void test_corrupted_active_manoeuvre_stops_the_wheels(void **state)
     run_until(&q, LOCO_SEQ_MOVE, 1000);
     run_steps(&q, 300);
     q.seq.active.kind = (loco_manoeuvre_kind_t)99;
-    assert_int_equal(loco_seq_step(&q.seq, DT_S, &q.req, &q.meas, &o), LOCO_OK);
+    assert_int_equal(seq_step_dt(&q.seq, DT_S, &q.req, &q.meas, &o), LOCO_OK);
     assert_false(any_rate(&o.cmd));
     assert_true(o.applied_scale == 0.0f);
 }
@@ -1137,10 +1152,10 @@ static void test_progress_saturates_at_its_bound(void **state)
     for (unsigned i = 0; i < LOCO_WHEEL_COUNT; i++) {
         fast.rate_radps[i] = 800.0f; /* 100 m/s measured: 100 m in this 1 s step */
     }
-    assert_int_equal(loco_seq_step(&r.seq, 1.0f, &r.req, &fast, &r.out), LOCO_OK);
+    assert_int_equal(seq_step_dt(&r.seq, 1.0f, &r.req, &fast, &r.out), LOCO_OK);
     assert_true(r.out.telemetry_ok);
     assert_true(r.out.progress == LOCO_SEQ_MAX_PROGRESS);
-    assert_int_equal(loco_seq_step(&r.seq, 1.0f, &r.req, &fast, &r.out), LOCO_OK);
+    assert_int_equal(seq_step_dt(&r.seq, 1.0f, &r.req, &fast, &r.out), LOCO_OK);
     assert_true(r.out.progress == LOCO_SEQ_MAX_PROGRESS);
 }
 

@@ -24,8 +24,6 @@
  */
 #include "__fc_builtin.h"
 
-#include <float.h>
-
 #include "ade.h"
 
 static ade_t ade;
@@ -97,7 +95,7 @@ static void port_calls(void)
 static void test_interface_calls(void)
 {
     planner_rtr_t rtr;
-    float f[4];
+    planner_rtr_args_t args;
     uint8_t bytes[E2E_FRAME_LEN];
     Frama_C_make_unknown((char *)bytes, sizeof bytes);
     (void)e2e_crc8_update(any_u8(), bytes, (uint32_t)Frama_C_interval(0, (int)E2E_FRAME_LEN));
@@ -105,13 +103,11 @@ static void test_interface_calls(void)
         const float integ = ctrl_integrator_a(&ade.axis[i].ctrl);
         /*@ assert integrator_finite: \is_finite(integ); */
     }
-    /* Every finite float: a NaN or an infinity passed by value is a float
-     * read, an alarm in the driver itself; the core never calls this function
-     * (only tests/firmware/test_planner.c does, with NaN and infinities). */
-    for (uint32_t i = 0U; i < 4U; i++) {
-        f[i] = Frama_C_float_interval(-FLT_MAX, FLT_MAX);
-    }
-    if (planner_rest_to_rest(f[0], f[1], f[2], f[3], &rtr)) {
+    /* Any bit pattern of every argument, NaN and infinities included: they
+     * come through memory, judged on their bits before they are read (the
+     * core never calls this function; tests/firmware/test_planner.c does). */
+    Frama_C_make_unknown((char *)&args, sizeof args);
+    if (planner_rest_to_rest(&args, &rtr)) {
         /*@ assert rtr_finite: \is_finite(rtr.duration_s) && \is_finite(rtr.accel_radps2) &&
                    \is_finite(rtr.peak_rate_radps) && \is_finite(rtr.accel_time_s); */
     }

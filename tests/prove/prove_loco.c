@@ -8,18 +8,11 @@
  * tuning, manoeuvre, shape, telemetry, hold angles) any bit pattern, NaN and
  * both infinities included, every enum and mask any integer of its storage,
  * drawn afresh for each call.
- *
- * The one exception, a float passed BY VALUE (the dimensions of
- * loco_geometry_init, the ICR and angle of the twists, the scale of
- * loco_ik_solve, the time step of loco_seq_step), is any FINITE float here:
- * under -warn-special-float non-finite the read of a non-finite value is
- * itself an alarm, and C cannot pass a float without reading it, so the
- * driver could not hand one over without an alarm in the driver. The library
- * takes such a parameter through the same bit test as a float in memory
- * (loco_take_float on its address, loco_float.h), which this analysis covers
- * on every bit pattern through the memory inputs; NaN and infinities by value
- * are fed by the unit tests (firmware/DEVIATIONS.md "Absence of runtime
- * errors").
+ * The library takes no float by value: the dimensions of loco_geometry_init,
+ * the ICR and angle of the twists, the scale of loco_ik_solve and the time
+ * step of loco_seq_step come through pointers too, so no input is narrowed:
+ * each is any bit pattern here, judged by the library on its bits
+ * (loco_float.h) before it is read.
  *   - the stateless functions (geometry, rover validation, the twists, both
  *     IK entry points, odometry) on any arguments, each call after the last;
  *   - the sequencer: loco_seq_init on any rover and any tuning; when it
@@ -35,8 +28,6 @@
  * objects); the NULL checks of the library are exercised by its unit tests.
  */
 #include "__fc_builtin.h"
-
-#include <float.h>
 
 #include "ik.h"
 #include "odometry.h"
@@ -57,12 +48,6 @@ static loco_vo_sample_t vo;
 static void any(void *p, size_t n)
 {
     Frama_C_make_unknown((char *)p, n);
-}
-
-/* A float passed by value: any finite float (see the header). */
-static float any_finite_float(void)
-{
-    return Frama_C_float_interval(-FLT_MAX, FLT_MAX);
 }
 
 /* Every float of a result the library accepted must be finite (issue 19: no
@@ -101,7 +86,9 @@ static void check_ik(loco_status_t st, const loco_ik_result_t *res)
 static void stateless_calls(void)
 {
     loco_geometry_t geom;
+    loco_geometry_dims_t dims;
     loco_twist_t shape;
+    float f[4];
     loco_manoeuvre_t cmd;
     float hold[LOCO_WHEEL_COUNT];
     /* Zeroed: on an error the library leaves its output untouched, and Eva
@@ -114,14 +101,19 @@ static void stateless_calls(void)
     uint8_t mask;
     loco_status_t st;
 
-    (void)loco_geometry_init(&geom, any_finite_float(), any_finite_float(), any_finite_float(),
-                             any_finite_float());
+    any(&dims, sizeof dims);
+    (void)loco_geometry_init(&geom, &dims);
     any_rover();
     (void)loco_rover_validate(&rover);
-    shape = loco_twist_about_icr(any_finite_float(), any_finite_float());
-    shape = loco_twist_translation(any_finite_float());
+    any(&f, sizeof f);
+    if (loco_twist_about_icr(&f[0], &f[1], &shape) == LOCO_OK) {
+        check_twist(&shape);
+    }
+    if (loco_twist_translation(&f[2], &shape) == LOCO_OK) {
+        check_twist(&shape);
+    }
     any(&shape, sizeof shape);
-    st = loco_ik_solve(&rover, &shape, any_finite_float(), &res);
+    st = loco_ik_solve(&rover, &shape, &f[3], &res);
     check_ik(st, &res);
     any(&cmd, sizeof cmd);
     any(hold, sizeof hold);
@@ -142,6 +134,7 @@ static void sequencer_calls(void)
 {
     loco_seq_state_t s;
     loco_seq_reason_t r;
+    float dt;
     any_rover();
     any(&cfg, sizeof cfg);
     cfg.slip.enabled = (Frama_C_nondet(0, 1) != 0); /* a _Bool holds 0 or 1 (as any_rover) */
@@ -150,7 +143,8 @@ static void sequencer_calls(void)
         while (Frama_C_nondet(0, 1) != 0) {
             any(&req, sizeof req);
             any(&tm, sizeof tm);
-            (void)loco_seq_step(&seq, any_finite_float(), &req, &tm, &seq_out);
+            any(&dt, sizeof dt);
+            (void)loco_seq_step(&seq, &dt, &req, &tm, &seq_out);
             /* The wheel commands are output on every step, accepted or not. */
             check_wheels(&seq_out.cmd);
             check_twist(&seq_out.measured_twist);
