@@ -35,23 +35,23 @@ static void expect_refused(const pil_options_t *opt, const char *want)
 static void test_a_missing_qemu_is_refused(void **state)
 {
     (void)state;
-    const pil_options_t o = { "/nonexistent/qemu-system-arm", "/dev/null", 100u, 0u };
+    const pil_options_t o = { "/nonexistent/qemu-system-arm", "/dev/null", 100u, 0u, false };
     expect_refused(&o, "/nonexistent/qemu-system-arm not found");
-    const pil_options_t on_path = { "no-such-qemu-on-path", "/dev/null", 100u, 0u };
+    const pil_options_t on_path = { "no-such-qemu-on-path", "/dev/null", 100u, 0u, false };
     expect_refused(&on_path, "no-such-qemu-on-path not found");
 }
 
 static void test_a_missing_image_is_refused(void **state)
 {
     (void)state;
-    const pil_options_t o = { "/bin/true", "/nonexistent/ade_pil.elf", 100u, 0u };
+    const pil_options_t o = { "/bin/true", "/nonexistent/ade_pil.elf", 100u, 0u, false };
     expect_refused(&o, "PIL image /nonexistent/ade_pil.elf missing");
 }
 
 static void test_a_board_that_exits_at_once_is_refused(void **state)
 {
     (void)state;
-    const pil_options_t o = { "/bin/false", "/dev/null", 100u, 0u };
+    const pil_options_t o = { "/bin/false", "/dev/null", 100u, 0u, false };
     expect_refused(&o, "QEMU exited (status 1)");
 }
 
