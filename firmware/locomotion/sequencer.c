@@ -500,7 +500,7 @@ static void check_traction(loco_seq_t *seq, step_ctx_t *ctx, const loco_twist_t 
         loco_slip_reset(&seq->slip);
     } else {
         if (ctx->tm_ok) {
-            (void)loco_slip_odometry(&seq->slip, meas, dt_s);
+            (void)loco_slip_odometry(&seq->slip, meas, &dt_s);
         }
         bool fired = false;
         if (sample && (loco_slip_vo(&seq->slip, &seq->vo_pending, is_point_turn(seq->active.kind), &fired) !=

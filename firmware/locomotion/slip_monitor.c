@@ -89,16 +89,16 @@ void loco_slip_reset(loco_slip_monitor_t *m)
     }
 }
 
-loco_status_t loco_slip_odometry(loco_slip_monitor_t *m, const loco_twist_t *twist, float dt_s)
+loco_status_t loco_slip_odometry(loco_slip_monitor_t *m, const loco_twist_t *twist, const float *dt_s)
 {
     loco_status_t st = LOCO_OK;
     float dt = 0.0f;
     float vx = 0.0f;
     float vy = 0.0f;
     float w = 0.0f;
-    if ((m == NULL) || (twist == NULL)) {
+    if ((m == NULL) || (twist == NULL) || (dt_s == NULL)) {
         st = LOCO_ERR_NULL;
-    } else if (!take(&dt_s, 1.0e-6f, 1.0f, &dt)) {
+    } else if (!take(dt_s, 1.0e-6f, 1.0f, &dt)) {
         st = LOCO_ERR_BAD_DT;
     } else {
         bool ok = take(&twist->vx_mps, -LOCO_SLIP_MAX_SPEED_MPS, LOCO_SLIP_MAX_SPEED_MPS, &vx);

@@ -124,11 +124,13 @@ loco_status_t loco_slip_init(loco_slip_monitor_t *m, const loco_slip_config_t *c
 void loco_slip_reset(loco_slip_monitor_t *m);
 
 /**
- * Integrates one step of wheel odometry (body twist, dt_s in (0, 1]).
- * @return LOCO_OK; LOCO_ERR_NULL; LOCO_ERR_BAD_DT; LOCO_ERR_BAD_TELEMETRY
- *         (twist not finite or beyond the plausibility limits; nothing changes)
+ * Integrates one step of wheel odometry (body twist, *dt_s in (0, 1], taken
+ * from memory like every float input: any bit pattern is judged, loco_float.h).
+ * @return LOCO_OK; LOCO_ERR_NULL (m, twist or dt_s); LOCO_ERR_BAD_DT;
+ *         LOCO_ERR_BAD_TELEMETRY (twist not finite or beyond the plausibility
+ *         limits; nothing changes)
  */
-loco_status_t loco_slip_odometry(loco_slip_monitor_t *m, const loco_twist_t *twist, float dt_s);
+loco_status_t loco_slip_odometry(loco_slip_monitor_t *m, const loco_twist_t *twist, const float *dt_s);
 
 /**
  * Stores a VO sample and updates the estimate and the trigger.

@@ -19,6 +19,12 @@
 
 #include "slip_monitor.h"
 
+/* loco_slip_odometry with the time step as a value (the library takes its address). */
+static loco_status_t slip_odo(loco_slip_monitor_t *m, const loco_twist_t *tw, float dt_s)
+{
+    return loco_slip_odometry(m, tw, &dt_s);
+}
+
 #define DT_S  0.05f /* OBC period */
 #define VO_HZ 1.0
 
@@ -75,7 +81,7 @@ static double run_drive(loco_slip_monitor_t *m, drive_t *d, double duration_s)
     for (int k = 0; k * (double)DT_S < duration_s; k++) {
         const double t = k * (double)DT_S;
         const loco_twist_t tw = { d->vx_mps, 0.0f, d->yaw_radps };
-        assert_int_equal(loco_slip_odometry(m, &tw, DT_S), LOCO_OK);
+        assert_int_equal(slip_odo(m, &tw, DT_S), LOCO_OK);
         const double f = 1.0 - (double)d->slip;
         x += f * d->vx_mps * cos(yaw) * DT_S;
         y += f * d->vx_mps * sin(yaw) * DT_S;
@@ -229,15 +235,16 @@ static void test_bad_odometry_is_refused_and_changes_nothing(void **state)
     const loco_twist_t fast = { 0.0f, 11.0f, 0.0f };
     const loco_twist_t spin = { 0.0f, 0.0f, -4.0f };
     const loco_twist_t inf_tw = { 0.0f, 0.0f, INFINITY };
-    assert_int_equal(loco_slip_odometry(&m, &inf_tw, DT_S), LOCO_ERR_BAD_TELEMETRY);
-    assert_int_equal(loco_slip_odometry(&m, &ok, NAN), LOCO_ERR_BAD_DT);
-    assert_int_equal(loco_slip_odometry(&m, &nan_tw, DT_S), LOCO_ERR_BAD_TELEMETRY);
-    assert_int_equal(loco_slip_odometry(&m, &fast, DT_S), LOCO_ERR_BAD_TELEMETRY);
-    assert_int_equal(loco_slip_odometry(&m, &spin, DT_S), LOCO_ERR_BAD_TELEMETRY);
-    assert_int_equal(loco_slip_odometry(&m, &ok, 0.0f), LOCO_ERR_BAD_DT);
-    assert_int_equal(loco_slip_odometry(&m, &ok, 1.5f), LOCO_ERR_BAD_DT);
-    assert_int_equal(loco_slip_odometry(&m, NULL, DT_S), LOCO_ERR_NULL);
-    assert_int_equal(loco_slip_odometry(NULL, &ok, DT_S), LOCO_ERR_NULL);
+    assert_int_equal(slip_odo(&m, &inf_tw, DT_S), LOCO_ERR_BAD_TELEMETRY);
+    assert_int_equal(slip_odo(&m, &ok, NAN), LOCO_ERR_BAD_DT);
+    assert_int_equal(loco_slip_odometry(&m, &ok, NULL), LOCO_ERR_NULL);
+    assert_int_equal(slip_odo(&m, &nan_tw, DT_S), LOCO_ERR_BAD_TELEMETRY);
+    assert_int_equal(slip_odo(&m, &fast, DT_S), LOCO_ERR_BAD_TELEMETRY);
+    assert_int_equal(slip_odo(&m, &spin, DT_S), LOCO_ERR_BAD_TELEMETRY);
+    assert_int_equal(slip_odo(&m, &ok, 0.0f), LOCO_ERR_BAD_DT);
+    assert_int_equal(slip_odo(&m, &ok, 1.5f), LOCO_ERR_BAD_DT);
+    assert_int_equal(slip_odo(&m, NULL, DT_S), LOCO_ERR_NULL);
+    assert_int_equal(slip_odo(NULL, &ok, DT_S), LOCO_ERR_NULL);
     assert_true(m.odo_x_m == 0.0f && m.odo_y_m == 0.0f && m.odo_yaw_rad == 0.0f);
     loco_slip_reset(NULL); /* no effect, no crash */
 }
@@ -251,7 +258,7 @@ static void test_far_odometry_is_rebased(void **state)
     m.odo_x_m = LOCO_SLIP_MAX_POS_M - 0.01f;
     m.count = 3U;
     const loco_twist_t tw = { 10.0f, 0.0f, 0.0f };
-    assert_int_equal(loco_slip_odometry(&m, &tw, 1.0f), LOCO_OK);
+    assert_int_equal(slip_odo(&m, &tw, 1.0f), LOCO_OK);
     assert_true(m.odo_x_m == 0.0f);
     assert_int_equal(m.count, 0U);
 }
@@ -303,7 +310,7 @@ static void test_a_short_dip_below_the_threshold_rearms_the_hold(void **state)
     for (int k = 0; k < 6; k++) {
         const loco_twist_t tw = { 0.03f, 0.0f, 0.0f };
         for (int i = 0; i < 20; i++) {
-            assert_int_equal(loco_slip_odometry(&m, &tw, DT_S), LOCO_OK);
+            assert_int_equal(slip_odo(&m, &tw, DT_S), LOCO_OK);
         }
         x_vo += 0.03 * (1.0 - slip[k]);
         const loco_vo_sample_t s = { (float)(k + 1), (float)x_vo, 0.0f, 0.0f };

@@ -10,7 +10,7 @@
  * drawn afresh for each call.
  * The library takes no float by value: the dimensions of loco_geometry_init,
  * the ICR and angle of the twists, the scale of loco_ik_solve and the time
- * step of loco_seq_step come through pointers too, so no input is narrowed:
+ * steps of loco_seq_step and loco_slip_odometry come through pointers too, so no input is narrowed:
  * each is any bit pattern here, judged by the library on its bits
  * (loco_float.h) before it is read.
  *   - the stateless functions (geometry, rover validation, the twists, both
@@ -182,9 +182,11 @@ static void slip_monitor_calls(void)
         /*@ loop invariant reached: \true; */
         while (Frama_C_nondet(0, 1) != 0) {
             loco_twist_t tw;
+            float dt;
             bool fired = false;
             any(&tw, sizeof tw);
-            (void)loco_slip_odometry(&slip, &tw, any_float());
+            any(&dt, sizeof dt);
+            (void)loco_slip_odometry(&slip, &tw, &dt);
             any(&vo, sizeof vo);
             (void)loco_slip_vo(&slip, &vo, Frama_C_nondet(0, 1) != 0, &fired);
             /*@ assert slip_finite: \is_finite(slip.slip) && \is_finite(slip.odo_x_m) &&
