@@ -151,7 +151,8 @@ static void test_set_field_writes_without_validating_and_refuses_what_it_cannot_
     assert_int_equal(params_set_axis_field(&p, 99U, 1.0f), TM_PARAM_UNKNOWN_ID);
     assert_int_equal(params_set_axis_field(&p, (uint8_t)AXIS_PARAM_KP, NAN), TM_PARAM_OUT_OF_RANGE);
     assert_int_equal(params_set_axis_field(&p, (uint8_t)AXIS_PARAM_KP, -INFINITY), TM_PARAM_OUT_OF_RANGE);
-    assert_int_equal(params_set_axis_field(&p, (uint8_t)AXIS_PARAM_INVERT_OUTPUT, 0.5f), TM_PARAM_OUT_OF_RANGE);
+    assert_int_equal(params_set_axis_field(&p, (uint8_t)AXIS_PARAM_INVERT_OUTPUT, 0.5f),
+                     TM_PARAM_OUT_OF_RANGE);
     assert_memory_equal(&before, &p, sizeof p);
     /* out of its row's range, but stored: the set's validation refuses it */
     assert_int_equal(params_set_axis_field(&p, (uint8_t)AXIS_PARAM_OUT_LIMIT, 100.0f), TM_PARAM_OK);
