@@ -282,37 +282,6 @@ static int take_number(int c, const char *arg, run_args_t *a)
     }
 }
 
-/* The options of --ade pil (issue 15); 0, or -1 after the one-line message. */
-static int take_pil_option(int c, const char *arg, run_args_t *a)
-{
-    uint64_t v = 0;
-    switch (c) {
-    case O_ADE:
-        if (strcmp(arg, "pil") != 0 && strcmp(arg, "host") != 0) {
-            fprintf(stderr, "ade-sil: --ade is host or pil, not '%s'\n", arg);
-            return -1;
-        }
-        a->ade_pil = !strcmp(arg, "pil");
-        return 0;
-    case O_QEMU:
-        a->popt.qemu = arg;
-        break;
-    case O_PIL_IMAGE:
-        a->popt.image = arg;
-        break;
-    case O_PIL_TIMEOUT:
-        if (cli_num_u64("ade-sil", "--pil-timeout-ms", arg, 1, 600000, &v) != 0) {
-            return -1;
-        }
-        a->popt.timeout_ms = (uint32_t)v;
-        break;
-    default:
-        return take_number(c, arg, a);
-    }
-    a->pil_given = true;
-    return 0;
-}
-
 /* One option (or operand) of run/suite into ctx (a run_args_t); 0, or -1 after the message. */
 static int take_option(void *ctx, int c, const char *arg)
 {
@@ -358,8 +327,13 @@ static int take_option(void *ctx, int c, const char *arg)
         }
         a->bus_vcan = !strcmp(arg, "vcan");
         break;
+    case O_ADE:
+    case O_QEMU:
+    case O_PIL_IMAGE:
+    case O_PIL_TIMEOUT:
+        return pil_options_take(c - O_ADE, arg, &a->ade_pil, &a->pil_given, &a->popt);
     default:
-        return take_pil_option(c, arg, a);
+        return take_number(c, arg, a);
     }
     return 0;
 }

@@ -167,36 +167,6 @@ static int take_slurm_option(campaign_args_t *a, int c, const char *arg)
     }
 }
 
-/* --ade and the options of the PIL boards (as ade-sil run takes them); 0, or -1 after the message. */
-static int take_pil_option(campaign_args_t *a, int c, const char *arg)
-{
-    uint64_t v = 0;
-    switch (c) {
-    case O_ADE:
-        if (strcmp(arg, "pil") != 0 && strcmp(arg, "host") != 0) {
-            fprintf(stderr, "ade-sil: --ade is host or pil, not '%s'\n", arg);
-            return -1;
-        }
-        a->ade_pil = !strcmp(arg, "pil");
-        return 0;
-    case O_QEMU:
-        a->popt.qemu = arg;
-        break;
-    case O_PIL_IMAGE:
-        a->popt.image = arg;
-        break;
-    case O_PIL_TIMEOUT:
-    default: /* the caller gives only the options above */
-        if (cli_num_u64("ade-sil", "--pil-timeout-ms", arg, 1, 600000, &v) != 0) {
-            return -1;
-        }
-        a->popt.timeout_ms = (uint32_t)v;
-        break;
-    }
-    a->pil_given = true;
-    return 0;
-}
-
 /* One option or operand into ctx (a campaign_args_t); 0, or -1 after the one-line message. */
 static int take_option(void *ctx, int c, const char *arg)
 {
@@ -205,7 +175,7 @@ static int take_option(void *ctx, int c, const char *arg)
         return take_slurm_option(a, c, arg);
     }
     if (c >= O_ADE && c <= O_PIL_TIMEOUT) {
-        return take_pil_option(a, c, arg);
+        return pil_options_take(c - O_ADE, arg, &a->ade_pil, &a->pil_given, &a->popt);
     }
     switch (c) {
     case O_JOBS:

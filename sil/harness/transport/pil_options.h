@@ -26,4 +26,15 @@ typedef struct {
                             * the counters */
 } pil_options_t;
 
+/* The options of --ade pil, in this order in every program that takes them:
+ * --ade host|pil, --qemu PATH, --pil-image FILE, --pil-timeout-ms N. A
+ * program numbers its getopt codes for them consecutively and passes the
+ * code's offset from the first as `which`. */
+enum { PIL_OPT_ADE = 0, PIL_OPT_QEMU = 1, PIL_OPT_IMAGE = 2, PIL_OPT_TIMEOUT = 3 };
+
+/* Takes one of them: --ade sets *ade_pil, the others fill *o and set *given
+ * (a board option without --ade pil is the caller's usage error). 0, or -1
+ * after a one-line message on stderr. */
+int pil_options_take(int which, const char *arg, bool *ade_pil, bool *given, pil_options_t *o);
+
 #endif /* PIL_OPTIONS_H */
